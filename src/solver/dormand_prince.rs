@@ -2,8 +2,9 @@
 //! (Hairer, Nørsett & Wanner, Solving ODEs I, II.4–II.5), extended so that
 //! steps end exactly at communication points and at defect edges.
 
-use crate::model::{EdgeCrossing, State};
+use crate::model::State;
 
+use super::step_planner::{self, AdaptiveMethod, PlannedStep};
 use super::system::OdeSystem;
 
 /// User-facing solver settings.
@@ -91,6 +92,8 @@ const E7: f64 = -1.0 / 40.0;
 const SAFETY: f64 = 0.9;
 const MIN_FACTOR: f64 = 0.2;
 const MAX_FACTOR: f64 = 5.0;
+/// The error estimate is of order h⁵.
+const SHRINK_EXPONENT: f64 = 0.2;
 const ALPHA: f64 = 0.7 / 5.0;
 const BETA: f64 = 0.4 / 5.0;
 /// First step when nothing is known yet [s]: well below the resonator period.
@@ -204,96 +207,13 @@ impl DormandPrince {
         y: &mut State,
         t_end: f64,
     ) -> Result<(), SolverError> {
-        let scale = *system.error_scale();
-        let tolerance = self.settings.tolerance;
-        let max_step = if self.settings.max_step > 0.0 {
-            self.settings.max_step
-        } else {
-            f64::INFINITY
-        };
-        let mut rejected_last = false;
-        while *t < t_end {
-            if !self.first_stage_valid {
-                system.derivatives(*t, y, &mut self.first_stage);
-                self.stats.derivative_evaluations += 1;
-                self.first_stage_valid = true;
-            }
-            let remaining = t_end - *t;
-            let mut h = self.step.min(max_step);
-            let mut ends_at_target = false;
-            if h >= remaining {
-                h = remaining;
-                ends_at_target = true;
-            }
-            let mut edge = None;
-            if let Some((tau, kind)) = system.next_discontinuity(*t, y, h) {
-                if tau < h {
-                    h = tau;
-                    ends_at_target = false;
-                    edge = Some(kind);
-                }
-            }
-            let min_step = 16.0 * f64::EPSILON * t.abs().max(t_end.abs()).max(1e-3);
-            if h < min_step && !ends_at_target {
-                return Err(SolverError::StepSizeTooSmall { time: *t, step: h });
-            }
-
-            let (y_new, k7, error) = self.attempt(system, *t, y, h, &scale, tolerance);
-            if error <= 1.0 {
-                *t = if ends_at_target { t_end } else { *t + h };
-                *y = y_new;
-                self.first_stage = k7;
-                self.stats.accepted_steps += 1;
-                match edge {
-                    Some(EdgeCrossing::Entry) => self.stats.defect_entries += 1,
-                    Some(EdgeCrossing::Exit) => self.stats.defect_exits += 1,
-                    Some(EdgeCrossing::ContactSwitch) => self.stats.contact_switches += 1,
-                    None => {}
-                }
-                let error = error.max(1e-10);
-                let mut factor = SAFETY * error.powf(-ALPHA) * self.previous_error.powf(BETA);
-                factor = factor.clamp(MIN_FACTOR, MAX_FACTOR);
-                if rejected_last {
-                    factor = factor.min(1.0);
-                }
-                // A step cut short by a communication point or an edge says
-                // nothing about how large the next step may be.
-                let proposed = h * factor;
-                self.step = if ends_at_target || edge.is_some() {
-                    self.step.max(proposed)
-                } else {
-                    proposed
-                };
-                self.previous_error = error;
-                rejected_last = false;
-            } else {
-                self.stats.rejected_steps += 1;
-                let factor = if error.is_finite() {
-                    (SAFETY * error.powf(-0.2)).max(MIN_FACTOR)
-                } else {
-                    MIN_FACTOR
-                };
-                self.step = h * factor;
-                rejected_last = true;
-                if self.step < min_step {
-                    return Err(if error.is_finite() {
-                        SolverError::StepSizeTooSmall {
-                            time: *t,
-                            step: self.step,
-                        }
-                    } else {
-                        SolverError::NonFiniteState { time: *t }
-                    });
-                }
-            }
-        }
-        Ok(())
+        step_planner::advance(self, system, t, y, t_end)
     }
 
     /// One Dormand–Prince step of size h from (t, y): the 5th-order solution,
     /// f at its end (the next step's first stage, FSAL) and the error norm.
     #[inline]
-    fn attempt<S: OdeSystem>(
+    fn dormand_prince_step<S: OdeSystem>(
         &mut self,
         system: &S,
         t: f64,
@@ -342,5 +262,62 @@ impl DormandPrince {
             k7,
             if error.is_nan() { f64::INFINITY } else { error },
         )
+    }
+}
+
+impl<S: OdeSystem> AdaptiveMethod<S> for DormandPrince {
+    /// f at the candidate: the next step's first stage (FSAL).
+    type Pending = State;
+
+    fn settings(&self) -> SolverSettings {
+        self.settings
+    }
+
+    fn stats_mut(&mut self) -> &mut SolverStats {
+        &mut self.stats
+    }
+
+    fn step(&self) -> f64 {
+        self.step
+    }
+
+    fn set_step(&mut self, h: f64) {
+        self.step = h;
+    }
+
+    fn prepare(&mut self, system: &S, t: f64, y: &State) {
+        if !self.first_stage_valid {
+            system.derivatives(t, y, &mut self.first_stage);
+            self.stats.derivative_evaluations += 1;
+            self.first_stage_valid = true;
+        }
+    }
+
+    fn attempt(
+        &mut self,
+        system: &S,
+        t: f64,
+        y: &State,
+        step: &PlannedStep,
+        scale: &State,
+    ) -> (State, f64, State) {
+        let tolerance = self.settings.tolerance;
+        let (y_new, k7, error) = self.dormand_prince_step(system, t, y, step.h, scale, tolerance);
+        (y_new, error, k7)
+    }
+
+    fn accept(&mut self, _: &S, _: f64, _: &State, last_stage: State) {
+        self.first_stage = last_stage;
+    }
+
+    fn growth(&mut self, error: f64) -> f64 {
+        let error = error.max(1e-10);
+        let factor = SAFETY * error.powf(-ALPHA) * self.previous_error.powf(BETA);
+        self.previous_error = error;
+        factor.clamp(MIN_FACTOR, MAX_FACTOR)
+    }
+
+    fn shrink(&self, error: f64) -> f64 {
+        SAFETY * error.powf(-SHRINK_EXPONENT)
     }
 }

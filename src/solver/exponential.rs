@@ -23,10 +23,11 @@
 //! accepted one 4 (the last is f at u⁺, which the next step and the outputs
 //! reuse, as FSAL does for Dormand–Prince).
 
-use crate::model::{EdgeCrossing, State};
+use crate::model::State;
 
 use super::dormand_prince::{SolverError, SolverMemory, SolverSettings, SolverStats};
 use super::linear_part::{LinearPart, Operator, StepOperators};
+use super::step_planner::{self, AdaptiveMethod, PlannedStep, StepEnd};
 use super::system::OdeSystem;
 
 /// A system split into a constant linear part and the rest.
@@ -153,98 +154,7 @@ impl Exponential {
         y: &mut State,
         t_end: f64,
     ) -> Result<(), SolverError> {
-        let scale = *system.error_scale();
-        let tolerance = self.settings.tolerance;
-        let max_step = if self.settings.max_step > 0.0 {
-            self.settings.max_step
-        } else {
-            f64::INFINITY
-        };
-        let mut rejected_last = false;
-        while *t < t_end {
-            if !self.first_stage_valid {
-                system.derivatives(*t, y, &mut self.first_stage);
-                self.stats.derivative_evaluations += 1;
-                self.first_stage_valid = true;
-            }
-            let remaining = t_end - *t;
-            let mut h = self.step.min(max_step);
-            let mut ends_at_target = false;
-            if h >= remaining {
-                h = remaining;
-                ends_at_target = true;
-            }
-            let mut edge = None;
-            if let Some((tau, kind)) = system.next_discontinuity(*t, y, h) {
-                if tau < h {
-                    h = tau;
-                    ends_at_target = false;
-                    edge = Some(kind);
-                }
-            }
-            let min_step = 16.0 * f64::EPSILON * t.abs().max(t_end.abs()).max(1e-3);
-            if h < min_step && !ends_at_target {
-                return Err(SolverError::StepSizeTooSmall { time: *t, step: h });
-            }
-
-            let slot = match (ends_at_target, edge) {
-                (true, None) => self.next_target_slot,
-                (_, Some(_)) => EDGE_SLOT,
-                (false, None) => {
-                    FIRST_LADDER_SLOT
-                        + ((LADDER * h.log2()).round() as i64).rem_euclid(LADDER_SLOTS as i64)
-                            as usize
-                }
-            };
-            let (y_new, difference) = self.attempt(system, *t, y, h, slot);
-            let error = error_norm(&difference, y, &y_new, &scale, tolerance);
-            if error <= 1.0 {
-                *t = if ends_at_target { t_end } else { *t + h };
-                *y = y_new;
-                system.derivatives(*t, y, &mut self.first_stage);
-                self.stats.derivative_evaluations += 1;
-                self.stats.accepted_steps += 1;
-                match edge {
-                    Some(EdgeCrossing::Entry) => self.stats.defect_entries += 1,
-                    Some(EdgeCrossing::Exit) => self.stats.defect_exits += 1,
-                    Some(EdgeCrossing::ContactSwitch) => self.stats.contact_switches += 1,
-                    None => {}
-                }
-                let mut factor =
-                    (SAFETY * error.max(1e-12).powf(-EXPONENT)).clamp(MIN_FACTOR, MAX_FACTOR);
-                if rejected_last {
-                    factor = factor.min(1.0);
-                }
-                let proposed = on_ladder(h * factor);
-                // A step cut short says nothing about how large the next may be.
-                self.step = if ends_at_target || edge.is_some() {
-                    self.step.max(proposed)
-                } else {
-                    proposed
-                };
-                rejected_last = false;
-            } else {
-                self.stats.rejected_steps += 1;
-                let factor = if error.is_finite() {
-                    (SAFETY * error.powf(-EXPONENT)).max(MIN_FACTOR)
-                } else {
-                    MIN_FACTOR
-                };
-                self.step = on_ladder(h * factor);
-                rejected_last = true;
-                if self.step < min_step {
-                    return Err(if error.is_finite() {
-                        SolverError::StepSizeTooSmall {
-                            time: *t,
-                            step: self.step,
-                        }
-                    } else {
-                        SolverError::NonFiniteState { time: *t }
-                    });
-                }
-            }
-        }
-        Ok(())
+        step_planner::advance(self, system, t, y, t_end)
     }
 
     /// The operators for step size h, computed unless cached.
@@ -266,7 +176,7 @@ impl Exponential {
 
     /// One ETDRK4 step of size h from (t, y): the solution and its
     /// difference from the embedded second-order one.
-    fn attempt<S: SplitSystem>(
+    fn etdrk4_step<S: SplitSystem>(
         &mut self,
         system: &S,
         t: f64,
@@ -305,6 +215,75 @@ impl Exponential {
         );
         let difference = linear.combine(ops, &[(ErrorWeight, &(n_u - n_a - n_b + n_c))]);
         (y_new, difference)
+    }
+}
+
+impl<S: SplitSystem> AdaptiveMethod<S> for Exponential {
+    type Pending = ();
+
+    fn settings(&self) -> SolverSettings {
+        self.settings
+    }
+
+    fn stats_mut(&mut self) -> &mut SolverStats {
+        &mut self.stats
+    }
+
+    fn step(&self) -> f64 {
+        self.step
+    }
+
+    fn set_step(&mut self, h: f64) {
+        self.step = h;
+    }
+
+    fn prepare(&mut self, system: &S, t: f64, y: &State) {
+        if !self.first_stage_valid {
+            system.derivatives(t, y, &mut self.first_stage);
+            self.stats.derivative_evaluations += 1;
+            self.first_stage_valid = true;
+        }
+    }
+
+    fn attempt(
+        &mut self,
+        system: &S,
+        t: f64,
+        y: &State,
+        step: &PlannedStep,
+        scale: &State,
+    ) -> (State, f64, ()) {
+        let h = step.h;
+        let slot = match step.end {
+            StepEnd::Target => self.next_target_slot,
+            StepEnd::Edge(_) => EDGE_SLOT,
+            StepEnd::Free => {
+                FIRST_LADDER_SLOT
+                    + ((LADDER * h.log2()).round() as i64).rem_euclid(LADDER_SLOTS as i64) as usize
+            }
+        };
+        let (y_new, difference) = self.etdrk4_step(system, t, y, h, slot);
+        let error = error_norm(&difference, y, &y_new, scale, self.settings.tolerance);
+        (y_new, error, ())
+    }
+
+    /// The scheme is not FSAL: f at the new point is one more evaluation,
+    /// which the next step and the outputs share.
+    fn accept(&mut self, system: &S, t: f64, y: &State, _: ()) {
+        system.derivatives(t, y, &mut self.first_stage);
+        self.stats.derivative_evaluations += 1;
+    }
+
+    fn growth(&mut self, error: f64) -> f64 {
+        (SAFETY * error.max(1e-12).powf(-EXPONENT)).clamp(MIN_FACTOR, MAX_FACTOR)
+    }
+
+    fn shrink(&self, error: f64) -> f64 {
+        SAFETY * error.powf(-EXPONENT)
+    }
+
+    fn quantize(&self, h: f64) -> f64 {
+        on_ladder(h)
     }
 }
 

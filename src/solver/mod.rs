@@ -8,6 +8,7 @@ pub mod exponential;
 pub mod integrator;
 pub mod linear_part;
 pub mod phi_functions;
+pub mod step_planner;
 pub mod system;
 
 pub use dormand_prince::{DormandPrince, SolverError, SolverMemory, SolverSettings, SolverStats};

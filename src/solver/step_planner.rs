@@ -1,0 +1,199 @@
+//! The step loop both adaptive integrators share: where a step may end
+//! (the next communication point, the next defect edge or contact switch,
+//! the largest step allowed), when a step is too small to be resolved, what
+//! an accepted step counts, and how the proposed next step survives a step
+//! that was cut short. The methods themselves ([`super::DormandPrince`],
+//! [`super::Exponential`]) supply only the attempt and their controller's
+//! growth and shrink factors.
+
+use crate::model::{EdgeCrossing, State};
+
+use super::dormand_prince::{SolverError, SolverSettings, SolverStats};
+use super::system::OdeSystem;
+
+/// Where a planned step ends.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StepEnd {
+    /// Exactly on the target time of [`advance`].
+    Target,
+    /// On a point where the right-hand side stops being smooth.
+    Edge(EdgeCrossing),
+    /// Where the step-size controller put it.
+    Free,
+}
+
+/// One step about to be attempted.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlannedStep {
+    pub h: f64,
+    pub end: StepEnd,
+}
+
+impl PlannedStep {
+    /// A step cut short by a communication point or an edge says nothing
+    /// about how large the next step may be.
+    fn cut_short(&self) -> bool {
+        self.end != StepEnd::Free
+    }
+}
+
+/// What an adaptive one-step method gives the shared loop.
+pub trait AdaptiveMethod<S: OdeSystem> {
+    /// What an attempt computes beyond the candidate and keeps only if the
+    /// step is accepted (f at the candidate for an FSAL method).
+    type Pending;
+
+    fn settings(&self) -> SolverSettings;
+    fn stats_mut(&mut self) -> &mut SolverStats;
+    /// The step size the controller will try next.
+    fn step(&self) -> f64;
+    fn set_step(&mut self, h: f64);
+    /// Makes f(t, y) available to the next attempt, evaluating it if the
+    /// last step did not leave it behind.
+    fn prepare(&mut self, system: &S, t: f64, y: &State);
+    /// Tries `step` from (t, y): the candidate, its error norm (accepted
+    /// when ≤ 1; infinite when not a number) and what to keep on acceptance.
+    fn attempt(
+        &mut self,
+        system: &S,
+        t: f64,
+        y: &State,
+        step: &PlannedStep,
+        scale: &State,
+    ) -> (State, f64, Self::Pending);
+    /// The candidate was accepted and is now (t, y).
+    fn accept(&mut self, system: &S, t: f64, y: &State, pending: Self::Pending);
+    /// The factor on h after an accepted step of this error norm.
+    fn growth(&mut self, error: f64) -> f64;
+    /// The factor on h after a rejected step of this (finite) error norm.
+    fn shrink(&self, error: f64) -> f64;
+    /// The step size the controller actually uses for a wanted one.
+    fn quantize(&self, h: f64) -> f64 {
+        h
+    }
+}
+
+/// The smallest factor a rejected step may shrink by.
+const MIN_FACTOR: f64 = 0.2;
+
+/// Integrates from `*t` to exactly `t_end`, updating `*t` and `*y`. On
+/// error, `*t` and `*y` hold the last accepted point.
+pub fn advance<S: OdeSystem, M: AdaptiveMethod<S>>(
+    method: &mut M,
+    system: &S,
+    t: &mut f64,
+    y: &mut State,
+    t_end: f64,
+) -> Result<(), SolverError> {
+    let scale = *system.error_scale();
+    let max_step = largest_step(method.settings());
+    let mut rejected_last = false;
+    while *t < t_end {
+        method.prepare(system, *t, y);
+        let planned = plan(system, *t, y, t_end, method.step().min(max_step));
+        let min_step = smallest_step(*t, t_end);
+        if planned.h < min_step && planned.end != StepEnd::Target {
+            return Err(SolverError::StepSizeTooSmall {
+                time: *t,
+                step: planned.h,
+            });
+        }
+
+        let h = planned.h;
+        let (y_new, error, pending) = method.attempt(system, *t, y, &planned, &scale);
+        if error <= 1.0 {
+            *t = if planned.end == StepEnd::Target {
+                t_end
+            } else {
+                *t + h
+            };
+            *y = y_new;
+            method.accept(system, *t, y, pending);
+            count(method.stats_mut(), planned.end);
+            let mut factor = method.growth(error);
+            if rejected_last {
+                factor = factor.min(1.0);
+            }
+            let proposed = method.quantize(h * factor);
+            let next = if planned.cut_short() {
+                method.step().max(proposed)
+            } else {
+                proposed
+            };
+            method.set_step(next);
+            rejected_last = false;
+        } else {
+            method.stats_mut().rejected_steps += 1;
+            let factor = if error.is_finite() {
+                method.shrink(error).max(MIN_FACTOR)
+            } else {
+                MIN_FACTOR
+            };
+            let next = method.quantize(h * factor);
+            method.set_step(next);
+            rejected_last = true;
+            if next < min_step {
+                return Err(if error.is_finite() {
+                    SolverError::StepSizeTooSmall {
+                        time: *t,
+                        step: next,
+                    }
+                } else {
+                    SolverError::NonFiniteState { time: *t }
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The step that ends at the target, at the next edge, or where the
+/// controller wants, whichever comes first.
+fn plan<S: OdeSystem>(system: &S, t: f64, y: &State, t_end: f64, wanted: f64) -> PlannedStep {
+    let remaining = t_end - t;
+    let mut step = if wanted >= remaining {
+        PlannedStep {
+            h: remaining,
+            end: StepEnd::Target,
+        }
+    } else {
+        PlannedStep {
+            h: wanted,
+            end: StepEnd::Free,
+        }
+    };
+    if let Some((tau, kind)) = system.next_discontinuity(t, y, step.h) {
+        if tau < step.h {
+            step = PlannedStep {
+                h: tau,
+                end: StepEnd::Edge(kind),
+            };
+        }
+    }
+    step
+}
+
+/// The settings' largest step; 0 means none.
+fn largest_step(settings: SolverSettings) -> f64 {
+    if settings.max_step > 0.0 {
+        settings.max_step
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// Below this a step no longer advances the time resolvably.
+fn smallest_step(t: f64, t_end: f64) -> f64 {
+    16.0 * f64::EPSILON * t.abs().max(t_end.abs()).max(1e-3)
+}
+
+/// The counters of an accepted step.
+fn count(stats: &mut SolverStats, end: StepEnd) {
+    stats.accepted_steps += 1;
+    match end {
+        StepEnd::Edge(EdgeCrossing::Entry) => stats.defect_entries += 1,
+        StepEnd::Edge(EdgeCrossing::Exit) => stats.defect_exits += 1,
+        StepEnd::Edge(EdgeCrossing::ContactSwitch) => stats.contact_switches += 1,
+        StepEnd::Target | StepEnd::Free => {}
+    }
+}
