@@ -6,7 +6,6 @@
 mod common;
 
 use bearing_rotor::model::{Inputs, State};
-use bearing_rotor::solver::{OdeSystem, RotorBearingSystem};
 use bearing_rotor::variables as var;
 use common::*;
 
@@ -51,34 +50,16 @@ fn adaptive_run(start: &State, tolerance_factor: f64) -> Vec<Vec<f64>> {
     columns
 }
 
-/// Classical RK4 at a fixed step, written here independently of the solver.
+/// Classical RK4 at a fixed step (tests/common/rk4.rs), independent of the solver.
 fn rk4_run(start: &State, h: f64) -> Vec<Vec<f64>> {
     let sim = scenario("weight_outer").instantiate().unwrap();
     let speed = sim.get_real(var::SHAFT_SPEED).unwrap();
     let mut probe = sim.clone();
     let model = probe.model().unwrap().clone();
-    let inputs = Inputs::held(speed, [0.0, 0.0]);
-    let system = RotorBearingSystem::new(model.clone(), inputs);
-    let mut y = *start;
-    let mut t = 0.0;
     let substeps = (1.0 / SAMPLE_RATE / h).round() as usize;
     let mut columns = vec![Vec::new(); SIGNALS.len()];
-    let (mut k1, mut k2, mut k3, mut k4) = (
-        State::zeros(),
-        State::zeros(),
-        State::zeros(),
-        State::zeros(),
-    );
-    for _ in 0..WINDOW_SAMPLES {
-        for _ in 0..substeps {
-            system.derivatives(t, &y, &mut k1);
-            system.derivatives(t + h / 2.0, &(y + (h / 2.0) * k1), &mut k2);
-            system.derivatives(t + h / 2.0, &(y + (h / 2.0) * k2), &mut k3);
-            system.derivatives(t + h, &(y + h * k3), &mut k4);
-            y += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-            t += h;
-        }
-        let out = model.outputs(t, &y, &inputs);
+    let inputs = Inputs::held(speed, [0.0, 0.0]);
+    rk4_sampled(&model, inputs, *start, h, substeps, WINDOW_SAMPLES, |out| {
         let values = [
             out.resonator_acceleration[0],
             out.pedestal_acceleration[0][1],
@@ -88,7 +69,7 @@ fn rk4_run(start: &State, h: f64) -> Vec<Vec<f64>> {
         for (column, value) in columns.iter_mut().zip(values) {
             column.push(value);
         }
-    }
+    });
     columns
 }
 

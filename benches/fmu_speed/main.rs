@@ -16,6 +16,8 @@ mod cases;
 mod master;
 mod reference;
 mod report;
+#[path = "../../tests/common/rk4.rs"]
+mod rk4;
 
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");

@@ -3,14 +3,14 @@
 
 use std::time::Instant;
 
-use bearing_rotor::model::{Inputs, State};
+use bearing_rotor::model::Inputs;
 use bearing_rotor::scenario::Scenario;
 use bearing_rotor::solver::SolverStats;
-use bearing_rotor::solver::{OdeSystem, RotorBearingSystem};
 use bearing_rotor::variables as var;
 use bearing_rotor::Simulation;
 
 use crate::master::SIGNALS;
+use crate::rk4::rk4_sampled;
 
 /// Tolerance of the converged reference: 1e4 times tighter than the default.
 pub const REFERENCE_TOLERANCE: f64 = 1e-9;
@@ -58,36 +58,18 @@ pub fn converged(scenario: &Scenario, extra: &[(&str, f64)], step: f64) -> Vec<V
     native(scenario, &settings, step).0
 }
 
-/// Classical RK4 at a fixed internal step `h`, sampled every `step`,
-/// timed; what the literature's simulations do.
+/// Classical RK4 at a fixed internal step `h` (the tests' independent
+/// RK4), sampled every `step`, timed; what the literature's simulations do.
 pub fn rk4(scenario: &Scenario, h: f64, step: f64) -> (Vec<Vec<f64>>, f64) {
     let mut sim = instantiate(scenario, &[]);
     let speed = sim.get_real(var::SHAFT_SPEED).unwrap();
     let model = sim.model().unwrap().clone();
     let inputs = Inputs::held(speed, [0.0; 2]);
-    let system = RotorBearingSystem::new(model.clone(), inputs);
     let substeps = (step / h).round() as usize;
     let samples = (scenario.stop_time / step).round() as usize;
     let mut columns = vec![Vec::with_capacity(samples); SIGNALS.len()];
-    let (mut k1, mut k2, mut k3, mut k4) = (
-        State::zeros(),
-        State::zeros(),
-        State::zeros(),
-        State::zeros(),
-    );
-    let mut y = *sim.state();
-    let mut t = 0.0;
     let start = Instant::now();
-    for _ in 0..samples {
-        for _ in 0..substeps {
-            system.derivatives(t, &y, &mut k1);
-            system.derivatives(t + h / 2.0, &(y + (h / 2.0) * k1), &mut k2);
-            system.derivatives(t + h / 2.0, &(y + (h / 2.0) * k2), &mut k3);
-            system.derivatives(t + h, &(y + h * k3), &mut k4);
-            y += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-            t += h;
-        }
-        let out = model.outputs(t, &y, &inputs);
+    rk4_sampled(&model, inputs, *sim.state(), h, substeps, samples, |out| {
         let values = [
             out.resonator_acceleration[0],
             out.resonator_acceleration[1],
@@ -99,6 +81,6 @@ pub fn rk4(scenario: &Scenario, h: f64, step: f64) -> (Vec<Vec<f64>>, f64) {
         for (column, value) in columns.iter_mut().zip(values) {
             column.push(value);
         }
-    }
+    });
     (columns, start.elapsed().as_secs_f64())
 }

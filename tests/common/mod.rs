@@ -2,6 +2,11 @@
 //! error measures and an FFT-free band-pass.
 #![allow(dead_code)]
 
+pub mod rk4;
+// Every test crate includes this module; only the accuracy tests use RK4.
+#[allow(unused_imports)]
+pub use rk4::rk4_sampled;
+
 use bearing_rotor::scenario::Scenario;
 use bearing_rotor::variables::ValueReference;
 use bearing_rotor::Simulation;

@@ -6,13 +6,10 @@ use bearing_rotor::diagnosis::butterworth::BandPass;
 use bearing_rotor::diagnosis::{Analysis, Record, Settings};
 use bearing_rotor::scenario::Scenario;
 
+#[path = "../common/mod.rs"]
+mod common;
 /// A scenario file of `scenarios/`.
-pub fn scenario(name: &str) -> Scenario {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("scenarios")
-        .join(format!("{name}.json"));
-    Scenario::load(&path).unwrap()
-}
+pub use common::scenario;
 
 /// Simulates `scenario`, reads `signal`, diagnoses it against the simulated
 /// defect-free baseline; `noise` (if any) is added to the record first.
