@@ -10,7 +10,9 @@ use crate::model::parameters::Parameters;
 use crate::model::{
     BallLoads, BearingGeometry, Defect, Inputs, Model, Outputs, RaceDefects, Rotor, State, Support,
 };
-use crate::solver::{Integrator, RotorBearingSystem, SolverMethod, SolverSettings, SolverStats};
+use crate::solver::{
+    Integrator, Landing, RotorBearingSystem, SolverMethod, SolverSettings, SolverStats,
+};
 use crate::variables::{self as var, Causality, ValueReference, ValueType, Variable};
 
 /// Why a call on a [`Simulation`] was refused or failed.
@@ -73,8 +75,16 @@ pub struct Simulation {
     solver: Integrator,
     /// The `solver.method` set; the solver follows at the next rebuild.
     method: SolverMethod,
+    /// The reported point: the last communication point and the state there.
     time: f64,
     state: State,
+    /// Where the integrator is: the reported point, or, when `ahead`, the
+    /// end of a step that passed it; the reported state was then read from
+    /// that step's continuous extension. While the inputs stay as they are,
+    /// the next communication points inside that step cost no step at all.
+    solver_time: f64,
+    solver_state: State,
+    ahead: bool,
     outputs: Outputs,
     /// Parameters changed since `system` was built.
     parameters_changed: bool,
@@ -140,6 +150,9 @@ impl Simulation {
             method: SolverMethod::DormandPrince,
             time: 0.0,
             state: crate::model::initial_state(),
+            solver_time: 0.0,
+            solver_state: crate::model::initial_state(),
+            ahead: false,
             outputs: Outputs::default(),
             parameters_changed: true,
         };
@@ -178,36 +191,65 @@ impl Simulation {
         self.time = start_time;
         self.state = crate::model::initial_state();
         self.solver.reset();
+        self.restart_solver_here();
         self.refresh_outputs();
         Ok(())
     }
 
     /// Integrates over [t, t + h] with the inputs held (or ramped at the rates
     /// set by [`Simulation::set_speed_rate`] and [`Simulation::set_force_rate`]
-    /// from their values at t). The step ends exactly at t + h.
+    /// from their values at t), to the state at exactly t + h.
+    ///
+    /// With held inputs and an integrator that has a continuous extension
+    /// (Dormand–Prince), steps are not cut at t + h: the state there is read
+    /// from the step that passes it, and the integrator stays ahead until
+    /// an input, a parameter or the state is set.
     pub fn do_step(&mut self, h: f64) -> Result<(), SimError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(SimError::InvalidStepSize(h));
         }
         self.rebuild()?;
         let t_end = self.time + h;
-        if self.inputs.speed_rate != 0.0 || self.inputs.force_rate != [0.0; 2] {
-            // A ramp restarts from the set value at this step's start, so the
-            // derivative at the end of the last step no longer applies.
-            self.solver.invalidate();
+        let ramped = self.inputs.speed_rate != 0.0 || self.inputs.force_rate != [0.0; 2];
+        if ramped {
+            // A ramp restarts from the set value at this step's start, so
+            // neither a step past it nor the derivative at the end of the
+            // last step applies.
+            self.restart_solver_here();
         }
         self.inputs.reference_time = self.time;
         self.system.inputs = self.inputs;
-        let result = self
-            .solver
-            .advance(&self.system, &mut self.time, &mut self.state, t_end);
-        if let Err(e) = result {
-            self.refresh_outputs();
-            return Err(SimError::NumericalFailure {
-                time: self.time,
-                reason: e.to_string(),
-            });
+        let landing = if ramped || !self.solver.has_dense_output() {
+            Landing::Exact
+        } else {
+            Landing::Past
+        };
+        if self.solver_time < t_end {
+            let result = self.solver.advance(
+                &self.system,
+                &mut self.solver_time,
+                &mut self.solver_state,
+                t_end,
+                landing,
+            );
+            if let Err(e) = result {
+                // Report the last good point.
+                self.time = self.solver_time;
+                self.state = self.solver_state;
+                self.ahead = false;
+                self.refresh_outputs();
+                return Err(SimError::NumericalFailure {
+                    time: self.time,
+                    reason: e.to_string(),
+                });
+            }
         }
+        self.ahead = self.solver_time > t_end;
+        self.state = match self.solver.dense_output() {
+            Some(dense) if self.ahead => dense.at(t_end),
+            _ => self.solver_state,
+        };
+        self.time = t_end;
         // The speed input was applied at the ramp's rate over the step; the
         // input value itself stays what the caller set.
         self.refresh_outputs();
@@ -218,6 +260,16 @@ impl Simulation {
             });
         }
         Ok(())
+    }
+
+    /// Restarts the integrator from the reported point, dropping a step
+    /// that passed it and the saved derivative (FSAL): the inputs, the
+    /// parameters or the state changed there.
+    fn restart_solver_here(&mut self) {
+        self.solver_time = self.time;
+        self.solver_state = self.state;
+        self.ahead = false;
+        self.solver.invalidate();
     }
 
     /// Sets a Real variable (parameter or input) by value reference.
@@ -292,7 +344,7 @@ impl Simulation {
         }
         if self.inputs.speed_rate != rate_rad_s2 {
             self.inputs.speed_rate = rate_rad_s2;
-            self.solver.invalidate();
+            self.restart_solver_here();
         }
         Ok(())
     }
@@ -311,7 +363,7 @@ impl Simulation {
         }
         if self.inputs.force_rate != rate_n_s {
             self.inputs.force_rate = rate_n_s;
-            self.solver.invalidate();
+            self.restart_solver_here();
         }
         Ok(())
     }
@@ -336,7 +388,8 @@ impl Simulation {
         &self.outputs
     }
 
-    /// The current state vector (see [`crate::model::state`] for its layout).
+    /// The state vector at the current time (see [`crate::model::state`]
+    /// for its layout).
     pub fn state(&self) -> &State {
         &self.state
     }
@@ -352,7 +405,7 @@ impl Simulation {
         }
         self.rebuild()?;
         self.state = state;
-        self.solver.invalidate();
+        self.restart_solver_here();
         self.refresh_outputs();
         Ok(())
     }
@@ -387,15 +440,17 @@ impl Simulation {
     fn refresh_outputs(&mut self) {
         let model = &self.system.model;
         self.outputs = match self.solver.current_derivative() {
-            // After a step the solver holds f(t, y) already (FSAL).
-            Some(dy) => model.outputs_from_derivative(&self.state, dy),
-            None => model.outputs(self.time, &self.state, &self.inputs),
+            // After a step that ended here the solver holds f(t, y) (FSAL).
+            Some(dy) if !self.ahead => model.outputs_from_derivative(&self.state, dy),
+            _ => model.outputs(self.time, &self.state, &self.inputs),
         };
     }
 
     /// Rebuilds the model after parameter changes, checking them together.
     fn rebuild(&mut self) -> Result<(), SimError> {
         if self.parameters_changed {
+            // A step taken with the old parameters does not continue.
+            self.restart_solver_here();
             let model = Model::new(self.parameters)
                 .map_err(|e| SimError::InvalidParameters(e.to_string()))?;
             self.system = RotorBearingSystem::new(model, self.inputs);
@@ -425,9 +480,10 @@ impl Simulation {
                 .expect("every input has a slot");
             if *slot != value {
                 *slot = value;
-                // The derivative saved from the last step (FSAL) is stale.
-                // The outputs depend on the state only, not on the inputs.
-                self.solver.invalidate();
+                // A step past this point and the derivative saved from the
+                // last step (FSAL) were taken with the old input. The
+                // outputs depend on the state only, not on the inputs.
+                self.restart_solver_here();
             }
             return Ok(());
         }

@@ -18,7 +18,7 @@ use std::fmt;
 
 /// The version of the body layout; raise it whenever a field is added,
 /// removed or reordered.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 /// Why a blob was refused.
 #[derive(Debug, Clone, PartialEq)]

@@ -9,7 +9,9 @@
 //! scenario. A fixed-step RK4 at h = 1e-6 s, what papers use, runs in the
 //! same process as the baseline. The table goes to stdout and to
 //! `docs/BENCHMARKS.md`. `-- --quick` runs short versions of the cases and
-//! writes nothing; `BENCH_DETAIL=1` prints the error of every signal.
+//! writes nothing; `-- --only TEXT` runs the headline cases whose label
+//! contains TEXT and writes nothing; `BENCH_DETAIL=1` prints the error of
+//! every signal.
 
 mod accuracy;
 mod cases;
@@ -20,8 +22,26 @@ mod report;
 mod rk4;
 
 fn main() {
-    let quick = std::env::args().any(|a| a == "--quick");
+    let args: Vec<String> = std::env::args().collect();
+    let quick = args.iter().any(|a| a == "--quick");
+    let only = args
+        .iter()
+        .position(|a| a == "--only")
+        .and_then(|i| args.get(i + 1));
     let fmu = master::Fmu::load();
+    if let Some(text) = only {
+        for case in cases::headline(quick) {
+            if case.label.contains(text.as_str()) {
+                eprintln!("running {} ...", case.label);
+                let row = cases::measure(&fmu, &case);
+                println!(
+                    "{}",
+                    report::markdown(&[row], &[], &master::memory_per_instance(&fmu))
+                );
+            }
+        }
+        return;
+    }
     let mut rows = Vec::new();
     for case in cases::headline(quick) {
         eprintln!("running {} ...", case.label);

@@ -13,7 +13,11 @@
 //! 3. time, the 18 states, the 13 outputs;
 //! 4. whether parameters changed since the model was built;
 //! 5. the solver: tolerance, max step, next step size, PI error memory,
-//!    FSAL stage (18) and its validity, the five work counters.
+//!    FSAL stage (18) and its validity, the six work counters, the
+//!    continuous extension of the last step (start, size, 5 × 18
+//!    coefficients);
+//! 6. the integrator's own point (time, 18 states) and whether it is
+//!    ahead of the reported one.
 //!
 //! Everything derived (the validated model, error scales) is rebuilt from
 //! these fields, deterministically, so the continuation is bit for bit the
@@ -21,7 +25,9 @@
 
 use crate::model::{Model, Outputs, State, STATE_COUNT};
 use crate::snapshot::{self, Reader, SnapshotError, Writer};
-use crate::solver::{Integrator, RotorBearingSystem, SolverMemory, SolverSettings, SolverStats};
+use crate::solver::{
+    DenseOutput, Integrator, RotorBearingSystem, SolverMemory, SolverSettings, SolverStats,
+};
 use crate::variables::{self as var, Causality};
 
 use super::Simulation;
@@ -89,6 +95,14 @@ impl Simulation {
         ] {
             w.u64(counter);
         }
+        w.f64(solver.dense.start);
+        w.f64(solver.dense.step);
+        for c in &solver.dense.coefficients {
+            w.f64s(c.as_slice());
+        }
+        w.f64(self.solver_time);
+        w.f64s(self.solver_state.as_slice());
+        w.bool(self.ahead);
     }
 
     /// Reads the body fields of [`Simulation::write_body`]. Every value is
@@ -129,6 +143,34 @@ impl Simulation {
         }
         let [accepted_steps, rejected_steps, derivative_evaluations, defect_entries, defect_exits, contact_switches] =
             counters;
+        let dense_start = finite(r.f64()?, "the start of the last step")?;
+        let dense_step = finite(r.f64()?, "the size of the last step")?;
+        let mut coefficients = [State::zeros(); 5];
+        for c in &mut coefficients {
+            *c = finite_state(r, "a coefficient of the last step's extension")?;
+        }
+        sim.solver_time = finite(r.f64()?, "the integrator's time")?;
+        sim.solver_state = finite_state(r, "an integrator state")?;
+        sim.ahead = r.bool()?;
+        let dense = DenseOutput {
+            start: dense_start,
+            step: dense_step,
+            coefficients,
+        };
+        if sim.ahead && !(sim.solver_time == dense.end() && dense.covers(sim.time)) {
+            return Err(SnapshotError::InvalidField(format!(
+                "the integrator is ahead at t = {} s but its last step [{}, {}] s does not cover t = {} s",
+                sim.solver_time,
+                dense.start,
+                dense.end(),
+                sim.time
+            )));
+        }
+        if !sim.ahead && (sim.solver_time != sim.time || sim.solver_state != sim.state) {
+            return Err(SnapshotError::InvalidField(
+                "the integrator's point differs from the reported one".to_string(),
+            ));
+        }
         sim.solver = Integrator::from_memory(
             sim.method,
             SolverMemory {
@@ -137,6 +179,7 @@ impl Simulation {
                 previous_error,
                 first_stage,
                 first_stage_valid,
+                dense,
                 stats: SolverStats {
                     accepted_steps,
                     rejected_steps,

@@ -4,7 +4,9 @@
 
 use crate::model::State;
 
-use super::step_planner::{self, AdaptiveMethod, PlannedStep};
+use super::dense_output::{DenseOutput, Stages};
+use super::error_scale::ErrorScale;
+use super::step_planner::{self, AdaptiveMethod, Landing, PlannedStep};
 use super::system::OdeSystem;
 
 /// User-facing solver settings.
@@ -112,6 +114,8 @@ pub struct SolverMemory {
     /// f(t, y) at the current point (FSAL), meaningful when `first_stage_valid`.
     pub first_stage: State,
     pub first_stage_valid: bool,
+    /// The continuous extension of the last accepted step.
+    pub dense: DenseOutput,
     pub stats: SolverStats,
 }
 
@@ -126,6 +130,8 @@ pub struct DormandPrince {
     /// f(t, y) at the current point, valid when `first_stage_valid`.
     first_stage: State,
     first_stage_valid: bool,
+    /// The continuous extension of the last accepted step.
+    dense: DenseOutput,
     stats: SolverStats,
 }
 
@@ -137,6 +143,7 @@ impl DormandPrince {
             previous_error: 1e-4,
             first_stage: State::zeros(),
             first_stage_valid: false,
+            dense: DenseOutput::none(),
             stats: SolverStats::default(),
         }
     }
@@ -149,6 +156,7 @@ impl DormandPrince {
             previous_error: memory.previous_error,
             first_stage: memory.first_stage,
             first_stage_valid: memory.first_stage_valid,
+            dense: memory.dense,
             stats: memory.stats,
         }
     }
@@ -161,6 +169,7 @@ impl DormandPrince {
             previous_error: self.previous_error,
             first_stage: self.first_stage,
             first_stage_valid: self.first_stage_valid,
+            dense: self.dense,
             stats: self.stats,
         }
     }
@@ -192,26 +201,34 @@ impl DormandPrince {
         self.first_stage_valid.then_some(&self.first_stage)
     }
 
+    /// The continuous extension of the last accepted step.
+    pub fn dense_output(&self) -> &DenseOutput {
+        &self.dense
+    }
+
     /// Tells the solver that the system or the state changed outside it
     /// (new inputs or parameters), so f(t, y) must be evaluated afresh.
     pub fn invalidate(&mut self) {
         self.first_stage_valid = false;
     }
 
-    /// Integrates from `*t` to exactly `t_end`, updating `*t` and `*y`.
-    /// On error, `*t` and `*y` hold the last accepted point.
+    /// Integrates from `*t` to `t_end` (exactly, or to the first step end
+    /// past it, as `landing` says), updating `*t` and `*y`. On error, `*t`
+    /// and `*y` hold the last accepted point.
     pub fn advance<S: OdeSystem>(
         &mut self,
         system: &S,
         t: &mut f64,
         y: &mut State,
         t_end: f64,
+        landing: Landing,
     ) -> Result<(), SolverError> {
-        step_planner::advance(self, system, t, y, t_end)
+        step_planner::advance(self, system, t, y, t_end, landing)
     }
 
     /// One Dormand–Prince step of size h from (t, y): the 5th-order solution,
-    /// f at its end (the next step's first stage, FSAL) and the error norm.
+    /// f at its end (the next step's first stage, FSAL), the error norm and
+    /// the step's continuous extension.
     #[inline]
     fn dormand_prince_step<S: OdeSystem>(
         &mut self,
@@ -219,9 +236,9 @@ impl DormandPrince {
         t: f64,
         y: &State,
         h: f64,
-        scale: &State,
+        scale: &ErrorScale,
         tolerance: f64,
-    ) -> (State, State, f64) {
+    ) -> (State, State, f64, DenseOutput) {
         let k1 = self.first_stage;
         let mut k2 = State::zeros();
         let mut k3 = State::zeros();
@@ -250,24 +267,24 @@ impl DormandPrince {
         system.derivatives(t + h, &y_new, &mut k7);
         self.stats.derivative_evaluations += 6;
         let error_vector = h * (E1 * k1 + E3 * k3 + E4 * k4 + E5 * k5 + E6 * k6 + E7 * k7);
-        let mut sum = 0.0;
-        for i in 0..error_vector.len() {
-            let size = tolerance * (scale[i] + y[i].abs().max(y_new[i].abs()));
-            let e = error_vector[i] / size;
-            sum += e * e;
-        }
-        let error = (sum / error_vector.len() as f64).sqrt();
-        (
-            y_new,
-            k7,
-            if error.is_nan() { f64::INFINITY } else { error },
-        )
+        let error = scale.norm(&error_vector, y, &y_new, tolerance);
+        let stages = Stages {
+            k1: &k1,
+            k3: &k3,
+            k4: &k4,
+            k5: &k5,
+            k6: &k6,
+            k7: &k7,
+        };
+        let dense = DenseOutput::dormand_prince(t, h, y, &y_new, stages);
+        (y_new, k7, error, dense)
     }
 }
 
 impl<S: OdeSystem> AdaptiveMethod<S> for DormandPrince {
-    /// f at the candidate: the next step's first stage (FSAL).
-    type Pending = State;
+    /// f at the candidate (the next step's first stage, FSAL) and the
+    /// step's continuous extension.
+    type Pending = (State, DenseOutput);
 
     fn settings(&self) -> SolverSettings {
         self.settings
@@ -299,15 +316,17 @@ impl<S: OdeSystem> AdaptiveMethod<S> for DormandPrince {
         t: f64,
         y: &State,
         step: &PlannedStep,
-        scale: &State,
-    ) -> (State, f64, State) {
+        scale: &ErrorScale,
+    ) -> (State, f64, (State, DenseOutput)) {
         let tolerance = self.settings.tolerance;
-        let (y_new, k7, error) = self.dormand_prince_step(system, t, y, step.h, scale, tolerance);
-        (y_new, error, k7)
+        let (y_new, k7, error, dense) =
+            self.dormand_prince_step(system, t, y, step.h, scale, tolerance);
+        (y_new, error, (k7, dense))
     }
 
-    fn accept(&mut self, _: &S, _: f64, _: &State, last_stage: State) {
+    fn accept(&mut self, _: &S, _: f64, _: &State, (last_stage, dense): (State, DenseOutput)) {
         self.first_stage = last_stage;
+        self.dense = dense;
     }
 
     fn growth(&mut self, error: f64) -> f64 {

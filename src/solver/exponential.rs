@@ -25,9 +25,11 @@
 
 use crate::model::State;
 
+use super::dense_output::DenseOutput;
 use super::dormand_prince::{SolverError, SolverMemory, SolverSettings, SolverStats};
+use super::error_scale::ErrorScale;
 use super::linear_part::{LinearPart, Operator, StepOperators};
-use super::step_planner::{self, AdaptiveMethod, PlannedStep, StepEnd};
+use super::step_planner::{self, AdaptiveMethod, Landing, PlannedStep, StepEnd};
 use super::system::OdeSystem;
 
 /// A system split into a constant linear part and the rest.
@@ -87,6 +89,7 @@ impl Exponential {
             previous_error: 0.0,
             first_stage: self.first_stage,
             first_stage_valid: self.first_stage_valid,
+            dense: DenseOutput::none(),
             stats: self.stats,
         }
     }
@@ -146,7 +149,8 @@ impl Exponential {
     }
 
     /// Integrates from `*t` to exactly `t_end`, updating `*t` and `*y`.
-    /// On error, `*t` and `*y` hold the last accepted point.
+    /// On error, `*t` and `*y` hold the last accepted point. (The scheme
+    /// has no continuous extension, so its steps always land on `t_end`.)
     pub fn advance<S: SplitSystem>(
         &mut self,
         system: &S,
@@ -154,7 +158,7 @@ impl Exponential {
         y: &mut State,
         t_end: f64,
     ) -> Result<(), SolverError> {
-        step_planner::advance(self, system, t, y, t_end)
+        step_planner::advance(self, system, t, y, t_end, Landing::Exact)
     }
 
     /// The operators for step size h, computed unless cached.
@@ -251,7 +255,7 @@ impl<S: SplitSystem> AdaptiveMethod<S> for Exponential {
         t: f64,
         y: &State,
         step: &PlannedStep,
-        scale: &State,
+        scale: &ErrorScale,
     ) -> (State, f64, ()) {
         let h = step.h;
         let slot = match step.end {
@@ -263,7 +267,7 @@ impl<S: SplitSystem> AdaptiveMethod<S> for Exponential {
             }
         };
         let (y_new, difference) = self.etdrk4_step(system, t, y, h, slot);
-        let error = error_norm(&difference, y, &y_new, scale, self.settings.tolerance);
+        let error = scale.norm(&difference, y, &y_new, self.settings.tolerance);
         (y_new, error, ())
     }
 
@@ -287,23 +291,6 @@ impl<S: SplitSystem> AdaptiveMethod<S> for Exponential {
     }
 }
 
-/// The rms of the difference scaled by tolerance × (scale + |y|), as for
-/// Dormand–Prince; infinite when not a number.
-fn error_norm(difference: &State, y: &State, y_new: &State, scale: &State, tolerance: f64) -> f64 {
-    let mut sum = 0.0;
-    for i in 0..difference.len() {
-        let size = tolerance * (scale[i] + y[i].abs().max(y_new[i].abs()));
-        let e = difference[i] / size;
-        sum += e * e;
-    }
-    let error = (sum / difference.len() as f64).sqrt();
-    if error.is_nan() {
-        f64::INFINITY
-    } else {
-        error
-    }
-}
-
 /// The largest 2^(k/LADDER) not above h.
 fn on_ladder(h: f64) -> f64 {
     ((LADDER * h.log2()).floor() / LADDER).exp2()
@@ -323,7 +310,7 @@ mod tests {
         k: f64,
         c: f64,
         linear: LinearPart,
-        scale: State,
+        scale: ErrorScale,
     }
 
     impl Manufactured {
@@ -333,7 +320,7 @@ mod tests {
                 k,
                 c,
                 linear: LinearPart::from_blocks(&[(&[0, 8], block)]),
-                scale: State::from_element(1.0),
+                scale: ErrorScale::mixed(State::from_element(1.0)),
             }
         }
     }
@@ -350,7 +337,7 @@ mod tests {
         fn next_discontinuity(&self, _: f64, _: &State, _: f64) -> Option<(f64, EdgeCrossing)> {
             None
         }
-        fn error_scale(&self) -> &State {
+        fn error_scale(&self) -> &ErrorScale {
             &self.scale
         }
     }

@@ -2,10 +2,12 @@
 
 use crate::model::State;
 
+use super::dense_output::DenseOutput;
 use super::dormand_prince::{
     DormandPrince, SolverError, SolverMemory, SolverSettings, SolverStats,
 };
 use super::exponential::Exponential;
+use super::step_planner::Landing;
 use super::system::RotorBearingSystem;
 
 /// The values of `solver.method`.
@@ -119,16 +121,35 @@ impl Integrator {
         }
     }
 
+    /// Integrates from `*t` to `t_end`: exactly, or, with `Landing::Past`
+    /// and an integrator that has a continuous extension, to the first
+    /// step end at or past it (see [`Integrator::dense_output`]).
     pub fn advance(
         &mut self,
         system: &RotorBearingSystem,
         t: &mut f64,
         y: &mut State,
         t_end: f64,
+        landing: Landing,
     ) -> Result<(), SolverError> {
         match self {
-            Integrator::DormandPrince(s) => s.advance(system, t, y, t_end),
+            Integrator::DormandPrince(s) => s.advance(system, t, y, t_end, landing),
             Integrator::Exponential(s) => s.advance(system, t, y, t_end),
+        }
+    }
+
+    /// Whether steps may pass a communication point: the integrator has a
+    /// continuous extension to read the state there from.
+    pub fn has_dense_output(&self) -> bool {
+        matches!(self, Integrator::DormandPrince(_))
+    }
+
+    /// The continuous extension of the last accepted step, if the
+    /// integrator has one.
+    pub fn dense_output(&self) -> Option<&DenseOutput> {
+        match self {
+            Integrator::DormandPrince(s) => Some(s.dense_output()),
+            Integrator::Exponential(_) => None,
         }
     }
 }

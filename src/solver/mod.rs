@@ -3,7 +3,9 @@
 //! integrates the linear supports exactly; the steps of both end exactly at
 //! communication points and at defect edges.
 
+pub mod dense_output;
 pub mod dormand_prince;
+pub mod error_scale;
 pub mod exponential;
 pub mod integrator;
 pub mod linear_part;
@@ -11,8 +13,11 @@ pub mod phi_functions;
 pub mod step_planner;
 pub mod system;
 
+pub use dense_output::DenseOutput;
 pub use dormand_prince::{DormandPrince, SolverError, SolverMemory, SolverSettings, SolverStats};
+pub use error_scale::ErrorScale;
 pub use exponential::{Exponential, SplitSystem};
 pub use integrator::{Integrator, SolverMethod};
 pub use linear_part::LinearPart;
+pub use step_planner::Landing;
 pub use system::{OdeSystem, RotorBearingSystem};

@@ -9,7 +9,19 @@
 use crate::model::{EdgeCrossing, State};
 
 use super::dormand_prince::{SolverError, SolverSettings, SolverStats};
+use super::error_scale::ErrorScale;
 use super::system::OdeSystem;
+
+/// Whether the steps must end on the target time.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Landing {
+    /// The last step ends exactly on it.
+    Exact,
+    /// Steps are not cut at it: integration stops at the first step that
+    /// reaches or passes it, and the caller reads the state at the target
+    /// from the step's continuous extension.
+    Past,
+}
 
 /// Where a planned step ends.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -59,7 +71,7 @@ pub trait AdaptiveMethod<S: OdeSystem> {
         t: f64,
         y: &State,
         step: &PlannedStep,
-        scale: &State,
+        scale: &ErrorScale,
     ) -> (State, f64, Self::Pending);
     /// The candidate was accepted and is now (t, y).
     fn accept(&mut self, system: &S, t: f64, y: &State, pending: Self::Pending);
@@ -76,21 +88,27 @@ pub trait AdaptiveMethod<S: OdeSystem> {
 /// The smallest factor a rejected step may shrink by.
 const MIN_FACTOR: f64 = 0.2;
 
-/// Integrates from `*t` to exactly `t_end`, updating `*t` and `*y`. On
-/// error, `*t` and `*y` hold the last accepted point.
+/// Integrates from `*t` to `t_end`, exactly or past it as `landing` says,
+/// updating `*t` and `*y`. On error, `*t` and `*y` hold the last accepted
+/// point.
 pub fn advance<S: OdeSystem, M: AdaptiveMethod<S>>(
     method: &mut M,
     system: &S,
     t: &mut f64,
     y: &mut State,
     t_end: f64,
+    landing: Landing,
 ) -> Result<(), SolverError> {
     let scale = *system.error_scale();
     let max_step = largest_step(method.settings());
     let mut rejected_last = false;
     while *t < t_end {
         method.prepare(system, *t, y);
-        let planned = plan(system, *t, y, t_end, method.step().min(max_step));
+        let wanted = method.step().min(max_step);
+        let planned = match landing {
+            Landing::Exact => plan(system, *t, y, t_end, wanted),
+            Landing::Past => plan(system, *t, y, f64::INFINITY, wanted),
+        };
         let min_step = smallest_step(*t, t_end);
         if planned.h < min_step && planned.end != StepEnd::Target {
             return Err(SolverError::StepSizeTooSmall {

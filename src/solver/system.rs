@@ -3,6 +3,7 @@
 use crate::model::state::{CAGE_ANGLE, RESONATOR_DEFLECTION, SHAFT_ANGLE, STATE_COUNT, VELOCITY};
 use crate::model::{EdgeCrossing, Inputs, Model, State};
 
+use super::error_scale::ErrorScale;
 use super::exponential::SplitSystem;
 use super::linear_part::LinearPart;
 
@@ -15,9 +16,9 @@ pub trait OdeSystem {
     /// right-hand side stops being smooth, if any.
     fn next_discontinuity(&self, t: f64, y: &State, horizon: f64) -> Option<(f64, EdgeCrossing)>;
 
-    /// The absolute size of each state below which its error is measured
-    /// against this size instead of against the state itself.
-    fn error_scale(&self) -> &State;
+    /// How the error of each state is measured: against an absolute size,
+    /// against the state itself, or both.
+    fn error_scale(&self) -> &ErrorScale;
 }
 
 /// The rotor-bearing model together with the inputs held over a step.
@@ -25,7 +26,7 @@ pub trait OdeSystem {
 pub struct RotorBearingSystem {
     pub model: Model,
     pub inputs: Inputs,
-    error_scale: State,
+    error_scale: ErrorScale,
     /// The supports, for the exponential integrator.
     linear: LinearPart,
 }
@@ -34,11 +35,23 @@ pub struct RotorBearingSystem {
 /// a hundredth of the contact deformation under the paper's loads (~1.8 µm).
 const DISPLACEMENT_SCALE_M: f64 = 1e-8;
 
+/// The resonator acceleration at which the resonator's error is measured
+/// [m/s²], absolutely. The 8–20 kHz band that carries the fault impulses
+/// can be a thousandth of the raw acceleration (~2e-4 m/s² rms under
+/// ~0.65 m/s² of unbalance response on the vertical spindle at 1000 rad/s),
+/// and the raw deflection is mostly the resonator following its pedestal
+/// quasi-statically. Measured against the deflection itself (as first
+/// built) or against the pedestal's force level, the error control let the
+/// band be wrong by 1–4 % while the raw signal was right to 1e-5; measured
+/// at this fixed size, the band error of the benchmark cases is ~0.3 % at
+/// the default tolerance, and it scales with tolerance × this size.
+const RESONATOR_ACCELERATION_SCALE: f64 = 3e-3;
+
 impl RotorBearingSystem {
     /// Wraps a model; the error scales follow from its stiffnesses and masses.
     pub fn new(model: Model, inputs: Inputs) -> Self {
         let p = model.parameters();
-        let mut scale = State::from_element(DISPLACEMENT_SCALE_M);
+        let mut scale = ErrorScale::mixed(State::from_element(DISPLACEMENT_SCALE_M));
         let stiffest_pedestal = p
             .supports
             .iter()
@@ -52,19 +65,24 @@ impl RotorBearingSystem {
         // Rotor and pedestal velocities: displacement scale times the pedestal frequency.
         let pedestal_rate = (stiffest_pedestal / heaviest_pedestal).sqrt();
         for i in 0..8 {
-            scale[i + VELOCITY] = DISPLACEMENT_SCALE_M * pedestal_rate;
+            scale.absolute[i + VELOCITY] = DISPLACEMENT_SCALE_M * pedestal_rate;
         }
-        // A resonator deflection carries the force k_r r: measure it at the
-        // same force as the pedestal displacement (k_p x), and its rate at
-        // the resonator's own frequency.
+        // A resonator deflection r shows as the acceleration ω_r² r of the
+        // resonance band that envelope analysis reads: measure it, only
+        // absolutely, at the deflection of a band signal of
+        // RESONATOR_ACCELERATION_SCALE, and its rate at the same amplitude
+        // at the resonator's own frequency.
         for (i, s) in p.supports.iter().enumerate() {
             let r = RESONATOR_DEFLECTION[i];
-            scale[r] = DISPLACEMENT_SCALE_M * s.pedestal_stiffness / s.resonator_stiffness;
-            scale[r + VELOCITY] = scale[r] * (s.resonator_stiffness / s.resonator_mass_kg).sqrt();
+            let resonator_rate = (s.resonator_stiffness / s.resonator_mass_kg).sqrt();
+            scale.absolute[r] = RESONATOR_ACCELERATION_SCALE / (resonator_rate * resonator_rate);
+            scale.absolute[r + VELOCITY] = scale.absolute[r] * resonator_rate;
+            scale.relative[r] = 0.0;
+            scale.relative[r + VELOCITY] = 0.0;
         }
-        scale[SHAFT_ANGLE] = 1.0;
-        scale[CAGE_ANGLE] = 1.0;
-        debug_assert_eq!(scale.len(), STATE_COUNT);
+        scale.absolute[SHAFT_ANGLE] = 1.0;
+        scale.absolute[CAGE_ANGLE] = 1.0;
+        debug_assert_eq!(scale.absolute.len(), STATE_COUNT);
         RotorBearingSystem {
             linear: LinearPart::of_supports(p),
             model,
@@ -84,7 +102,7 @@ impl OdeSystem for RotorBearingSystem {
         self.model.next_defect_edge(t, y, &self.inputs, horizon)
     }
 
-    fn error_scale(&self) -> &State {
+    fn error_scale(&self) -> &ErrorScale {
         &self.error_scale
     }
 }
