@@ -13,6 +13,8 @@ use crate::model::{
 use crate::solver::{
     Integrator, Landing, RotorBearingSystem, SolverMethod, SolverSettings, SolverStats,
 };
+#[cfg(test)]
+use crate::{model::STATE_COUNT, solver::OdeSystem};
 use crate::variables::{self as var, Causality, ValueReference, ValueType, Variable};
 
 /// Why a call on a [`Simulation`] was refused or failed.
@@ -613,6 +615,69 @@ fn output_value(o: &Outputs, vr: ValueReference) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The paper's weight-dominant case with an outer-race defect.
+    fn weight_outer() -> Simulation {
+        let mut sim = Simulation::new();
+        sim.set_by_name("unbalance.mass", 0.0).unwrap();
+        sim.set_by_name("bearing1.outer.depth", 0.001).unwrap();
+        sim.initialize(0.0).unwrap();
+        sim
+    }
+
+    #[test]
+    fn the_trajectory_does_not_depend_on_the_communication_grid() {
+        // Steps are not cut at communication points, so a fine and a coarse
+        // grid share the integrator's steps; the states they report at a
+        // common point differ only by the rounding of the point itself.
+        let (mut fine, mut coarse) = (weight_outer(), weight_outer());
+        for _ in 0..2500 {
+            fine.do_step(2e-5).unwrap();
+        }
+        for _ in 0..50 {
+            coarse.do_step(1e-3).unwrap();
+        }
+        assert!((fine.time() - 0.05).abs() < 1e-12);
+        assert_eq!(
+            fine.solver_stats().accepted_steps,
+            coarse.solver_stats().accepted_steps
+        );
+        let scale = fine.system.error_scale().absolute;
+        for i in 0..STATE_COUNT {
+            let difference = (fine.state()[i] - coarse.state()[i]).abs();
+            assert!(
+                difference <= 1e-6 * scale[i] + 1e-12 * coarse.state()[i].abs(),
+                "state {i}: {} vs {}",
+                fine.state()[i],
+                coarse.state()[i]
+            );
+        }
+        // Once settled, the fine grid costs fewer steps than it has points.
+        let before = fine.solver_stats().accepted_steps;
+        for _ in 0..2500 {
+            fine.do_step(2e-5).unwrap();
+        }
+        let steps = fine.solver_stats().accepted_steps - before;
+        assert!(steps < 2500, "{steps} steps for 2500 points");
+    }
+
+    #[test]
+    fn a_changed_input_restarts_the_integrator_at_the_reported_point() {
+        let mut sim = weight_outer();
+        while !sim.ahead {
+            sim.do_step(2e-5).unwrap();
+        }
+        let (time, state) = (sim.time(), *sim.state());
+        // The same value changes nothing.
+        sim.set_by_name("load.Fx", 0.0).unwrap();
+        assert!(sim.ahead);
+        sim.set_by_name("load.Fx", 50.0).unwrap();
+        assert!(!sim.ahead);
+        assert_eq!((sim.solver_time, sim.solver_state), (time, state));
+        assert!(sim.solver.current_derivative().is_none());
+        sim.do_step(2e-5).unwrap();
+        assert!(sim.state().iter().all(|x| x.is_finite()));
+    }
 
     #[test]
     fn every_variable_is_readable_and_parameters_round_trip() {

@@ -36,6 +36,12 @@ use super::system::OdeSystem;
 pub trait SplitSystem: OdeSystem {
     /// L; N(t, y) = f(t, y) − L y.
     fn linear_part(&self) -> &LinearPart;
+
+    /// How the exponential integrator measures errors, where it differs
+    /// from [`OdeSystem::error_scale`] because L is integrated exactly.
+    fn split_error_scale(&self) -> &ErrorScale {
+        self.error_scale()
+    }
 }
 
 // Step-size control for an error estimate of order h³ (Hairer, Nørsett &
@@ -288,6 +294,10 @@ impl<S: SplitSystem> AdaptiveMethod<S> for Exponential {
 
     fn quantize(&self, h: f64) -> f64 {
         on_ladder(h)
+    }
+
+    fn error_scale<'s>(&self, system: &'s S) -> &'s ErrorScale {
+        system.split_error_scale()
     }
 }
 

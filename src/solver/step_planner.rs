@@ -83,6 +83,11 @@ pub trait AdaptiveMethod<S: OdeSystem> {
     fn quantize(&self, h: f64) -> f64 {
         h
     }
+
+    /// How this method measures the error of each state.
+    fn error_scale<'s>(&self, system: &'s S) -> &'s ErrorScale {
+        system.error_scale()
+    }
 }
 
 /// The smallest factor a rejected step may shrink by.
@@ -99,7 +104,7 @@ pub fn advance<S: OdeSystem, M: AdaptiveMethod<S>>(
     t_end: f64,
     landing: Landing,
 ) -> Result<(), SolverError> {
-    let scale = *system.error_scale();
+    let scale = *method.error_scale(system);
     let max_step = largest_step(method.settings());
     let mut rejected_last = false;
     while *t < t_end {

@@ -27,6 +27,8 @@ pub struct RotorBearingSystem {
     pub model: Model,
     pub inputs: Inputs,
     error_scale: ErrorScale,
+    /// The same for the exponential integrator (see [`SplitSystem`]).
+    split_error_scale: ErrorScale,
     /// The supports, for the exponential integrator.
     linear: LinearPart,
 }
@@ -82,12 +84,27 @@ impl RotorBearingSystem {
         }
         scale.absolute[SHAFT_ANGLE] = 1.0;
         scale.absolute[CAGE_ANGLE] = 1.0;
+        // The exponential integrator carries the resonators' own motion
+        // exactly; their error there is only what the contact forces pass
+        // on through the pedestals, measured like the pedestals' own: at the
+        // pedestal's force level and against the deflection itself.
+        let mut split_scale = scale;
+        for (i, s) in p.supports.iter().enumerate() {
+            let r = RESONATOR_DEFLECTION[i];
+            let resonator_rate = (s.resonator_stiffness / s.resonator_mass_kg).sqrt();
+            split_scale.absolute[r] =
+                DISPLACEMENT_SCALE_M * s.pedestal_stiffness / s.resonator_stiffness;
+            split_scale.absolute[r + VELOCITY] = split_scale.absolute[r] * resonator_rate;
+            split_scale.relative[r] = 1.0;
+            split_scale.relative[r + VELOCITY] = 1.0;
+        }
         debug_assert_eq!(scale.absolute.len(), STATE_COUNT);
         RotorBearingSystem {
             linear: LinearPart::of_supports(p),
             model,
             inputs,
             error_scale: scale,
+            split_error_scale: split_scale,
         }
     }
 }
@@ -110,5 +127,9 @@ impl OdeSystem for RotorBearingSystem {
 impl SplitSystem for RotorBearingSystem {
     fn linear_part(&self) -> &LinearPart {
         &self.linear
+    }
+
+    fn split_error_scale(&self) -> &ErrorScale {
+        &self.split_error_scale
     }
 }
