@@ -12,8 +12,17 @@
 //! per input, interpolated linearly in time and held after the last row.
 //! The speed follows its table exactly (value and slope, the α term of the
 //! unbalance force); a load is held at its value at the start of each piece.
+//!
+//! `gear_mesh` is optional too: `{"teeth": z, "mean": [Fx, Fy], "ripple":
+//! [Fx, Fy]}` adds the force of a pinion on the shaft to the load inputs,
+//! computed from the model's `shaft.angle` at each step as a master
+//! coupling a drivetrain would (see [`gear_mesh`]).
 
 use serde_json::{Map, Value};
+
+pub mod gear_mesh;
+
+pub use gear_mesh::GearMesh;
 
 use crate::sim::{SimError, Simulation};
 use crate::variables::{self as var, Causality, ValueType};
@@ -26,6 +35,8 @@ pub struct Scenario {
     pub stop_time: f64,
     pub output_interval: f64,
     pub inputs: Option<InputTable>,
+    /// A gear-mesh force added to the loads, from the shaft angle.
+    pub gear_mesh: Option<GearMesh>,
 }
 
 /// Piecewise-linear input signals.
@@ -83,13 +94,14 @@ impl Scenario {
                 "stop_time",
                 "output_interval",
                 "inputs",
+                "gear_mesh",
                 "description",
             ]
             .contains(&key.as_str())
             {
                 return Err(field_error(
                     key,
-                    "unknown field (expected parameters, stop_time, output_interval, inputs, description)",
+                    "unknown field (expected parameters, stop_time, output_interval, inputs, gear_mesh, description)",
                 ));
             }
         }
@@ -157,11 +169,16 @@ impl Scenario {
             None => None,
             Some(v) => Some(parse_inputs(v)?),
         };
+        let gear_mesh = match object.get("gear_mesh") {
+            None => None,
+            Some(v) => Some(GearMesh::parse(v)?),
+        };
         Ok(Scenario {
             parameters,
             stop_time,
             output_interval,
             inputs,
+            gear_mesh,
         })
     }
 
@@ -212,6 +229,46 @@ impl Scenario {
         Ok(())
     }
 
+    /// The load (x, y) without the gear mesh at time t: the table's value
+    /// where it has a column, else the scenario's value (`load_start`).
+    fn base_load(&self, t: f64, load_start: [f64; 2]) -> [f64; 2] {
+        let mut load = load_start;
+        if let Some(table) = &self.inputs {
+            for (c, (name, _)) in table.columns.iter().enumerate() {
+                match name.as_str() {
+                    "load.Fx" => load[0] = table.value_and_slope(c, t).0,
+                    "load.Fy" => load[1] = table.value_and_slope(c, t).0,
+                    _ => {}
+                }
+            }
+        }
+        load
+    }
+
+    /// Adds the gear-mesh force over the step [t, t + h] to the loads: its
+    /// value at the present shaft angle, ramped to its value at the angle
+    /// the speed input gives at t + h.
+    fn apply_gear_mesh(
+        &self,
+        sim: &mut Simulation,
+        h: f64,
+        load_start: [f64; 2],
+    ) -> Result<(), SimError> {
+        let Some(gear) = &self.gear_mesh else {
+            return Ok(());
+        };
+        let t = sim.time();
+        let phi = sim.get_by_name("shaft.angle")?;
+        let speed = sim.get_by_name("shaft.speed")?;
+        let alpha = sim.input_rates().0;
+        let phi_end = phi + speed * h + 0.5 * alpha * h * h;
+        let base = self.base_load(t, load_start);
+        let (start, end) = (gear.force(phi), gear.force(phi_end));
+        sim.set_by_name("load.Fx", base[0] + start[0])?;
+        sim.set_by_name("load.Fy", base[1] + start[1])?;
+        sim.set_force_rate([0, 1].map(|i| (end[i] - start[i]) / h))
+    }
+
     /// Number of output rows including t = 0.
     pub fn sample_count(&self) -> usize {
         (self.stop_time / self.output_interval + 1e-9).floor() as usize + 1
@@ -236,6 +293,7 @@ impl Scenario {
         mut progress: impl FnMut(f64),
     ) -> Result<Simulation, SimError> {
         let mut sim = self.instantiate()?;
+        let load_start = [sim.get_by_name("load.Fx")?, sim.get_by_name("load.Fy")?];
         record(0.0, &sim);
         let rows = self.sample_count();
         for k in 1..rows {
@@ -251,6 +309,7 @@ impl Scenario {
                     .filter(|&b| b < t_next)
                     .unwrap_or(t_next);
                 self.apply_inputs(&mut sim, t)?;
+                self.apply_gear_mesh(&mut sim, piece_end - t, load_start)?;
                 sim.do_step(piece_end - t)?;
             }
             record(t_next, &sim);

@@ -4,11 +4,15 @@
 
 use std::fmt;
 
+mod noise;
 mod snapshot;
+
+pub use noise::MeasurementNoise;
 
 use crate::model::parameters::Parameters;
 use crate::model::{
-    BallLoads, BearingGeometry, Defect, Inputs, Model, Outputs, RaceDefects, Rotor, State, Support,
+    BallLoads, BearingGeometry, Defect, Inputs, Model, Outputs, RaceDefects, Rotor, Slip, State,
+    Support,
 };
 use crate::solver::{Integrator, RotorBearingSystem, SolverMethod, SolverSettings, SolverStats};
 use crate::variables::{self as var, Causality, ValueReference, ValueType, Variable};
@@ -76,6 +80,8 @@ pub struct Simulation {
     time: f64,
     state: State,
     outputs: Outputs,
+    /// Noise added to the acceleration outputs (not to the states).
+    noise: MeasurementNoise,
     /// Parameters changed since `system` was built.
     parameters_changed: bool,
 }
@@ -123,6 +129,10 @@ impl Simulation {
                 outer: blank_defect,
                 inner: blank_defect,
             }; 2],
+            slip: Slip {
+                relative_rms: 0.0,
+                seed: 0,
+            },
         };
         let model = Model::new(parameters).expect("placeholder parameters are valid");
         let inputs = Inputs::held(0.0, [0.0; 2]);
@@ -141,6 +151,7 @@ impl Simulation {
             time: 0.0,
             state: crate::model::initial_state(),
             outputs: Outputs::default(),
+            noise: MeasurementNoise { rms: 0.0, seed: 0 },
             parameters_changed: true,
         };
         for v in var::VARIABLES {
@@ -391,6 +402,7 @@ impl Simulation {
             Some(dy) => model.outputs_from_derivative(&self.state, dy),
             None => model.outputs(self.time, &self.state, &self.inputs),
         };
+        self.noise.apply(&mut self.outputs, self.time);
     }
 
     /// Rebuilds the model after parameter changes, checking them together.
@@ -431,8 +443,17 @@ impl Simulation {
             }
             return Ok(());
         }
-        if v.value_reference == var::BEARING_BALL_COUNT {
+        if v.value_reference == var::NOISE_ACCELERATION {
+            // Measurement only: the model and the solver are untouched.
+            self.noise.rms = value;
+            return Ok(());
+        } else if v.value_reference == var::NOISE_SEED {
+            self.noise.seed = value as u64;
+            return Ok(());
+        } else if v.value_reference == var::BEARING_BALL_COUNT {
             self.parameters.bearing.ball_count = value as usize;
+        } else if v.value_reference == var::BEARING_SLIP_SEED {
+            self.parameters.slip.seed = value as u64;
         } else if v.value_reference == var::SOLVER_METHOD {
             self.method = SolverMethod::from_code(value as i32).expect("checked against min/max");
         } else {
@@ -455,6 +476,9 @@ impl Simulation {
                 _ => unreachable!("inputs are speed and load"),
             },
             _ if vr == var::BEARING_BALL_COUNT => self.parameters.bearing.ball_count as f64,
+            _ if vr == var::BEARING_SLIP_SEED => self.parameters.slip.seed as f64,
+            _ if vr == var::NOISE_ACCELERATION => self.noise.rms,
+            _ if vr == var::NOISE_SEED => self.noise.seed as f64,
             _ if vr == var::SOLVER_METHOD => self.method as i32 as f64,
             _ => {
                 // One mapping serves reading and writing: look the slot up
@@ -504,6 +528,7 @@ fn slot_of<'a>(
         var::BEARING_BALL_DIAMETER => &mut p.bearing.ball_diameter_m,
         var::BEARING_CONTACT_STIFFNESS => &mut p.bearing.contact_stiffness,
         var::BEARING_CLEARANCE => &mut p.bearing.clearance_m,
+        var::BEARING_SLIP => &mut p.slip.relative_rms,
         var::PEDESTAL1_MASS => &mut s1.pedestal_mass_kg,
         var::PEDESTAL1_STIFFNESS => &mut s1.pedestal_stiffness,
         var::PEDESTAL1_DAMPING => &mut s1.pedestal_damping,

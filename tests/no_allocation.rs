@@ -33,13 +33,16 @@ static GLOBAL: CountingAllocator = CountingAllocator;
 
 #[test]
 fn do_step_does_not_allocate() {
-    for (name, method) in ["weight_outer", "spindle_outer", "unbalance_inner"]
+    for (name, method, slip) in ["weight_outer", "spindle_outer", "unbalance_inner"]
         .into_iter()
-        .flat_map(|name| [(name, 0), (name, 1)])
+        .flat_map(|name| [(name, 0, 0.0), (name, 1, 0.0), (name, 0, 0.02)])
     {
         let mut sim = common::scenario(name).instantiate().unwrap();
         sim.set_integer(bearing_rotor::variables::SOLVER_METHOD, method)
             .unwrap();
+        // Cage slip and measurement noise on: still nothing allocated.
+        sim.set_by_name("bearing.slip", slip).unwrap();
+        sim.set_by_name("noise.acceleration", 10.0 * slip).unwrap();
         // Building the model and the integrator may allocate; stepping may not.
         sim.apply_parameters().unwrap();
         let before = allocations();
@@ -59,7 +62,7 @@ fn do_step_does_not_allocate() {
         assert_eq!(
             after - before,
             0,
-            "{name}, method {method}: {} allocations in 5000 steps",
+            "{name}, method {method}, slip {slip}: {} allocations in 5000 steps",
             after - before
         );
         assert!(sim.solver_stats().accepted_steps >= 5000);

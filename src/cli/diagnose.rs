@@ -1,12 +1,15 @@
 //! `bearing-rotor diagnose SCENARIO.json RESULT.csv --signal NAME [--json]
-//! [--plot FILE.svg|.png] [--band LOW:HIGH] [--baseline BASELINE.csv]`.
+//! [--plot FILE.svg|.png] [--band LOW:HIGH] [--baseline BASELINE.csv]
+//! [--orders]`.
 //!
 //! Reads one signal from a result CSV (the `simulate` command's or fmpy's),
 //! runs the envelope analysis of [`crate::diagnosis`] with the scenario's
 //! fault frequencies, and prints the verdict with its evidence. The
 //! defect-free baseline the decision compares against is simulated from the
 //! scenario with every defect depth set to 0, at the record's sample rate
-//! and length, unless `--baseline` gives it.
+//! and length, unless `--baseline` gives it. `--orders` tracks the
+//! `shaft.angle` column and reports the envelope order spectrum instead
+//! (see [`super::diagnose_orders`]).
 
 use std::path::{Path, PathBuf};
 
@@ -22,7 +25,7 @@ use crate::scenario::Scenario;
 use crate::variables::{self, Causality};
 
 const USAGE: &str = "usage: bearing-rotor diagnose SCENARIO.json RESULT.csv --signal NAME \
-[--json] [--plot FILE.svg|FILE.png] [--band LOW_HZ:HIGH_HZ] [--baseline BASELINE.csv]";
+[--json] [--plot FILE.svg|FILE.png] [--band LOW_HZ:HIGH_HZ] [--baseline BASELINE.csv] [--orders]";
 
 /// The defect depth parameters, set to 0 for the baseline.
 const DEFECT_DEPTHS: [&str; 4] = [
@@ -65,7 +68,7 @@ pub fn simulate_signal(scenario: &Scenario, signal: &str) -> Result<Record, Stri
     Record::from_time_series(&time, &exact, &values).map_err(|e| e.to_string())
 }
 
-fn check_signal_name(signal: &str) -> Result<(), String> {
+pub(super) fn check_signal_name(signal: &str) -> Result<(), String> {
     match variables::by_name(signal) {
         Some(v) if v.causality == Causality::Output => Ok(()),
         _ => Err(format!(
@@ -92,15 +95,22 @@ pub fn diagnose_record(
     let baseline = match baseline {
         Some(b) => b,
         None => {
-            let end =
-                record.start_time_s + (record.samples.len() - 1) as f64 / record.sample_rate_hz;
-            let reference = defect_free(scenario, record.sample_rate_hz, end);
-            simulated = simulate_signal(&reference, signal)
-                .map_err(|e| format!("defect-free baseline: {e}"))?;
+            simulated = simulate_baseline(scenario, record, signal)?;
             &simulated
         }
     };
     analyse(record, Some(baseline), &frequencies, settings).map_err(|e| e.to_string())
+}
+
+/// `signal` of `scenario` without defects, on the grid of `record`.
+pub fn simulate_baseline(
+    scenario: &Scenario,
+    record: &Record,
+    signal: &str,
+) -> Result<Record, String> {
+    let end = record.start_time_s + (record.samples.len() - 1) as f64 / record.sample_rate_hz;
+    let reference = defect_free(scenario, record.sample_rate_hz, end);
+    simulate_signal(&reference, signal).map_err(|e| format!("defect-free baseline: {e}"))
 }
 
 /// Reads `signal` from a result CSV as a checked record.
@@ -277,6 +287,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
     let mut positional = Vec::new();
     let mut signal = None;
     let mut json_output = false;
+    let mut orders = false;
     let mut plot = None;
     let mut baseline_path = None;
     let mut settings = Settings::default();
@@ -285,6 +296,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
         match arg.as_str() {
             "--signal" => signal = Some(it.next().ok_or("--signal needs a column name")?.clone()),
             "--json" => json_output = true,
+            "--orders" => orders = true,
             "--plot" => plot = Some(PathBuf::from(it.next().ok_or("--plot needs a file name")?)),
             "--band" => {
                 settings.band_hz = Some(parse_band(it.next().ok_or("--band needs LOW:HIGH")?)?)
@@ -309,7 +321,20 @@ pub fn run(args: &[String]) -> Result<(), String> {
     if let Some(path) = &plot {
         super::plot_file::check_extension(path)?;
     }
+    if orders && plot.is_some() {
+        return Err("--plot is not available with --orders: use the JSON (--json) for the order spectrum's lines".into());
+    }
     let scenario = Scenario::load(scenario_path)?;
+    if orders {
+        return super::diagnose_orders::run(
+            &scenario,
+            result_path,
+            baseline_path.as_deref(),
+            &settings,
+            &signal,
+            json_output,
+        );
+    }
     let record = read_record(result_path, &signal)?;
     let baseline = match &baseline_path {
         Some(path) => Some(read_record(path, &signal)?),

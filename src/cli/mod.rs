@@ -4,6 +4,7 @@
 //! errors are printed to stderr as one line naming what to fix.
 
 pub mod diagnose;
+pub mod diagnose_orders;
 pub mod frequencies;
 pub mod paper;
 pub mod plot_file;
@@ -17,8 +18,9 @@ commands:
   simulate SCENARIO.json -o OUT.csv   simulate a scenario, write every output to CSV
   frequencies SCENARIO.json [--json]  shaft, cage, BPFO, BPFI and ball spin frequencies
   diagnose SCENARIO.json RESULT.csv --signal NAME [--json] [--plot FILE.svg|.png]
-           [--band LOW:HIGH] [--baseline BASELINE.csv]
-                                      envelope diagnosis: defect (outer/inner/none) and load
+           [--band LOW:HIGH] [--baseline BASELINE.csv] [--orders]
+                                      envelope diagnosis: defect (outer/inner/none) and load;
+                                      --orders: order tracking with shaft.angle (run-ups)
   paper [--out DIR]                   the paper's Figs. 3-4 scenarios diagnosed: report and
                                       figures in DIR (default target/paper/)
   help                                this text

@@ -100,6 +100,8 @@ pub enum AnalysisError {
     NoBand(String),
     /// The baseline does not match the record.
     BaselineMismatch(String),
+    /// The shaft angle cannot be used for order tracking.
+    Tracking(String),
 }
 
 impl fmt::Display for AnalysisError {
@@ -113,6 +115,7 @@ impl fmt::Display for AnalysisError {
             ),
             AnalysisError::NoBand(reason) => f.write_str(reason),
             AnalysisError::BaselineMismatch(reason) => f.write_str(reason),
+            AnalysisError::Tracking(reason) => f.write_str(reason),
         }
     }
 }
@@ -171,9 +174,75 @@ pub fn analyse(
         .into());
     }
     let fs = analysed.sample_rate_hz;
-    let nyquist = fs / 2.0;
     let max_hz =
         settings.harmonics_examined * frequencies.outer_race_hz.max(frequencies.inner_race_hz);
+    let x = &analysed.samples;
+    let Demodulated {
+        band_hz,
+        band_choice,
+        band_passed,
+        band_analytic,
+        baseline_band_mean_square,
+    } = demodulate(&analysed, baseline, settings, max_hz)?;
+    let envelope: Vec<f64> = band_analytic.iter().map(|z| z.norm()).collect();
+    let spectrum = amplitude_spectrum(&envelope, fs, max_hz);
+    let label_tolerance_hz = 0.5 * spectrum.resolution_hz;
+    let candidates = combinations(frequencies, settings.max_m, max_hz);
+    let peaks = find_peaks(&spectrum, 0.5 * frequencies.shaft_hz, max_hz);
+    let lines: Vec<LabelledLine> = peaks
+        .iter()
+        .map(|&peak| LabelledLine {
+            peak,
+            combination: label(peak.frequency_hz, &candidates, label_tolerance_hz),
+        })
+        .collect();
+    let evidence = Evidence::gather(
+        x,
+        &band_analytic,
+        baseline_band_mean_square,
+        &spectrum,
+        &lines,
+        frequencies,
+        label_tolerance_hz,
+    );
+    let decision = decide(&evidence);
+    Ok(Analysis {
+        frequencies: *frequencies,
+        sample_rate_hz: fs,
+        start_time_s: analysed.start_time_s,
+        duration_s: analysed.duration_s(),
+        band_hz,
+        band_choice,
+        band_passed,
+        spectrum,
+        lines,
+        label_tolerance_hz,
+        evidence,
+        decision,
+    })
+}
+
+/// The band-passed signal and what the decision needs of it.
+pub(super) struct Demodulated {
+    pub band_hz: (f64, f64),
+    pub band_choice: BandChoice,
+    pub band_passed: Vec<f64>,
+    pub band_analytic: Vec<rustfft::num_complex::Complex<f64>>,
+    /// Mean square of the baseline through the same filter.
+    pub baseline_band_mean_square: Option<f64>,
+}
+
+/// Chooses the band (the kurtogram, for modulation up to `max_hz`, unless
+/// the settings give it), band-passes `analysed` and the settled
+/// `baseline` through it, and takes the analytic signal.
+pub(super) fn demodulate(
+    analysed: &Record,
+    baseline: Option<&Record>,
+    settings: &Settings,
+    max_hz: f64,
+) -> Result<Demodulated, AnalysisError> {
+    let fs = analysed.sample_rate_hz;
+    let nyquist = fs / 2.0;
     let x = &analysed.samples;
     let (band_hz, band_choice) = match settings.band_hz {
         Some(band) => (band, BandChoice::Given),
@@ -221,40 +290,11 @@ pub fn analyse(
         }
     };
     let band_analytic = analytic_signal(&band_passed);
-    let envelope: Vec<f64> = band_analytic.iter().map(|z| z.norm()).collect();
-    let spectrum = amplitude_spectrum(&envelope, fs, max_hz);
-    let label_tolerance_hz = 0.5 * spectrum.resolution_hz;
-    let candidates = combinations(frequencies, settings.max_m, max_hz);
-    let peaks = find_peaks(&spectrum, 0.5 * frequencies.shaft_hz, max_hz);
-    let lines: Vec<LabelledLine> = peaks
-        .iter()
-        .map(|&peak| LabelledLine {
-            peak,
-            combination: label(peak.frequency_hz, &candidates, label_tolerance_hz),
-        })
-        .collect();
-    let evidence = Evidence::gather(
-        x,
-        &band_analytic,
-        baseline_band_mean_square,
-        &spectrum,
-        &lines,
-        frequencies,
-        label_tolerance_hz,
-    );
-    let decision = decide(&evidence);
-    Ok(Analysis {
-        frequencies: *frequencies,
-        sample_rate_hz: fs,
-        start_time_s: analysed.start_time_s,
-        duration_s: analysed.duration_s(),
+    Ok(Demodulated {
         band_hz,
         band_choice,
         band_passed,
-        spectrum,
-        lines,
-        label_tolerance_hz,
-        evidence,
-        decision,
+        band_analytic,
+        baseline_band_mean_square,
     })
 }

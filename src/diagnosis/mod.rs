@@ -12,6 +12,10 @@
 //! 7. [`decision`]: defect (outer / inner / none) and load (stationary /
 //!    rotating) from the evidence.
 //!
+//! [`order_analysis`] runs the same chain on the envelope resampled to
+//! uniform shaft angle ([`order_tracking`]): lines at fault orders, for
+//! records whose speed changes (a run-up).
+//!
 //! Everything here is pure computation on slices: no files, no printing.
 //! Reading CSV is [`crate::result_csv`]'s job, pictures are [`crate::plot`]'s.
 
@@ -22,9 +26,12 @@ pub mod envelope;
 pub mod envelope_spectrum;
 pub mod families;
 pub mod kurtogram;
+pub mod order_analysis;
+pub mod order_tracking;
 pub mod peaks;
 pub mod record;
 
 pub use analysis::{analyse, Analysis, AnalysisError, BandChoice, Settings};
 pub use decision::{Decision, Defect, Evidence, Load};
+pub use order_analysis::{analyse_orders, OrderAnalysis};
 pub use record::{Record, RecordError};

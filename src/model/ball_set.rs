@@ -66,7 +66,8 @@ impl BallSet {
 
     /// Eq. 3 without defects for both bearings at once:
     /// Σ_j K_c max(δ_j, 0)^{3/2} (cos θ_j, sin θ_j), with δ_j of Eq. 1 for
-    /// each bearing's rotor displacement `relative` to its pedestal. The balls
+    /// each bearing's rotor displacement `relative` to its pedestal and its
+    /// cage direction `cages` (the same for both without slip). The balls
     /// go four at a time through independent lanes (padding balls weigh 0),
     /// so the sums vectorize without reordering any addition at run time.
     #[inline]
@@ -75,19 +76,19 @@ impl BallSet {
     pub fn restoring_forces(
         &self,
         geometry: &BearingGeometry,
-        cage: (f64, f64),
+        cages: [(f64, f64); 2],
         relative: [[f64; 2]; 2],
     ) -> [[f64; 2]; 2] {
         const LANES: usize = 4;
-        let (c1, s1) = cage;
         let mut sums = [[[0.0; LANES]; 2]; 2];
         let padded = self.count.div_ceil(LANES) * LANES;
         for base in (0..padded).step_by(LANES) {
             for lane in 0..LANES {
                 let j = base + lane;
-                let c = c1 * self.offset_cos[j] - s1 * self.offset_sin[j];
-                let s = s1 * self.offset_cos[j] + c1 * self.offset_sin[j];
                 for (bearing, r) in relative.iter().enumerate() {
+                    let (c1, s1) = cages[bearing];
+                    let c = c1 * self.offset_cos[j] - s1 * self.offset_sin[j];
+                    let s = s1 * self.offset_cos[j] + c1 * self.offset_sin[j];
                     let deformation = (r[0] * c + r[1] * s - geometry.clearance_m).max(0.0);
                     let q = self.weight[j]
                         * geometry.contact_stiffness
@@ -279,7 +280,7 @@ mod tests {
                 let window = |d: &Defect, edge: f64| balls.window(d, (cage - edge).rem_euclid(TAU));
                 let windows = [window(&d0, e0), window(&d1, e1)];
                 let cs = (cage.cos(), cage.sin());
-                let healthy = balls.restoring_forces(&g, cs, [relative, [0.0; 2]])[0];
+                let healthy = balls.restoring_forces(&g, [cs; 2], [relative, [0.0; 2]])[0];
                 let f = with_defects(healthy, &balls, &g, cs, relative, &windows);
                 let r = reference_force(cage, relative, &[(d0, e0), (d1, e1)]);
                 for a in 0..2 {

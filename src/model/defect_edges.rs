@@ -19,6 +19,10 @@ pub enum EdgeCrossing {
     /// With h ≫ δ this lies within δ φ_d / (π h) of an edge, a fraction of a
     /// nanosecond at 1000 rad/s, so the force is a near step there.
     ContactSwitch,
+    /// The cage angle reaches a knot of its random slip (see
+    /// [`super::slip`]): the cage speed changes there, and the edge lattice
+    /// of the next knot interval applies. Not a defect event.
+    SlipKnot,
 }
 
 /// The angles past the leading edge where a ball whose deformation without

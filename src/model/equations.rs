@@ -10,6 +10,7 @@ use super::defect_edges::{
 };
 use super::kinematics::cage_speed_ratio;
 use super::parameters::{Defect, ParameterError, Parameters, MAX_BALLS};
+use super::slip::{CageSlip, SlippedCage};
 use super::state::*;
 
 /// What the environment imposes over one communication step.
@@ -113,6 +114,8 @@ pub struct Model {
     defect_count: usize,
     /// m_u e_u [kg m].
     unbalance: f64,
+    /// Random cage slip (inactive by default: pure rolling, the paper).
+    slip: CageSlip,
 }
 
 impl Model {
@@ -148,6 +151,11 @@ impl Model {
             defects,
             defect_count,
             unbalance: params.rotor.unbalance_mass_kg * params.rotor.unbalance_eccentricity_m,
+            slip: CageSlip::new(
+                params.slip.relative_rms,
+                params.slip.seed,
+                params.bearing.ball_count,
+            ),
         })
     }
 
@@ -166,21 +174,52 @@ impl Model {
         &self.defects[..self.defect_count]
     }
 
+    /// The cage of `bearing` at state y: θ_c, or θ_c plus its slip.
+    #[inline]
+    fn cage(&self, y: &State, bearing: usize) -> SlippedCage {
+        if self.slip.is_active() {
+            self.slip.at(bearing, y[CAGE_ANGLE])
+        } else {
+            SlippedCage {
+                angle: y[CAGE_ANGLE],
+                slope: 1.0,
+            }
+        }
+    }
+
+    /// (cos, sin) of both bearings' cage angles at state y.
+    #[inline]
+    fn cage_directions(&self, y: &State) -> [(f64, f64); 2] {
+        if self.slip.is_active() {
+            [0, 1].map(|i| {
+                let (s, c) = self.cage(y, i).angle.sin_cos();
+                (c, s)
+            })
+        } else {
+            let (s, c) = y[CAGE_ANGLE].sin_cos();
+            [(c, s); 2]
+        }
+    }
+
     /// Ball 0's angle past the leading edge of `d`, in [0, 2π), and its
-    /// rate and acceleration, all relative to the race carrying the defect.
+    /// rate and acceleration, all relative to the race carrying the defect,
+    /// for the balls at `cage`.
     #[inline]
     fn relative_motion(
         &self,
         d: &ActiveDefect,
+        cage: SlippedCage,
         y: &State,
         speed: f64,
         speed_rate: f64,
     ) -> RelativeMotion {
+        // dθ/dt of the slipped cage is its slope times ω_bc (exact for slope 1).
+        let cage_ratio = cage.slope * self.cage_ratio;
         let (angle, ratio) = match d.race {
-            Race::Outer => (y[CAGE_ANGLE] - d.defect.angle_rad, self.cage_ratio),
+            Race::Outer => (cage.angle - d.defect.angle_rad, cage_ratio),
             Race::Inner => (
-                y[CAGE_ANGLE] - y[SHAFT_ANGLE] - d.defect.angle_rad,
-                self.cage_ratio - 1.0,
+                cage.angle - y[SHAFT_ANGLE] - d.defect.angle_rad,
+                cage_ratio - 1.0,
             ),
         };
         RelativeMotion {
@@ -199,7 +238,9 @@ impl Model {
                 Race::Outer => 0,
                 Race::Inner => 1,
             };
-            let angle = self.relative_motion(d, y, 0.0, 0.0).angle;
+            let angle = self
+                .relative_motion(d, self.cage(y, d.bearing), y, 0.0, 0.0)
+                .angle;
             windows[d.bearing][slot] = self.balls.window(&d.defect, angle);
         }
         windows
@@ -209,12 +250,12 @@ impl Model {
     /// pedestal through the balls.
     #[inline]
     pub fn bearing_forces(&self, y: &State) -> BearingForces {
-        let (s, c) = y[CAGE_ANGLE].sin_cos();
+        let cages = self.cage_directions(y);
         let relative =
             [0, 1].map(|i| [y[ROTOR_X] - y[PEDESTAL_X[i]], y[ROTOR_Y] - y[PEDESTAL_Y[i]]]);
         let healthy = self
             .balls
-            .restoring_forces(&self.params.bearing, (c, s), relative);
+            .restoring_forces(&self.params.bearing, cages, relative);
         if self.defect_count == 0 {
             return healthy;
         }
@@ -224,7 +265,7 @@ impl Model {
                 healthy[i],
                 &self.balls,
                 &self.params.bearing,
-                (c, s),
+                cages[i],
                 relative[i],
                 &windows[i],
             )
@@ -238,7 +279,8 @@ impl Model {
             y[ROTOR_X] - y[PEDESTAL_X[bearing]],
             y[ROTOR_Y] - y[PEDESTAL_Y[bearing]],
         ];
-        let (s, c) = y[CAGE_ANGLE].sin_cos();
+        let cage = self.cage(y, bearing).angle;
+        let (s, c) = cage.sin_cos();
         let windows = self.defect_windows(y)[bearing];
         let mut loads = BallLoads {
             force_n: [0.0; MAX_BALLS],
@@ -250,7 +292,7 @@ impl Model {
             let extra = windows[0].clearance(j) + windows[1].clearance(j);
             let deformation = relative[0] * cj + relative[1] * sj - b.clearance_m - extra;
             loads.force_n[j] = hertz_force(b.contact_stiffness, deformation);
-            loads.angle_rad[j] = wrap_to_turn(y[CAGE_ANGLE] + j as f64 * self.balls.spacing_rad());
+            loads.angle_rad[j] = wrap_to_turn(cage + j as f64 * self.balls.spacing_rad());
         }
         loads
     }
@@ -360,6 +402,11 @@ impl Model {
     /// integrator can end a step on the edge instead of carrying a ball
     /// across a defect inside one step. An edge a ball sits on already
     /// (within rounding of the angle states) is not reported again.
+    ///
+    /// With cage slip the ball angles are linear in θ_c only inside one
+    /// knot interval (see [`super::slip`]): the search stops at the next
+    /// knot, which is reported as [`EdgeCrossing::SlipKnot`] when no edge
+    /// comes first, so that the next step searches the next interval.
     pub fn next_defect_edge(
         &self,
         t: f64,
@@ -370,9 +417,33 @@ impl Model {
         let speed = inputs.speed_at(t);
         let angle_scale = y[CAGE_ANGLE].abs().max(y[SHAFT_ANGLE].abs()).max(TAU);
         let eps = 64.0 * f64::EPSILON * angle_scale;
+        let mut horizon = horizon;
+        let mut knot = None;
+        let cages = if self.slip.is_active() {
+            let theta = y[CAGE_ANGLE];
+            let (w, a) = (self.cage_ratio * speed, self.cage_ratio * inputs.speed_rate);
+            let forward = w > 0.0 || (w == 0.0 && a > 0.0);
+            let k = self.slip.interval(theta, forward, eps);
+            let spacing = self.slip.spacing();
+            let ends = [(k + 1) as f64 * spacing - theta, k as f64 * spacing - theta];
+            if let Some(tau) = ends
+                .into_iter()
+                .filter_map(|s| first_crossing_time(w, a, s))
+                .reduce(f64::min)
+            {
+                if tau <= horizon {
+                    horizon = tau;
+                    knot = Some((tau, EdgeCrossing::SlipKnot));
+                }
+            }
+            [0, 1].map(|i| self.slip.in_interval(i, theta, k))
+        } else {
+            [self.cage(y, 0); 2]
+        };
         let mut best: Option<(f64, EdgeCrossing)> = None;
         for d in self.active_defects() {
-            let motion = self.relative_motion(d, y, speed, inputs.speed_rate);
+            let cage = cages[d.bearing];
+            let motion = self.relative_motion(d, cage, y, speed, inputs.speed_rate);
             let limit = best.map_or(horizon, |b| b.0);
             if let Some(edge) = next_edge(
                 &motion,
@@ -384,11 +455,11 @@ impl Model {
                 best = Some(edge);
             }
             let limit = best.map_or(horizon, |b| b.0);
-            if let Some(tau) = self.next_contact_switch(d, &motion, y, eps, limit) {
+            if let Some(tau) = self.next_contact_switch(d, cage.angle, &motion, y, eps, limit) {
                 best = Some((tau, EdgeCrossing::ContactSwitch));
             }
         }
-        best
+        best.or(knot)
     }
 
     /// The first time in (0, `horizon`] at which a loaded ball over defect
@@ -398,6 +469,7 @@ impl Model {
     fn next_contact_switch(
         &self,
         d: &ActiveDefect,
+        cage_angle: f64,
         motion: &RelativeMotion,
         y: &State,
         eps: f64,
@@ -409,7 +481,7 @@ impl Model {
         let geometry = &self.params.bearing;
         let i = d.bearing;
         let relative = [y[ROTOR_X] - y[PEDESTAL_X[i]], y[ROTOR_Y] - y[PEDESTAL_Y[i]]];
-        let (s, c) = y[CAGE_ANGLE].sin_cos();
+        let (s, c) = cage_angle.sin_cos();
         let forward = motion.rate > 0.0 || (motion.rate == 0.0 && motion.acceleration > 0.0);
         let mut best: Option<f64> = None;
         for (j, u) in inside {

@@ -8,6 +8,7 @@ pub mod defect_edges;
 pub mod equations;
 pub mod kinematics;
 pub mod parameters;
+pub mod slip;
 pub mod state;
 
 pub use contact::BallLoads;
@@ -15,6 +16,7 @@ pub use defect_edges::EdgeCrossing;
 pub use equations::{ActiveDefect, BearingForces, Inputs, Model, Outputs, Race};
 pub use kinematics::{cage_speed_ratio, FaultFrequencies};
 pub use parameters::{
-    BearingGeometry, Defect, ParameterError, Parameters, RaceDefects, Rotor, Support, MAX_BALLS,
+    BearingGeometry, Defect, ParameterError, Parameters, RaceDefects, Rotor, Slip, Support,
+    MAX_BALLS,
 };
 pub use state::{initial_state, State, STATE_COUNT};

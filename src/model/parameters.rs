@@ -75,6 +75,17 @@ pub struct RaceDefects {
     pub inner: Defect,
 }
 
+/// Random cage slip (not in the paper, which assumes pure rolling; see
+/// [`super::slip`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Slip {
+    /// σ: rms deviation of each ball pass from the pure-rolling lattice, as
+    /// a fraction of the ball-pass period; 0 is the paper's pure rolling.
+    pub relative_rms: f64,
+    /// Seed of the pass-by-pass jitter.
+    pub seed: u64,
+}
+
 /// Everything that defines the system, for bearings 1 and 2.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Parameters {
@@ -82,6 +93,7 @@ pub struct Parameters {
     pub bearing: BearingGeometry,
     pub supports: [Support; 2],
     pub defects: [RaceDefects; 2],
+    pub slip: Slip,
 }
 
 /// The largest ball count the model accepts (sizes the fixed per-ball arrays).
@@ -145,6 +157,14 @@ impl Parameters {
                 "bearing.ballCount",
                 n as f64,
                 "balls do not fit on the pitch circle (N_b d_b must be below pi D_b)",
+            );
+        }
+        let slip = self.slip.relative_rms;
+        if !(slip.is_finite() && (0.0..=super::slip::MAX_SLIP).contains(&slip)) {
+            return err(
+                "bearing.slip",
+                slip,
+                "must be between 0 and 0.1 (the cage must keep turning forward)",
             );
         }
         const SUPPORT_NAMES: [[&str; 6]; 2] = [

@@ -248,7 +248,7 @@ impl DormandPrince {
                     Some(EdgeCrossing::Entry) => self.stats.defect_entries += 1,
                     Some(EdgeCrossing::Exit) => self.stats.defect_exits += 1,
                     Some(EdgeCrossing::ContactSwitch) => self.stats.contact_switches += 1,
-                    None => {}
+                    Some(EdgeCrossing::SlipKnot) | None => {}
                 }
                 let error = error.max(1e-10);
                 let mut factor = SAFETY * error.powf(-ALPHA) * self.previous_error.powf(BETA);

@@ -208,7 +208,7 @@ impl Exponential {
                     Some(EdgeCrossing::Entry) => self.stats.defect_entries += 1,
                     Some(EdgeCrossing::Exit) => self.stats.defect_exits += 1,
                     Some(EdgeCrossing::ContactSwitch) => self.stats.contact_switches += 1,
-                    None => {}
+                    Some(EdgeCrossing::SlipKnot) | None => {}
                 }
                 let mut factor =
                     (SAFETY * error.max(1e-12).powf(-EXPONENT)).clamp(MIN_FACTOR, MAX_FACTOR);

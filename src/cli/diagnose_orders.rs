@@ -1,0 +1,247 @@
+//! `bearing-rotor diagnose ... --orders`: the envelope order analysis of
+//! [`crate::diagnosis::order_analysis`], with the tachometer read from the
+//! result's `shaft.angle` column, and its report (text or JSON).
+
+use std::path::Path;
+
+use serde_json::{json, Value};
+
+use super::diagnose::simulate_baseline;
+use super::frequencies::scenario_geometry;
+use crate::diagnosis::analysis::LabelledLine;
+use crate::diagnosis::decision::{MIN_BAND_KURTOSIS, MIN_EXCESS_DB, SIDEBAND_THRESHOLD};
+use crate::diagnosis::{analyse_orders, BandChoice, OrderAnalysis, Record, Settings};
+use crate::result_csv;
+use crate::scenario::Scenario;
+
+/// The tachometer column order tracking needs.
+pub const ANGLE_COLUMN: &str = "shaft.angle";
+
+/// Reads `signal` and the shaft angle from a result CSV.
+pub fn read_with_angle(path: &Path, signal: &str) -> Result<(Record, Vec<f64>), String> {
+    let columns = result_csv::read_file(path, &[signal]).map_err(|e| e.to_string())?;
+    let record =
+        Record::from_time_series(&columns.time, &columns.time_quantum, &columns.columns[0])
+            .map_err(|e| format!("{}: column '{signal}': {e}", path.display()))?;
+    let angle = result_csv::read_file(path, &[ANGLE_COLUMN])
+        .map_err(|e| {
+            format!(
+                "--orders needs the tachometer column '{ANGLE_COLUMN}' in {}: {e}",
+                path.display()
+            )
+        })?
+        .columns
+        .remove(0);
+    if let Some(row) = angle.iter().position(|a| !a.is_finite()) {
+        return Err(format!(
+            "{}: column '{ANGLE_COLUMN}' is NaN or infinite in data row {row}",
+            path.display()
+        ));
+    }
+    Ok((record, angle))
+}
+
+/// Order-analyses `record` with its `angle`, against a simulated
+/// defect-free baseline of `scenario` unless `baseline` is given.
+pub fn diagnose_orders(
+    scenario: &Scenario,
+    record: &Record,
+    angle: &[f64],
+    baseline: Option<&Record>,
+    settings: &Settings,
+    signal: &str,
+) -> Result<OrderAnalysis, String> {
+    let geometry = scenario_geometry(scenario)?;
+    let simulated;
+    let baseline = match baseline {
+        Some(b) => b,
+        None => {
+            simulated = simulate_baseline(scenario, record, signal)?;
+            &simulated
+        }
+    };
+    analyse_orders(record, angle, Some(baseline), &geometry, settings).map_err(|e| e.to_string())
+}
+
+fn line_json(l: &LabelledLine) -> Value {
+    match l.combination {
+        Some(c) => json!({
+            "order": l.peak.frequency_hz,
+            "amplitude": l.peak.amplitude,
+            "label": c.label(),
+            "family": c.family.name(),
+            "n": c.n,
+            "m": c.m,
+            "expected_order": c.frequency_hz,
+        }),
+        None => json!({
+            "order": l.peak.frequency_hz,
+            "amplitude": l.peak.amplitude,
+            "label": "unexplained",
+            "family": Value::Null,
+        }),
+    }
+}
+
+/// The order diagnosis as one JSON object; orders are cycles per shaft
+/// revolution, labels as in the frequency analysis (f_s = 1 order).
+pub fn orders_json(a: &OrderAnalysis, signal: &str) -> Value {
+    let e = &a.evidence;
+    let family = |lines: &crate::diagnosis::decision::FamilyLines| {
+        json!({
+            "carrier": lines.carrier,
+            "sidebands_m2_m1_p1_p2": lines.sidebands,
+            "first_sideband_ratio": lines.first_sideband_ratio(),
+            "second_sideband_ratio": lines.second_sideband_ratio(),
+            "labelled_total": lines.labelled_total,
+        })
+    };
+    json!({
+        "signal": signal,
+        "mode": "orders",
+        "defect": a.decision.defect.name(),
+        "load": a.decision.load.map(|l| l.name()),
+        "orders": {
+            "shaft": a.orders.shaft_hz,
+            "ftf": a.orders.cage_hz,
+            "bpfo": a.orders.outer_race_hz,
+            "bpfi": a.orders.inner_race_hz,
+            "bsf": a.orders.ball_spin_hz,
+        },
+        "tracking": {
+            "tachometer": ANGLE_COLUMN,
+            "start_s": a.start_time_s,
+            "duration_s": a.duration_s,
+            "sample_rate_hz": a.sample_rate_hz,
+            "shaft_hz_min": a.shaft_hz_range.0,
+            "shaft_hz_max": a.shaft_hz_range.1,
+            "revolutions": a.revolutions,
+            "samples_per_revolution": a.samples_per_revolution,
+            "anti_alias_cutoff_hz": a.anti_alias_cutoff_hz,
+            "resolution_orders": a.spectrum.resolution_hz,
+            "label_tolerance_orders": a.label_tolerance_orders,
+        },
+        "band": {
+            "low_hz": a.band_hz.0,
+            "high_hz": a.band_hz.1,
+            "chosen_by": match a.band_choice {
+                BandChoice::Kurtogram(_) => "fast kurtogram (SNR-weighted spectral kurtosis)",
+                BandChoice::Given => "--band",
+            },
+        },
+        "lines": a.lines.iter().map(line_json).collect::<Vec<_>>(),
+        "evidence": {
+            "band_kurtosis": e.band_kurtosis,
+            "excess_band_energy_db": e.excess_band_energy_db,
+            "outer": family(&e.outer),
+            "inner": family(&e.inner),
+            "unexplained_total": e.unexplained_total,
+            "thresholds": {
+                "min_excess_band_energy_db": MIN_EXCESS_DB,
+                "min_band_kurtosis": MIN_BAND_KURTOSIS,
+                "sideband_ratio": SIDEBAND_THRESHOLD,
+            },
+        },
+    })
+}
+
+/// The order diagnosis in words.
+pub fn orders_summary(a: &OrderAnalysis, signal: &str) -> String {
+    use std::fmt::Write as _;
+    let e = &a.evidence;
+    let o = &a.orders;
+    let mut text = String::new();
+    let _ = writeln!(
+        text,
+        "{signal}: {:.3} s at {:.0} Hz analysed (from t = {:.3} s), order tracked with {ANGLE_COLUMN}: \
+         {:.1} revolutions, f_s {:.3}-{:.3} Hz, {} samples/rev, anti-alias {:.0} Hz, resolution {:.4} orders",
+        a.duration_s,
+        a.sample_rate_hz,
+        a.start_time_s,
+        a.revolutions,
+        a.shaft_hz_range.0,
+        a.shaft_hz_range.1,
+        a.samples_per_revolution,
+        a.anti_alias_cutoff_hz,
+        a.spectrum.resolution_hz
+    );
+    let _ = writeln!(
+        text,
+        "orders: BPFO/f_s {:.4}, BPFI/f_s {:.4}, FTF/f_s {:.4}, BSF/f_s {:.4}",
+        o.outer_race_hz, o.inner_race_hz, o.cage_hz, o.ball_spin_hz
+    );
+    let _ = writeln!(
+        text,
+        "band: {:.0}-{:.0} Hz; band kurtosis {:.1}; band energy {}",
+        a.band_hz.0,
+        a.band_hz.1,
+        e.band_kurtosis,
+        match e.excess_band_energy_db {
+            Some(db) => format!("{db:+.1} dB over the defect-free baseline"),
+            None => "not compared".into(),
+        }
+    );
+    for (name, lines, symbol) in [("outer", &e.outer, "BPFO"), ("inner", &e.inner, "BPFI")] {
+        let _ = writeln!(
+            text,
+            "{name} family: {symbol} line {:.3e}, ({symbol} ± 1 order)/{symbol} {:.3}, \
+             ({symbol} ± 2 orders)/{symbol} {:.3}, labelled total {:.3e}",
+            lines.carrier,
+            lines.first_sideband_ratio(),
+            lines.second_sideband_ratio(),
+            lines.labelled_total
+        );
+    }
+    let _ = writeln!(text, "lines (strongest first; f_s = 1 order):");
+    for l in a.lines.iter().take(20) {
+        let label = l
+            .combination
+            .map(|c| c.label())
+            .unwrap_or_else(|| "unexplained".into());
+        let _ = writeln!(
+            text,
+            "  {:9.4} orders  {:.3e}  {label}",
+            l.peak.frequency_hz, l.peak.amplitude
+        );
+    }
+    let _ = write!(
+        text,
+        "defect: {}   load: {}",
+        a.decision.defect.name(),
+        a.decision.load.map_or("-", |l| l.name())
+    );
+    text
+}
+
+/// Reads, analyses and prints (the `--orders` branch of `diagnose`).
+pub fn run(
+    scenario: &Scenario,
+    result_path: &Path,
+    baseline_path: Option<&Path>,
+    settings: &Settings,
+    signal: &str,
+    json_output: bool,
+) -> Result<(), String> {
+    let (record, angle) = read_with_angle(result_path, signal)?;
+    let baseline = match baseline_path {
+        Some(path) => Some(super::diagnose::read_record(path, signal)?),
+        None => None,
+    };
+    let analysis = diagnose_orders(
+        scenario,
+        &record,
+        &angle,
+        baseline.as_ref(),
+        settings,
+        signal,
+    )?;
+    if json_output {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&orders_json(&analysis, signal)).unwrap()
+        );
+    } else {
+        println!("{}", orders_summary(&analysis, signal));
+    }
+    Ok(())
+}
