@@ -3,6 +3,8 @@
 //! (`scenarios/runup_outer.json`): the outer-race defect is named, the
 //! order-spectrum line sits at BPFO/f_s, and the plain envelope spectrum
 //! of the same record smears the same line over the swept frequencies.
+//! The inner-race run-up (`scenarios/runup_inner.json`) shows BPFI/f_s
+//! with its ±1-order sidebands.
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -105,6 +107,46 @@ fn run_up_with_gear_mesh_and_slip_is_diagnosed_in_orders() {
         order_line > 5.0 * plain_strongest,
         "order line {order_line} vs plain {plain_strongest}"
     );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn inner_race_run_up_shows_bpfi_with_its_one_order_sidebands() {
+    let dir = temp_dir("orders-inner");
+    let csv = dir.join("runup_inner.csv");
+    let csv = csv.to_str().unwrap();
+    let scenario = "scenarios/runup_inner.json";
+    let (ok, _, err) = bearing_rotor(&["simulate", scenario, "-o", csv]);
+    assert!(ok, "{err}");
+    let orders = diagnose_json(scenario, csv, &["--orders"]);
+    assert_eq!(orders["defect"], "inner", "{orders:#}");
+    // The defect turns through the fixed load zone once per revolution.
+    assert_eq!(orders["load"], "stationary", "{orders:#}");
+    let bpfi = orders["orders"]["bpfi"].as_f64().unwrap();
+    assert!((bpfi - 4.0 * (1.0 + 0.0072 / 0.0449)).abs() < 1e-12);
+    let lines = orders["lines"].as_array().unwrap();
+    let find = |label: &str, expected: f64| {
+        let line = lines
+            .iter()
+            .find(|l| l["label"] == label)
+            .unwrap_or_else(|| panic!("no {label} line: {orders:#}"));
+        let order = line["order"].as_f64().unwrap();
+        let error = (order - expected).abs() / expected;
+        assert!(error < 0.01, "{label} at {order}, expected {expected}");
+        (order, error)
+    };
+    let (order, error) = find("f_i", bpfi);
+    find("f_i-f_s", bpfi - 1.0);
+    find("f_i+f_s", bpfi + 1.0);
+    find("2f_i", 2.0 * bpfi);
+    let ratio = orders["evidence"]["inner"]["first_sideband_ratio"]
+        .as_f64()
+        .unwrap();
+    println!(
+        "BPFI/f_s {bpfi:.5}, line at {order:.5} ({:.3} % off); (BPFI ± 1)/BPFI {ratio:.3}",
+        100.0 * error
+    );
+    assert!(ratio > 0.5, "{ratio}");
     std::fs::remove_dir_all(&dir).ok();
 }
 
