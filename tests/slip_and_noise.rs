@@ -216,3 +216,44 @@ fn with_slip_the_next_defect_edge_is_still_exact() {
     println!("{outer_hits} outer and {inner_hits} inner edges, {knots} knots landed");
     assert!(outer_hits > 20 && inner_hits > 20 && knots > 20);
 }
+
+#[test]
+fn with_slip_every_defect_passage_at_1000_rad_s_ends_solver_steps() {
+    // The vertical spindle (2.4 µs passages) with 2 % slip, 0.05 s: the
+    // passages counted from the slipped kinematics alone, by a 10 ns scan,
+    // against the steps the solver ended on defect edges.
+    let duration = 0.05;
+    let mut sim = scenario("spindle_outer").instantiate().unwrap();
+    sim.set_by_name("bearing.slip", 0.02).unwrap();
+    sim.set_by_name("bearing.slipSeed", 17.0).unwrap();
+    sim.initialize(0.0).unwrap();
+    let speed = sim.get_real(var::SHAFT_SPEED).unwrap();
+    let width = sim.get_real(var::BEARING1_OUTER_WIDTH).unwrap();
+    let edge = sim.get_real(var::BEARING1_OUTER_ANGLE).unwrap();
+    let ratio = sim.model().unwrap().cage_speed_ratio();
+    let slip = CageSlip::new(0.02, 17, 8);
+    let scan = 5_000_000;
+    let mut inside = [false; 8];
+    let mut passages = 0;
+    for k in 0..=scan {
+        let t = duration * k as f64 / scan as f64;
+        let angles = slipped_ball_angles(&slip, ratio * speed * t, edge, 8);
+        for (j, u) in angles.iter().enumerate() {
+            let now = *u < width;
+            if now && !inside[j] && k > 0 {
+                passages += 1;
+            }
+            inside[j] = now;
+        }
+    }
+    common::record(&mut sim, 1e-5, (duration / 1e-5).round() as usize, &[]);
+    let stats = sim.solver_stats();
+    println!(
+        "{passages} passages with slip; solver: {} entries, {} exits, {} steps",
+        stats.defect_entries, stats.defect_exits, stats.accepted_steps
+    );
+    // Without slip there are 27 (tests/physics_defect_passages.rs).
+    assert!((25..=29).contains(&passages), "{passages}");
+    assert_eq!(stats.defect_entries as usize, passages);
+    assert_eq!(stats.defect_exits as usize, passages);
+}
