@@ -217,6 +217,7 @@ fn count(stats: &mut SolverStats, end: StepEnd) {
         StepEnd::Edge(EdgeCrossing::Entry) => stats.defect_entries += 1,
         StepEnd::Edge(EdgeCrossing::Exit) => stats.defect_exits += 1,
         StepEnd::Edge(EdgeCrossing::ContactSwitch) => stats.contact_switches += 1,
-        StepEnd::Target | StepEnd::Free => {}
+        // A slip knot changes the cage speed, not a force: not counted.
+        StepEnd::Edge(EdgeCrossing::SlipKnot) | StepEnd::Target | StepEnd::Free => {}
     }
 }
