@@ -5,88 +5,7 @@
 //! [`VARIABLES`] come from that file; this module adds the types and the
 //! look-ups that every front end (CLI, FMI boundary, docs) shares.
 
-/// An FMI value reference.
-pub type ValueReference = u32;
-
-/// The FMI base type of a variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ValueType {
-    Real,
-    Integer,
-    Boolean,
-    String,
-}
-
-/// FMI 2.0 causality.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    Input,
-    Output,
-    Local,
-}
-
-/// FMI 2.0 variability.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variability {
-    Fixed,
-    Tunable,
-    Continuous,
-    Discrete,
-}
-
-/// One row of the variable table.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Variable {
-    /// The FMI name (`bearing1.outer.depth`); scenario files use it too.
-    pub name: &'static str,
-    pub value_reference: ValueReference,
-    pub value_type: ValueType,
-    pub causality: Causality,
-    pub variability: Variability,
-    /// Start value (Integer variables hold an integral number here).
-    pub start: Option<f64>,
-    /// Inclusive lower bound, as in the modelDescription.
-    pub min: Option<f64>,
-    /// Inclusive upper bound, as in the modelDescription.
-    pub max: Option<f64>,
-    /// The value must be strictly above zero (a mass, a stiffness); the
-    /// modelDescription can only say `min="0"`.
-    pub strictly_positive: bool,
-    pub unit: &'static str,
-    pub description: &'static str,
-}
-
-impl Variable {
-    /// Checks a value against the bounds of this variable: finite, within
-    /// `[min, max]`, above zero where required, integral for Integers.
-    /// The error says why, in words fit for a user.
-    pub fn check_value(&self, value: f64) -> Result<(), String> {
-        if !value.is_finite() {
-            return Err(format!(
-                "{} must be a finite number, got {value}",
-                self.name
-            ));
-        }
-        if self.value_type == ValueType::Integer && value.fract() != 0.0 {
-            return Err(format!("{} must be an integer, got {value}", self.name));
-        }
-        if self.strictly_positive && value <= 0.0 {
-            return Err(format!("{} must be > 0, got {value}", self.name));
-        }
-        if let Some(min) = self.min {
-            if value < min {
-                return Err(format!("{} must be >= {min}, got {value}", self.name));
-            }
-        }
-        if let Some(max) = self.max {
-            if value > max {
-                return Err(format!("{} must be <= {max}, got {value}", self.name));
-            }
-        }
-        Ok(())
-    }
-}
+pub use fmi2_export::variables::{Causality, ValueReference, ValueType, Variability, Variable};
 
 /// The generated part: constants and the table.
 mod generated {
@@ -99,7 +18,7 @@ pub use generated::*;
 
 /// The variable with this value reference, if any.
 pub fn by_value_reference(vr: ValueReference) -> Option<&'static Variable> {
-    VARIABLES.iter().find(|v| v.value_reference == vr)
+    fmi2_export::variables::by_value_reference(VARIABLES, vr)
 }
 
 /// The variable with this name, if any.

@@ -46,13 +46,18 @@ impl Simulation {
     pub fn to_bytes(&self, guid: &str) -> Vec<u8> {
         let mut w = Writer::new();
         self.write_body(&mut w);
-        snapshot::seal(SIMULATION_MAGIC, guid, &w.into_bytes())
+        snapshot::seal(
+            SIMULATION_MAGIC,
+            snapshot::FORMAT_VERSION,
+            guid,
+            &w.into_bytes(),
+        )
     }
 
     /// Reads a blob of [`Simulation::to_bytes`], refusing a corrupted,
     /// truncated or foreign one.
     pub fn from_bytes(bytes: &[u8], guid: &str) -> Result<Simulation, SnapshotError> {
-        let mut r = snapshot::open(SIMULATION_MAGIC, guid, bytes)?;
+        let mut r = snapshot::open(SIMULATION_MAGIC, snapshot::FORMAT_VERSION, guid, bytes)?;
         let sim = Simulation::read_body(&mut r)?;
         r.finish()?;
         Ok(sim)
@@ -292,7 +297,7 @@ mod tests {
             .position(|v| v.value_reference == var::ROTOR_MASS)
             .unwrap();
         body[8 * index..8 * index + 8].copy_from_slice(&(-1.0f64).to_bits().to_le_bytes());
-        let blob = snapshot::seal(SIMULATION_MAGIC, GUID, &body);
+        let blob = snapshot::seal(SIMULATION_MAGIC, snapshot::FORMAT_VERSION, GUID, &body);
         let e = Simulation::from_bytes(&blob, GUID).unwrap_err();
         assert!(e.to_string().contains("rotor.mass"), "{e}");
     }

@@ -5,22 +5,23 @@
 //! library (fmpy and the `fmi` crate do); each one checks the state like any
 //! other and returns fmi2Error with the reason.
 
-use crate::fmi2::guard::with_instance;
-use crate::fmi2::state_machine::{self as allowed, Allowed};
-use crate::fmi2::types::*;
+use crate::guard::with_instance;
+use crate::model::Fmi2Model;
+use crate::state_machine::{self as allowed, Allowed};
+use crate::types::*;
 
 /// Refuses a call of a capability the modelDescription does not declare.
 ///
 /// # Safety
 /// `c` is NULL or a live instance.
-unsafe fn not_offered(
+unsafe fn not_offered<M: Fmi2Model>(
     c: fmi2Component,
     function: &'static str,
     allowed: Allowed,
     capability: &str,
 ) -> fmi2Status {
     unsafe {
-        with_instance(c, function, allowed, String::new, |_| {
+        with_instance::<M>(c, function, allowed, String::new, |_| {
             Err(format!(
                 "not supported: the modelDescription.xml declares {capability}"
             ))
@@ -32,8 +33,7 @@ unsafe fn not_offered(
 ///
 /// # Safety
 /// `c` is NULL or a live instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+pub unsafe fn fmi2GetDirectionalDerivative<M: Fmi2Model>(
     c: fmi2Component,
     _vUnknown_ref: *const fmi2ValueReference,
     _nUnknown: usize,
@@ -43,7 +43,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        not_offered(
+        not_offered::<M>(
             c,
             "fmi2GetDirectionalDerivative",
             allowed::GET_DIRECTIONAL_DERIVATIVE,
@@ -56,8 +56,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 ///
 /// # Safety
 /// `c` is NULL or a live instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+pub unsafe fn fmi2GetRealOutputDerivatives<M: Fmi2Model>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
     _nvr: usize,
@@ -65,7 +64,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _value: *mut fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        not_offered(
+        not_offered::<M>(
             c,
             "fmi2GetRealOutputDerivatives",
             allowed::GET_OUTPUT_DERIVATIVES,

@@ -2,17 +2,24 @@
 //! table of the co-simulation calling sequence, `fmi2SetXXX` rows, and
 //! section 2.2.7 on causality and variability).
 
-use super::state_machine::FmiState;
-use crate::variables::{self as var, Causality, ValueReference, ValueType, Variability, Variable};
+use crate::model::Fmi2Model;
+use crate::state_machine::FmiState;
+use crate::variables::{
+    by_value_reference, Causality, ValueReference, ValueType, Variability, Variable,
+};
 
-/// The variable of `vr`, or the message naming the unknown reference.
-pub fn lookup(vr: ValueReference) -> Result<&'static Variable, String> {
-    var::by_value_reference(vr).ok_or_else(|| format!("unknown value reference {vr}"))
+/// The variable of `vr` in the model's table, or the message naming the
+/// unknown reference.
+pub fn lookup<M: Fmi2Model>(vr: ValueReference) -> Result<&'static Variable, String> {
+    by_value_reference(M::VARIABLES, vr).ok_or_else(|| format!("unknown value reference {vr}"))
 }
 
 /// The variable of `vr` if it has the type of the call.
-pub fn lookup_typed(vr: ValueReference, call_type: ValueType) -> Result<&'static Variable, String> {
-    let v = lookup(vr)?;
+pub fn lookup_typed<M: Fmi2Model>(
+    vr: ValueReference,
+    call_type: ValueType,
+) -> Result<&'static Variable, String> {
+    let v = lookup::<M>(vr)?;
     if v.value_type != call_type {
         return Err(format!(
             "{} (value reference {vr}) is of type {:?}, not {call_type:?}",
@@ -24,8 +31,8 @@ pub fn lookup_typed(vr: ValueReference, call_type: ValueType) -> Result<&'static
 
 /// Whether `v` may be set in `state`:
 /// * outputs never;
-/// * before and during initialization: parameters and inputs (all of them
-///   have `initial="exact"`);
+/// * before and during initialization: parameters and inputs (the table
+///   gives all of them `initial="exact"`);
 /// * between steps: inputs and tunable parameters only.
 pub fn check_settable(v: &Variable, state: FmiState) -> Result<(), String> {
     match (v.causality, state) {
@@ -48,33 +55,38 @@ pub fn check_settable(v: &Variable, state: FmiState) -> Result<(), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_model::{Counter, GAIN, N, RATE, U, Y};
+
+    fn v(vr: ValueReference) -> &'static Variable {
+        lookup::<Counter>(vr).unwrap()
+    }
 
     #[test]
     fn settability_follows_causality_and_variability() {
-        let fixed = var::by_name("rotor.mass").unwrap();
-        let tunable = var::by_name("bearing1.outer.depth").unwrap();
-        let input = var::by_name("shaft.speed").unwrap();
-        let output = var::by_name("resonator1.ay").unwrap();
+        let (fixed, tunable, input, output) = (v(RATE), v(GAIN), v(U), v(Y));
         for state in [FmiState::Instantiated, FmiState::InitializationMode] {
             assert!(check_settable(fixed, state).is_ok());
             assert!(check_settable(tunable, state).is_ok());
             assert!(check_settable(input, state).is_ok());
             assert!(check_settable(output, state)
                 .unwrap_err()
-                .contains("resonator1.ay"));
+                .contains("y is an output"));
         }
         let e = check_settable(fixed, FmiState::StepComplete).unwrap_err();
-        assert!(e.contains("rotor.mass") && e.contains("fixed"), "{e}");
+        assert!(e.contains("rate") && e.contains("fixed"), "{e}");
         assert!(check_settable(tunable, FmiState::StepComplete).is_ok());
         assert!(check_settable(input, FmiState::StepComplete).is_ok());
+        for state in [FmiState::Terminated, FmiState::Error] {
+            assert!(check_settable(input, state).is_err());
+        }
     }
 
     #[test]
     fn unknown_and_mistyped_references_are_named() {
-        assert!(lookup(9999).unwrap_err().contains("9999"));
-        let e = lookup_typed(var::BEARING_BALL_COUNT, ValueType::Real).unwrap_err();
+        assert!(lookup::<Counter>(9999).unwrap_err().contains("9999"));
+        let e = lookup_typed::<Counter>(N, ValueType::Real).unwrap_err();
         assert!(
-            e.contains("bearing.ballCount") && e.contains("Integer"),
+            e.contains("n (value reference 5)") && e.contains("Integer"),
             "{e}"
         );
     }

@@ -5,9 +5,10 @@
 use std::any::Any;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use super::instance::{CallResult, Instance};
-use super::state_machine::Allowed;
-use super::types::{fmi2Component, fmi2Error, fmi2Status};
+use crate::instance::{CallResult, Instance};
+use crate::model::Fmi2Model;
+use crate::state_machine::Allowed;
+use crate::types::{fmi2Component, fmi2Error, fmi2Status};
 
 /// The text of a panic payload.
 pub fn panic_message(payload: &(dyn Any + Send)) -> String {
@@ -25,14 +26,15 @@ pub fn panic_message(payload: &(dyn Any + Send)) -> String {
 /// state and returns fmi2Error; no panic crosses into C.
 ///
 /// # Safety
-/// `c` is NULL or a pointer returned by `fmi2Instantiate` and not yet
-/// freed, used by one thread at a time (FMI 2.0 section 2.1.4).
-pub unsafe fn with_instance(
+/// `c` is NULL or a pointer returned by the `fmi2Instantiate` of model
+/// `M` and not yet freed, used by one thread at a time (FMI 2.0 section
+/// 2.1.4).
+pub unsafe fn with_instance<M: Fmi2Model>(
     c: fmi2Component,
     function: &'static str,
     allowed: Allowed,
     describe_call: impl FnOnce() -> String,
-    body: impl FnOnce(&mut Instance) -> CallResult,
+    body: impl FnOnce(&mut Instance<M>) -> CallResult,
 ) -> fmi2Status {
     if c.is_null() {
         // No instance, so no logger to say it to.
@@ -40,7 +42,7 @@ pub unsafe fn with_instance(
     }
     // SAFETY: by the contract above, `c` came from `Box::into_raw` in
     // fmi2Instantiate and nobody else uses it during this call.
-    let instance = unsafe { &mut *(c as *mut Instance) };
+    let instance = unsafe { &mut *(c as *mut Instance<M>) };
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         instance.log_call(|| format!("{function}({})", describe_call()));
         if !allowed.contains(instance.state) {
@@ -64,19 +66,20 @@ pub unsafe fn with_instance(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi2::logger::Logger;
-    use crate::fmi2::state_machine::{FmiState, ANY_STATE, DO_STEP};
-    use crate::fmi2::types::fmi2OK;
+    use crate::logger::Logger;
+    use crate::state_machine::{FmiState, ANY_STATE, DO_STEP};
+    use crate::test_model::Counter;
+    use crate::types::fmi2OK;
 
     /// An instance behind a raw pointer, as fmi2Instantiate makes it.
     fn raw_instance() -> fmi2Component {
         let logger = Logger::new(None, std::ptr::null_mut(), "test", true);
-        Box::into_raw(Box::new(Instance::new(logger))) as fmi2Component
+        Box::into_raw(Box::new(Instance::<Counter>::new(logger))) as fmi2Component
     }
 
     fn free(c: fmi2Component) -> FmiState {
         // SAFETY: `c` came from raw_instance and is not used afterwards.
-        unsafe { Box::from_raw(c as *mut Instance) }.state
+        unsafe { Box::from_raw(c as *mut Instance<Counter>) }.state
     }
 
     #[test]
@@ -84,7 +87,7 @@ mod tests {
         let c = raw_instance();
         // SAFETY: a live instance, one thread.
         let status = unsafe {
-            with_instance(c, "fmi2Test", ANY_STATE, String::new, |_| {
+            with_instance::<Counter>(c, "fmi2Test", ANY_STATE, String::new, |_| {
                 panic!("boom 100%")
             })
         };
@@ -98,7 +101,7 @@ mod tests {
         let mut ran = false;
         // SAFETY: a live instance, one thread.
         let status = unsafe {
-            with_instance(c, "fmi2DoStep", DO_STEP, String::new, |_| {
+            with_instance::<Counter>(c, "fmi2DoStep", DO_STEP, String::new, |_| {
                 ran = true;
                 Ok(fmi2OK)
             })
@@ -112,7 +115,7 @@ mod tests {
     fn a_null_instance_is_an_error() {
         // SAFETY: NULL is allowed by the contract.
         let status = unsafe {
-            with_instance(
+            with_instance::<Counter>(
                 std::ptr::null_mut(),
                 "fmi2Reset",
                 ANY_STATE,

@@ -79,17 +79,18 @@ pub fn variables_markdown(table: &Table) -> String {
 }
 
 /// `documentation/index.html`.
-pub fn index_html(table: &Table, guid: &str, crate_version: &str) -> String {
+/// `tool` is the generating crate and its version.
+pub fn index_html(table: &Table, guid: &str, tool: &str) -> String {
     let mut html = format!(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{0}</title>\n\
          <style>body{{font-family:sans-serif}} table{{border-collapse:collapse}} td,th{{border:1px solid #999;padding:2px 6px;text-align:left}}</style>\n\
-         </head>\n<body>\n<h1>{0}</h1>\n<p>{1}</p>\n<p>FMI 2.0 co-simulation, model identifier <code>{2}</code>, GUID <code>{3}</code>, bearing-rotor {4}.</p>\n\
+         </head>\n<body>\n<h1>{0}</h1>\n<p>{1}</p>\n<p>FMI 2.0 co-simulation, model identifier <code>{2}</code>, GUID <code>{3}</code>, {4}.</p>\n\
          <table>\n<tr><th>VR</th>",
         xml_escape(&table.model_name),
         xml_escape(&table.description),
         xml_escape(&table.model_identifier),
         guid,
-        crate_version,
+        xml_escape(tool),
     );
     for h in HEADER {
         let _ = write!(html, "<th>{h}</th>");

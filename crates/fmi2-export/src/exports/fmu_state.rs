@@ -5,11 +5,12 @@
 //! or written. An `fmi2FMUstate` is compared with the instance's own states
 //! and never dereferenced.
 
-use crate::fmi2::c_args::{input_slice, output_slice};
-use crate::fmi2::fmu_states::Handle;
-use crate::fmi2::guard::with_instance;
-use crate::fmi2::state_machine as allowed;
-use crate::fmi2::types::*;
+use crate::c_args::{input_slice, output_slice};
+use crate::fmu_states::Handle;
+use crate::guard::with_instance;
+use crate::model::Fmi2Model;
+use crate::state_machine as allowed;
+use crate::types::*;
 
 /// Reads `*FMUstate` of an in/out argument.
 ///
@@ -35,13 +36,12 @@ unsafe fn write_handle(state: *mut fmi2FMUstate, handle: Handle) -> Result<(), S
 ///
 /// # Safety
 /// `c` is NULL or a live instance; `FMUstate` NULL or a valid pointer.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetFMUstate(
+pub unsafe fn fmi2GetFMUstate<M: Fmi2Model>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     unsafe {
-        with_instance(
+        with_instance::<M>(
             c,
             "fmi2GetFMUstate",
             allowed::ANY_STATE,
@@ -61,10 +61,12 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
 ///
 /// # Safety
 /// `c` is NULL or a live instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+pub unsafe fn fmi2SetFMUstate<M: Fmi2Model>(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+) -> fmi2Status {
     unsafe {
-        with_instance(
+        with_instance::<M>(
             c,
             "fmi2SetFMUstate",
             allowed::ANY_STATE,
@@ -79,13 +81,12 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
 ///
 /// # Safety
 /// `c` is NULL or a live instance; `FMUstate` NULL or a valid pointer.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(
+pub unsafe fn fmi2FreeFMUstate<M: Fmi2Model>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     unsafe {
-        with_instance(
+        with_instance::<M>(
             c,
             "fmi2FreeFMUstate",
             allowed::ANY_STATE,
@@ -104,14 +105,13 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 ///
 /// # Safety
 /// `c` is NULL or a live instance; `size` NULL or writable.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+pub unsafe fn fmi2SerializedFMUstateSize<M: Fmi2Model>(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
     unsafe {
-        with_instance(
+        with_instance::<M>(
             c,
             "fmi2SerializedFMUstateSize",
             allowed::ANY_STATE,
@@ -131,15 +131,14 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
 /// # Safety
 /// `c` is NULL or a live instance; `serializedState` NULL or `size`
 /// writable bytes.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
+pub unsafe fn fmi2SerializeFMUstate<M: Fmi2Model>(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
     unsafe {
-        with_instance(
+        with_instance::<M>(
             c,
             "fmi2SerializeFMUstate",
             allowed::ANY_STATE,
@@ -169,15 +168,14 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 /// # Safety
 /// `c` is NULL or a live instance; `serializedState` NULL or `size`
 /// readable bytes; `FMUstate` NULL or a valid pointer.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+pub unsafe fn fmi2DeSerializeFMUstate<M: Fmi2Model>(
     c: fmi2Component,
     serializedState: *const fmi2Byte,
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     unsafe {
-        with_instance(
+        with_instance::<M>(
             c,
             "fmi2DeSerializeFMUstate",
             allowed::ANY_STATE,

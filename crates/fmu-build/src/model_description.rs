@@ -4,14 +4,10 @@
 
 use std::fmt::Write as _;
 
-use crate::log_category::LogCategory;
-use crate::table::{Row, Table};
+use fmi2_export::log_category::LogCategory;
 
-/// `DefaultExperiment` (FMI 2.0 section 2.2.5): 1 s at the 50 kHz output
-/// rate of the paper's figures.
-const DEFAULT_START_TIME: &str = "0";
-const DEFAULT_STOP_TIME: &str = "1";
-const DEFAULT_STEP_SIZE: &str = "2e-5";
+use crate::table::{Row, Table};
+use crate::Settings;
 
 /// Escapes text for an XML attribute value.
 pub fn xml_escape(text: &str) -> String {
@@ -146,11 +142,17 @@ fn model_structure(table: &Table) -> String {
 }
 
 /// The XML with the given `guid` attribute value.
-fn render(table: &Table, crate_version: &str, guid: &str) -> String {
+fn render(
+    table: &Table,
+    crate_version: &str,
+    tool: &str,
+    settings: &Settings,
+    guid: &str,
+) -> String {
     let mut xml = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         xml,
-        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{guid}\" description=\"{}\" author=\"{}\" version=\"{crate_version}\" generationTool=\"bearing-rotor {crate_version} (build.rs)\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">",
+        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{guid}\" description=\"{}\" author=\"{}\" version=\"{crate_version}\" generationTool=\"{tool} (build.rs)\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">",
         xml_escape(&table.model_name),
         xml_escape(&table.description),
         xml_escape(&table.author),
@@ -159,8 +161,9 @@ fn render(table: &Table, crate_version: &str, guid: &str) -> String {
     // allocator, so the master's allocateMemory is never called.
     let _ = writeln!(
         xml,
-        "  <CoSimulation modelIdentifier=\"{}\" needsExecutionTool=\"false\" canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"true\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>",
-        xml_escape(&table.model_identifier)
+        "  <CoSimulation modelIdentifier=\"{}\" needsExecutionTool=\"false\" canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"{}\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>",
+        xml_escape(&table.model_identifier),
+        settings.can_interpolate_inputs,
     );
     xml.push_str(&unit_definitions(table));
     xml.push_str("  <LogCategories>\n");
@@ -173,9 +176,11 @@ fn render(table: &Table, crate_version: &str, guid: &str) -> String {
         );
     }
     xml.push_str("  </LogCategories>\n");
+    let experiment = settings.default_experiment;
     let _ = writeln!(
         xml,
-        "  <DefaultExperiment startTime=\"{DEFAULT_START_TIME}\" stopTime=\"{DEFAULT_STOP_TIME}\" stepSize=\"{DEFAULT_STEP_SIZE}\"/>"
+        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
+        experiment.start_time, experiment.stop_time, experiment.step_size
     );
     xml.push_str("  <ModelVariables>\n");
     for (i, row) in table.rows.iter().enumerate() {
@@ -188,7 +193,13 @@ fn render(table: &Table, crate_version: &str, guid: &str) -> String {
 }
 
 /// The XML and its GUID: the hash of the XML rendered with an empty guid.
-pub fn model_description(table: &Table, crate_version: &str) -> (String, String) {
-    let guid = crate::guid::guid_of(&render(table, crate_version, ""));
-    (render(table, crate_version, &guid), guid)
+/// `tool` is the generating crate and its version.
+pub fn model_description(
+    table: &Table,
+    crate_version: &str,
+    tool: &str,
+    settings: &Settings,
+) -> (String, String) {
+    let guid = crate::guid::guid_of(&render(table, crate_version, tool, settings, ""));
+    (render(table, crate_version, tool, settings, &guid), guid)
 }

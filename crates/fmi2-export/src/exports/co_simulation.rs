@@ -1,27 +1,27 @@
 //! Stepping and the status queries of Co-Simulation (FMI 2.0 sections
 //! 4.2.2 and 4.2.3).
 
-use crate::fmi2::c_args::{input_slice, output_slice};
-use crate::fmi2::guard::with_instance;
-use crate::fmi2::state_machine as allowed;
-use crate::fmi2::types::*;
+use crate::c_args::{input_slice, output_slice};
+use crate::guard::with_instance;
+use crate::model::Fmi2Model;
+use crate::state_machine as allowed;
+use crate::types::*;
 
-/// `fmi2DoStep`: integrates [currentCommunicationPoint, + h] synchronously.
+/// `fmi2DoStep`: advances [currentCommunicationPoint, + h] synchronously.
 /// Any step size is accepted (`canHandleVariableCommunicationStepSize`); a
 /// numerical failure returns fmi2Error with the reason and time in the log,
 /// and the outputs keep their last finite values.
 ///
 /// # Safety
 /// `c` is NULL or a live instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DoStep(
+pub unsafe fn fmi2DoStep<M: Fmi2Model>(
     c: fmi2Component,
     currentCommunicationPoint: fmi2Real,
     communicationStepSize: fmi2Real,
     noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     unsafe {
-        with_instance(
+        with_instance::<M>(
             c,
             "fmi2DoStep",
             allowed::DO_STEP,
@@ -33,15 +33,14 @@ pub unsafe extern "C" fn fmi2DoStep(
     }
 }
 
-/// `fmi2SetRealInputDerivatives` (`canInterpolateInputs="true"`): first
-/// derivatives of `shaft.speed`, `load.Fx` and `load.Fy`; other orders and
-/// variables are refused with the reason.
+/// `fmi2SetRealInputDerivatives`: derivatives of Real inputs up to the
+/// model's `MAX_INPUT_DERIVATIVE_ORDER`; other orders and variables are
+/// refused with the reason.
 ///
 /// # Safety
 /// `c` is NULL or a live instance; `vr`, `order` and `value` hold `nvr`
 /// elements.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+pub unsafe fn fmi2SetRealInputDerivatives<M: Fmi2Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -49,7 +48,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     value: *const fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        with_instance(
+        with_instance::<M>(
             c,
             "fmi2SetRealInputDerivatives",
             allowed::SET_INPUT_DERIVATIVES,
@@ -78,10 +77,9 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
 ///
 /// # Safety
 /// `c` is NULL or a live instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+pub unsafe fn fmi2CancelStep<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
     unsafe {
-        with_instance(
+        with_instance::<M>(
             c,
             "fmi2CancelStep",
             allowed::CANCEL_STEP,
@@ -106,14 +104,13 @@ unsafe fn answer<T>(value: *mut T, answer: T) -> Result<fmi2Status, String> {
 ///
 /// # Safety
 /// `c` is NULL or a live instance; `value` writable.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(
+pub unsafe fn fmi2GetStatus<M: Fmi2Model>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Status,
 ) -> fmi2Status {
     unsafe {
-        with_instance(
+        with_instance::<M>(
             c,
             "fmi2GetStatus",
             allowed::GET_STATUS,
@@ -133,14 +130,13 @@ pub unsafe extern "C" fn fmi2GetStatus(
 ///
 /// # Safety
 /// `c` is NULL or a live instance; `value` writable.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(
+pub unsafe fn fmi2GetRealStatus<M: Fmi2Model>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        with_instance(
+        with_instance::<M>(
             c,
             "fmi2GetRealStatus",
             allowed::GET_STATUS,
@@ -160,14 +156,13 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
 ///
 /// # Safety
 /// `c` is NULL or a live instance; `value` writable.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(
+pub unsafe fn fmi2GetIntegerStatus<M: Fmi2Model>(
     c: fmi2Component,
     s: fmi2StatusKind,
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
     unsafe {
-        with_instance(
+        with_instance::<M>(
             c,
             "fmi2GetIntegerStatus",
             allowed::GET_STATUS,
@@ -187,14 +182,13 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
 ///
 /// # Safety
 /// `c` is NULL or a live instance; `value` writable.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
+pub unsafe fn fmi2GetBooleanStatus<M: Fmi2Model>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     unsafe {
-        with_instance(
+        with_instance::<M>(
             c,
             "fmi2GetBooleanStatus",
             allowed::GET_STATUS,
@@ -215,14 +209,13 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
 ///
 /// # Safety
 /// `c` is NULL or a live instance; `value` writable.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(
+pub unsafe fn fmi2GetStringStatus<M: Fmi2Model>(
     c: fmi2Component,
     s: fmi2StatusKind,
     _value: *mut fmi2String,
 ) -> fmi2Status {
     unsafe {
-        with_instance(
+        with_instance::<M>(
             c,
             "fmi2GetStringStatus",
             allowed::GET_STATUS,

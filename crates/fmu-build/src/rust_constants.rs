@@ -1,5 +1,5 @@
 //! `variables.rs`: the value-reference constants and the `VARIABLES` table
-//! that `src/variables.rs` includes, and `guid.rs` with the GUID that
+//! that the model crate includes, and `guid.rs` with the GUID that
 //! `fmi2Instantiate` checks.
 
 use crate::table::{Row, Table};

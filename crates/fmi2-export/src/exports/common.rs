@@ -1,34 +1,33 @@
 //! The functions common to Model Exchange and Co-Simulation that manage an
-//! instance's life (FMI 2.0 sections 2.1.4 to 2.1.6).
+//! instance's life (FMI 2.0 sections 2.1.4 to 2.1.6), generic over the
+//! model; `export_fmi2!` exports them under the standard's names.
 
 use std::os::raw::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr::null_mut;
 
-use crate::fmi2::c_args::{input_slice, optional_string};
-use crate::fmi2::guard::{panic_message, with_instance};
-use crate::fmi2::instance::Instance;
-use crate::fmi2::log_category::LogCategory;
-use crate::fmi2::logger::Logger;
-use crate::fmi2::state_machine as allowed;
-use crate::fmi2::types::*;
-use crate::generated::GUID;
+use crate::c_args::{input_slice, optional_string};
+use crate::guard::{panic_message, with_instance};
+use crate::instance::Instance;
+use crate::log_category::LogCategory;
+use crate::logger::Logger;
+use crate::model::Fmi2Model;
+use crate::state_machine as allowed;
+use crate::types::*;
 
 /// `fmi2GetTypesPlatform`: the standard's default type definitions.
-#[no_mangle]
-pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+pub const fn fmi2GetTypesPlatform() -> *const c_char {
     c"default".as_ptr()
 }
 
 /// `fmi2GetVersion`.
-#[no_mangle]
-pub extern "C" fn fmi2GetVersion() -> *const c_char {
+pub const fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
 /// Why `fmi2Instantiate` refuses its arguments, checked in the order of
 /// the standard's parameter list once a logger is known.
-fn refuse_instantiation(fmu_type: fmi2Type, guid: Option<&str>) -> Option<String> {
+fn refuse_instantiation(fmu_type: fmi2Type, guid: Option<&str>, own: &str) -> Option<String> {
     if fmu_type == fmi2ModelExchange {
         return Some("this FMU provides Co-Simulation only; Model Exchange is not offered".into());
     }
@@ -38,9 +37,9 @@ fn refuse_instantiation(fmu_type: fmi2Type, guid: Option<&str>) -> Option<String
         ));
     }
     match guid {
-        None => Some(format!("fmuGUID is NULL; this FMU has GUID {GUID}")),
-        Some(g) if g != GUID => Some(format!(
-            "fmuGUID {g} does not match this FMU's modelDescription.xml ({GUID})"
+        None => Some(format!("fmuGUID is NULL; this FMU has GUID {own}")),
+        Some(g) if g != own => Some(format!(
+            "fmuGUID {g} does not match this FMU's modelDescription.xml ({own})"
         )),
         Some(_) => None,
     }
@@ -52,8 +51,7 @@ fn refuse_instantiation(fmu_type: fmi2Type, guid: Option<&str>) -> Option<String
 ///
 /// # Safety
 /// Every non-NULL pointer points to what the standard says.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Instantiate(
+pub unsafe fn fmi2Instantiate<M: Fmi2Model>(
     instanceName: fmi2String,
     fmuType: fmi2Type,
     fmuGUID: fmi2String,
@@ -89,7 +87,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             // Section 2.1.5: "at least one character that is no white space".
             Some("instanceName must be a string with a non-blank character".to_string())
         } else {
-            refuse_instantiation(fmuType, guid.as_deref())
+            refuse_instantiation(fmuType, guid.as_deref(), M::GUID)
         };
         if let Some(reason) = refusal {
             logger.log(
@@ -99,7 +97,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             );
             return null_mut();
         }
-        let instance = Box::new(Instance::new(logger));
+        let instance = Box::new(Instance::<M>::new(logger));
         instance.log_call(|| "fmi2Instantiate(fmi2CoSimulation)".to_string());
         Box::into_raw(instance) as fmi2Component
     }));
@@ -117,14 +115,13 @@ pub unsafe extern "C" fn fmi2Instantiate(
 ///
 /// # Safety
 /// `c` is NULL or a live instance, not used again afterwards.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+pub unsafe fn fmi2FreeInstance<M: Fmi2Model>(c: fmi2Component) {
     if c.is_null() {
         return;
     }
     // SAFETY: `c` is a live instance (the caller's guarantee).
     let status = unsafe {
-        with_instance(
+        with_instance::<M>(
             c,
             "fmi2FreeInstance",
             allowed::ANY_STATE,
@@ -135,7 +132,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     if status == fmi2OK {
         // SAFETY: `c` came from Box::into_raw in fmi2Instantiate and is
         // not used after this call.
-        let instance = unsafe { Box::from_raw(c as *mut Instance) };
+        let instance = unsafe { Box::from_raw(c as *mut Instance<M>) };
         let _ = catch_unwind(AssertUnwindSafe(|| drop(instance)));
     }
 }
@@ -144,15 +141,14 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
 ///
 /// # Safety
 /// `c` as for every function; `categories` NULL or `nCategories` strings.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetDebugLogging(
+pub unsafe fn fmi2SetDebugLogging<M: Fmi2Model>(
     c: fmi2Component,
     loggingOn: fmi2Boolean,
     nCategories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
     unsafe {
-        with_instance(
+        with_instance::<M>(
             c,
             "fmi2SetDebugLogging",
             allowed::SET_DEBUG_LOGGING,
@@ -178,8 +174,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 ///
 /// # Safety
 /// `c` is NULL or a live instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetupExperiment(
+pub unsafe fn fmi2SetupExperiment<M: Fmi2Model>(
     c: fmi2Component,
     toleranceDefined: fmi2Boolean,
     tolerance: fmi2Real,
@@ -188,7 +183,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stopTime: fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        with_instance(
+        with_instance::<M>(
             c,
             "fmi2SetupExperiment",
             allowed::BEFORE_INITIALIZATION,
@@ -210,10 +205,9 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 ///
 /// # Safety
 /// `c` is NULL or a live instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+pub unsafe fn fmi2EnterInitializationMode<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
     unsafe {
-        with_instance(
+        with_instance::<M>(
             c,
             "fmi2EnterInitializationMode",
             allowed::BEFORE_INITIALIZATION,
@@ -228,10 +222,9 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 ///
 /// # Safety
 /// `c` is NULL or a live instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+pub unsafe fn fmi2ExitInitializationMode<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
     unsafe {
-        with_instance(
+        with_instance::<M>(
             c,
             "fmi2ExitInitializationMode",
             allowed::EXIT_INITIALIZATION,
@@ -245,10 +238,9 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Sta
 ///
 /// # Safety
 /// `c` is NULL or a live instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+pub unsafe fn fmi2Terminate<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
     unsafe {
-        with_instance(c, "fmi2Terminate", allowed::TERMINATE, String::new, |i| {
+        with_instance::<M>(c, "fmi2Terminate", allowed::TERMINATE, String::new, |i| {
             i.terminate()
         })
     }
@@ -258,10 +250,9 @@ pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
 ///
 /// # Safety
 /// `c` is NULL or a live instance.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+pub unsafe fn fmi2Reset<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
     unsafe {
-        with_instance(c, "fmi2Reset", allowed::ANY_STATE, String::new, |i| {
+        with_instance::<M>(c, "fmi2Reset", allowed::ANY_STATE, String::new, |i| {
             i.reset()
         })
     }

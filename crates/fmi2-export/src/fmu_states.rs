@@ -1,9 +1,9 @@
 //! FMU states (FMI 2.0 section 2.1.8): what `fmi2GetFMUstate` saves, and
 //! the states an instance has handed out.
 //!
-//! A saved state is the simulation plus the instance fields that decide
-//! what the next calls do: the state-machine state, start and stop time,
-//! and whether the initialization outputs are stale. The logger and the
+//! A saved state is the model plus the instance fields that decide what
+//! the next calls do: the state-machine state, start and stop time, and
+//! whether the initialization outputs are stale. The logger and the
 //! debug-logging settings are the master's and are not part of it.
 //!
 //! The master receives an `fmi2FMUstate` that is the address of a state
@@ -13,27 +13,24 @@
 //! The consequence: a state belongs to the instance that made it; to move
 //! a state to another instance or process, serialize it.
 
-use super::state_machine::FmiState;
-use crate::generated::GUID;
+use crate::model::Fmi2Model;
 use crate::snapshot::{self, Reader, SnapshotError, Writer};
-use crate::Simulation;
-
-/// The magic of a serialized FMU state.
-const FMU_STATE_MAGIC: &[u8; 8] = b"BRFMU2ST";
+use crate::state_machine::FmiState;
 
 /// One saved instance.
 #[derive(Debug, Clone)]
-pub struct SavedInstance {
-    pub simulation: Simulation,
+pub struct SavedInstance<M> {
+    pub model: M,
     pub fmi_state: FmiState,
     pub start_time: f64,
     pub stop_time: Option<f64>,
     pub initialization_outdated: bool,
 }
 
-impl SavedInstance {
-    /// The state as bytes: envelope of [`crate::snapshot`], body = the
-    /// instance fields, then the simulation's fields.
+impl<M: Fmi2Model> SavedInstance<M> {
+    /// The state as bytes: envelope of [`crate::snapshot`] with the model's
+    /// magic, layout version and GUID; body = the instance fields, then the
+    /// model's fields.
     pub fn to_bytes(&self) -> Vec<u8> {
         let mut w = Writer::new();
         w.u8(self.fmi_state.code());
@@ -41,20 +38,20 @@ impl SavedInstance {
         w.bool(self.stop_time.is_some());
         w.f64(self.stop_time.unwrap_or(0.0));
         w.bool(self.initialization_outdated);
-        self.simulation.write_body(&mut w);
-        snapshot::seal(FMU_STATE_MAGIC, GUID, &w.into_bytes())
+        self.model.write_state(&mut w);
+        snapshot::seal(M::STATE_MAGIC, M::STATE_VERSION, M::GUID, &w.into_bytes())
     }
 
     /// Reads [`SavedInstance::to_bytes`], refusing corrupted, truncated or
     /// foreign bytes.
-    pub fn from_bytes(bytes: &[u8]) -> Result<SavedInstance, SnapshotError> {
-        let mut r = snapshot::open(FMU_STATE_MAGIC, GUID, bytes)?;
+    pub fn from_bytes(bytes: &[u8]) -> Result<SavedInstance<M>, SnapshotError> {
+        let mut r = snapshot::open(M::STATE_MAGIC, M::STATE_VERSION, M::GUID, bytes)?;
         let saved = SavedInstance::read_body(&mut r)?;
         r.finish()?;
         Ok(saved)
     }
 
-    fn read_body(r: &mut Reader) -> Result<SavedInstance, SnapshotError> {
+    fn read_body(r: &mut Reader) -> Result<SavedInstance<M>, SnapshotError> {
         let code = r.u8()?;
         let fmi_state = FmiState::from_code(code)
             .ok_or_else(|| SnapshotError::InvalidField(format!("instance state code {code}")))?;
@@ -68,7 +65,7 @@ impl SavedInstance {
             )));
         }
         Ok(SavedInstance {
-            simulation: Simulation::read_body(r)?,
+            model: M::read_state(r)?,
             fmi_state,
             start_time,
             stop_time: has_stop_time.then_some(stop_time),
@@ -81,17 +78,23 @@ impl SavedInstance {
 pub type Handle = usize;
 
 /// The states one instance has handed out and not yet freed.
-#[derive(Debug, Default)]
-pub struct FmuStates {
+#[derive(Debug)]
+pub struct FmuStates<M> {
     // Boxed: a state's address is its handle and must not move when the
     // vector grows, which is what clippy's `vec_box` does not know.
     #[allow(clippy::vec_box)]
-    owned: Vec<Box<SavedInstance>>,
+    owned: Vec<Box<SavedInstance<M>>>,
 }
 
-impl FmuStates {
-    fn handle_of(saved: &SavedInstance) -> Handle {
-        saved as *const SavedInstance as Handle
+impl<M> Default for FmuStates<M> {
+    fn default() -> Self {
+        FmuStates { owned: Vec::new() }
+    }
+}
+
+impl<M> FmuStates<M> {
+    fn handle_of(saved: &SavedInstance<M>) -> Handle {
+        saved as *const SavedInstance<M> as Handle
     }
 
     fn position(&self, handle: Handle) -> Option<usize> {
@@ -101,7 +104,7 @@ impl FmuStates {
     /// Stores `saved` in the state `handle` if that is one of ours, or in
     /// a new one if `handle` is 0 (FMI 2.0 section 2.1.8: a non-NULL
     /// `*FMUstate` is reused). Returns the handle.
-    pub fn store(&mut self, handle: Handle, saved: SavedInstance) -> Result<Handle, String> {
+    pub fn store(&mut self, handle: Handle, saved: SavedInstance<M>) -> Result<Handle, String> {
         if handle == 0 {
             let boxed = Box::new(saved);
             let handle = Self::handle_of(&boxed);
@@ -114,7 +117,7 @@ impl FmuStates {
     }
 
     /// The state behind `handle`.
-    pub fn get(&self, handle: Handle) -> Result<&SavedInstance, String> {
+    pub fn get(&self, handle: Handle) -> Result<&SavedInstance<M>, String> {
         if handle == 0 {
             return Err("FMUstate is NULL".to_string());
         }
@@ -152,12 +155,11 @@ fn unknown(handle: Handle) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_model::Counter;
 
-    fn saved(time: f64) -> SavedInstance {
-        let mut simulation = Simulation::new();
-        simulation.initialize(time).unwrap();
+    fn saved(time: f64) -> SavedInstance<Counter> {
         SavedInstance {
-            simulation,
+            model: Counter::at(time),
             fmi_state: FmiState::StepComplete,
             start_time: time,
             stop_time: Some(2.0),
@@ -189,20 +191,22 @@ mod tests {
     fn bytes_round_trip_and_refuse_corruption() {
         let original = saved(0.25);
         let bytes = original.to_bytes();
-        let back = SavedInstance::from_bytes(&bytes).unwrap();
+        let back = SavedInstance::<Counter>::from_bytes(&bytes).unwrap();
         assert_eq!(back.to_bytes(), bytes);
         assert_eq!(back.fmi_state, FmiState::StepComplete);
         assert_eq!(back.stop_time, Some(2.0));
+        assert_eq!(back.model, original.model);
         let mut bad = bytes.clone();
         let middle = bad.len() / 2;
         bad[middle] ^= 1;
         assert_eq!(
-            SavedInstance::from_bytes(&bad).unwrap_err(),
+            SavedInstance::<Counter>::from_bytes(&bad).unwrap_err(),
             SnapshotError::ChecksumMismatch
         );
-        // A serialized Simulation is not an FMU state.
+        // Another kind of blob of the same model is not an FMU state.
+        let other = snapshot::seal(b"OTHERKND", Counter::STATE_VERSION, Counter::GUID, &[]);
         assert_eq!(
-            SavedInstance::from_bytes(&original.simulation.to_bytes(GUID)).unwrap_err(),
+            SavedInstance::<Counter>::from_bytes(&other).unwrap_err(),
             SnapshotError::WrongMagic
         );
     }

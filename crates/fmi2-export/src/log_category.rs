@@ -1,8 +1,7 @@
 //! The log categories of the FMU (FMI 2.0 section 2.2.4, `LogCategories`).
 //!
-//! This file is self-contained because `build.rs` includes it too (with
-//! `#[path]`) to write the `LogCategories` element: one definition for the
-//! XML and for `fmi2SetDebugLogging`.
+//! One definition for the `LogCategories` element that `fmu-build` writes
+//! and for `fmi2SetDebugLogging`.
 
 /// One log category. The status categories carry the names the standard
 /// recommends, so that masters that know them can filter on them.

@@ -3,8 +3,8 @@
 
 use std::ffi::CString;
 
-use super::log_category::LogCategory;
-use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
+use crate::log_category::LogCategory;
+use crate::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
 
 /// The master's logger, bound to one instance.
 pub struct Logger {

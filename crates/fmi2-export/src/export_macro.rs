@@ -1,0 +1,351 @@
+//! [`export_fmi2!`]: the exported symbols of an FMU.
+
+/// Defines, in the invoking crate (its cdylib is the FMU's library), the
+/// 34 `#[no_mangle] extern "C"` functions of FMI 2.0 Co-Simulation for the
+/// model type `$model` (an [`Fmi2Model`](crate::Fmi2Model)). Each is one
+/// call of the generic function in [`exports`](crate::exports) that does
+/// the work; the symbols must be defined in the model's crate because only
+/// there the model type is known.
+///
+/// Invoke it once per cdylib: two invocations would define every symbol
+/// twice.
+#[macro_export]
+macro_rules! export_fmi2 {
+    ($model:ty) => {
+        /// `fmi2GetTypesPlatform`.
+        #[no_mangle]
+        pub extern "C" fn fmi2GetTypesPlatform() -> *const ::std::os::raw::c_char {
+            $crate::exports::fmi2GetTypesPlatform()
+        }
+
+        /// `fmi2GetVersion`.
+        #[no_mangle]
+        pub extern "C" fn fmi2GetVersion() -> *const ::std::os::raw::c_char {
+            $crate::exports::fmi2GetVersion()
+        }
+
+        /// `fmi2Instantiate`.
+        ///
+        /// # Safety
+        /// Every non-NULL pointer points to what the standard says.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2Instantiate(
+            instanceName: $crate::types::fmi2String,
+            fmuType: $crate::types::fmi2Type,
+            fmuGUID: $crate::types::fmi2String,
+            fmuResourceLocation: $crate::types::fmi2String,
+            functions: *const $crate::types::fmi2CallbackFunctions,
+            visible: $crate::types::fmi2Boolean,
+            loggingOn: $crate::types::fmi2Boolean,
+        ) -> $crate::types::fmi2Component {
+            unsafe {
+                $crate::exports::fmi2Instantiate::<$model>(
+                    instanceName,
+                    fmuType,
+                    fmuGUID,
+                    fmuResourceLocation,
+                    functions,
+                    visible,
+                    loggingOn,
+                )
+            }
+        }
+
+        /// `fmi2FreeInstance`.
+        ///
+        /// # Safety
+        /// `c` is NULL or a live instance, not used again afterwards.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2FreeInstance(c: $crate::types::fmi2Component) {
+            unsafe { $crate::exports::fmi2FreeInstance::<$model>(c) }
+        }
+
+        /// `fmi2SetDebugLogging`.
+        ///
+        /// # Safety
+        /// `c` is NULL or a live instance; `categories` NULL or
+        /// `nCategories` strings.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2SetDebugLogging(
+            c: $crate::types::fmi2Component,
+            loggingOn: $crate::types::fmi2Boolean,
+            nCategories: usize,
+            categories: *const $crate::types::fmi2String,
+        ) -> $crate::types::fmi2Status {
+            unsafe {
+                $crate::exports::fmi2SetDebugLogging::<$model>(c, loggingOn, nCategories, categories)
+            }
+        }
+
+        /// `fmi2SetupExperiment`.
+        ///
+        /// # Safety
+        /// `c` is NULL or a live instance.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2SetupExperiment(
+            c: $crate::types::fmi2Component,
+            toleranceDefined: $crate::types::fmi2Boolean,
+            tolerance: $crate::types::fmi2Real,
+            startTime: $crate::types::fmi2Real,
+            stopTimeDefined: $crate::types::fmi2Boolean,
+            stopTime: $crate::types::fmi2Real,
+        ) -> $crate::types::fmi2Status {
+            unsafe {
+                $crate::exports::fmi2SetupExperiment::<$model>(
+                    c,
+                    toleranceDefined,
+                    tolerance,
+                    startTime,
+                    stopTimeDefined,
+                    stopTime,
+                )
+            }
+        }
+
+        $crate::export_fmi2!(@instance_calls $model:
+            fmi2EnterInitializationMode,
+            fmi2ExitInitializationMode,
+            fmi2Terminate,
+            fmi2Reset,
+            fmi2CancelStep,
+        );
+
+        $crate::export_fmi2!(@values $model:
+            fmi2GetReal, fmi2SetReal, $crate::values::Real, $crate::types::fmi2Real;
+            fmi2GetInteger, fmi2SetInteger, $crate::values::Integer, $crate::types::fmi2Integer;
+            fmi2GetBoolean, fmi2SetBoolean, $crate::values::Boolean, $crate::types::fmi2Boolean;
+            fmi2GetString, fmi2SetString, $crate::values::Str, $crate::types::fmi2String;
+        );
+
+        $crate::export_fmi2!(@status $model:
+            fmi2GetStatus, $crate::types::fmi2Status;
+            fmi2GetRealStatus, $crate::types::fmi2Real;
+            fmi2GetIntegerStatus, $crate::types::fmi2Integer;
+            fmi2GetBooleanStatus, $crate::types::fmi2Boolean;
+            fmi2GetStringStatus, $crate::types::fmi2String;
+        );
+
+        /// `fmi2GetFMUstate`.
+        ///
+        /// # Safety
+        /// `c` is NULL or a live instance; `FMUstate` NULL or valid.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2GetFMUstate(
+            c: $crate::types::fmi2Component,
+            FMUstate: *mut $crate::types::fmi2FMUstate,
+        ) -> $crate::types::fmi2Status {
+            unsafe { $crate::exports::fmi2GetFMUstate::<$model>(c, FMUstate) }
+        }
+
+        /// `fmi2SetFMUstate`.
+        ///
+        /// # Safety
+        /// `c` is NULL or a live instance.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2SetFMUstate(
+            c: $crate::types::fmi2Component,
+            FMUstate: $crate::types::fmi2FMUstate,
+        ) -> $crate::types::fmi2Status {
+            unsafe { $crate::exports::fmi2SetFMUstate::<$model>(c, FMUstate) }
+        }
+
+        /// `fmi2FreeFMUstate`.
+        ///
+        /// # Safety
+        /// `c` is NULL or a live instance; `FMUstate` NULL or valid.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2FreeFMUstate(
+            c: $crate::types::fmi2Component,
+            FMUstate: *mut $crate::types::fmi2FMUstate,
+        ) -> $crate::types::fmi2Status {
+            unsafe { $crate::exports::fmi2FreeFMUstate::<$model>(c, FMUstate) }
+        }
+
+        /// `fmi2SerializedFMUstateSize`.
+        ///
+        /// # Safety
+        /// `c` is NULL or a live instance; `size` NULL or writable.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+            c: $crate::types::fmi2Component,
+            FMUstate: $crate::types::fmi2FMUstate,
+            size: *mut usize,
+        ) -> $crate::types::fmi2Status {
+            unsafe { $crate::exports::fmi2SerializedFMUstateSize::<$model>(c, FMUstate, size) }
+        }
+
+        /// `fmi2SerializeFMUstate`.
+        ///
+        /// # Safety
+        /// `c` is NULL or a live instance; `serializedState` NULL or `size`
+        /// writable bytes.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2SerializeFMUstate(
+            c: $crate::types::fmi2Component,
+            FMUstate: $crate::types::fmi2FMUstate,
+            serializedState: *mut $crate::types::fmi2Byte,
+            size: usize,
+        ) -> $crate::types::fmi2Status {
+            unsafe {
+                $crate::exports::fmi2SerializeFMUstate::<$model>(c, FMUstate, serializedState, size)
+            }
+        }
+
+        /// `fmi2DeSerializeFMUstate`.
+        ///
+        /// # Safety
+        /// `c` is NULL or a live instance; `serializedState` NULL or `size`
+        /// readable bytes; `FMUstate` NULL or valid.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+            c: $crate::types::fmi2Component,
+            serializedState: *const $crate::types::fmi2Byte,
+            size: usize,
+            FMUstate: *mut $crate::types::fmi2FMUstate,
+        ) -> $crate::types::fmi2Status {
+            unsafe {
+                $crate::exports::fmi2DeSerializeFMUstate::<$model>(c, serializedState, size, FMUstate)
+            }
+        }
+
+        /// `fmi2GetDirectionalDerivative`.
+        ///
+        /// # Safety
+        /// `c` is NULL or a live instance.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+            c: $crate::types::fmi2Component,
+            vUnknown_ref: *const $crate::types::fmi2ValueReference,
+            nUnknown: usize,
+            vKnown_ref: *const $crate::types::fmi2ValueReference,
+            nKnown: usize,
+            dvKnown: *const $crate::types::fmi2Real,
+            dvUnknown: *mut $crate::types::fmi2Real,
+        ) -> $crate::types::fmi2Status {
+            unsafe {
+                $crate::exports::fmi2GetDirectionalDerivative::<$model>(
+                    c, vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown,
+                )
+            }
+        }
+
+        /// `fmi2SetRealInputDerivatives`.
+        ///
+        /// # Safety
+        /// `c` is NULL or a live instance; `vr`, `order` and `value` hold
+        /// `nvr` elements.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+            c: $crate::types::fmi2Component,
+            vr: *const $crate::types::fmi2ValueReference,
+            nvr: usize,
+            order: *const $crate::types::fmi2Integer,
+            value: *const $crate::types::fmi2Real,
+        ) -> $crate::types::fmi2Status {
+            unsafe { $crate::exports::fmi2SetRealInputDerivatives::<$model>(c, vr, nvr, order, value) }
+        }
+
+        /// `fmi2GetRealOutputDerivatives`.
+        ///
+        /// # Safety
+        /// `c` is NULL or a live instance.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+            c: $crate::types::fmi2Component,
+            vr: *const $crate::types::fmi2ValueReference,
+            nvr: usize,
+            order: *const $crate::types::fmi2Integer,
+            value: *mut $crate::types::fmi2Real,
+        ) -> $crate::types::fmi2Status {
+            unsafe { $crate::exports::fmi2GetRealOutputDerivatives::<$model>(c, vr, nvr, order, value) }
+        }
+
+        /// `fmi2DoStep`.
+        ///
+        /// # Safety
+        /// `c` is NULL or a live instance.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2DoStep(
+            c: $crate::types::fmi2Component,
+            currentCommunicationPoint: $crate::types::fmi2Real,
+            communicationStepSize: $crate::types::fmi2Real,
+            noSetFMUStatePriorToCurrentPoint: $crate::types::fmi2Boolean,
+        ) -> $crate::types::fmi2Status {
+            unsafe {
+                $crate::exports::fmi2DoStep::<$model>(
+                    c,
+                    currentCommunicationPoint,
+                    communicationStepSize,
+                    noSetFMUStatePriorToCurrentPoint,
+                )
+            }
+        }
+    };
+
+    // Functions that take only the instance.
+    (@instance_calls $model:ty: $($name:ident),* $(,)?) => {
+        $(
+            #[doc = concat!("`", stringify!($name), "`.")]
+            ///
+            /// # Safety
+            /// `c` is NULL or a live instance.
+            #[no_mangle]
+            pub unsafe extern "C" fn $name(c: $crate::types::fmi2Component) -> $crate::types::fmi2Status {
+                unsafe { $crate::exports::$name::<$model>(c) }
+            }
+        )*
+    };
+
+    // The getter and setter of each value type, from one generic pair.
+    (@values $model:ty: $($get:ident, $set:ident, $kind:ty, $c:ty);* $(;)?) => {
+        $(
+            #[doc = concat!("`", stringify!($get), "`.")]
+            ///
+            /// # Safety
+            /// `c` is NULL or a live instance; `vr` and `value` hold `nvr`
+            /// elements.
+            #[no_mangle]
+            pub unsafe extern "C" fn $get(
+                c: $crate::types::fmi2Component,
+                vr: *const $crate::types::fmi2ValueReference,
+                nvr: usize,
+                value: *mut $c,
+            ) -> $crate::types::fmi2Status {
+                unsafe { $crate::exports::get_values::<$model, $kind>(c, vr, nvr, value) }
+            }
+
+            #[doc = concat!("`", stringify!($set), "`.")]
+            ///
+            /// # Safety
+            /// `c` is NULL or a live instance; `vr` and `value` hold `nvr`
+            /// elements.
+            #[no_mangle]
+            pub unsafe extern "C" fn $set(
+                c: $crate::types::fmi2Component,
+                vr: *const $crate::types::fmi2ValueReference,
+                nvr: usize,
+                value: *const $c,
+            ) -> $crate::types::fmi2Status {
+                unsafe { $crate::exports::set_values::<$model, $kind>(c, vr, nvr, value) }
+            }
+        )*
+    };
+
+    // The status queries of Co-Simulation.
+    (@status $model:ty: $($name:ident, $c:ty);* $(;)?) => {
+        $(
+            #[doc = concat!("`", stringify!($name), "`.")]
+            ///
+            /// # Safety
+            /// `c` is NULL or a live instance; `value` writable.
+            #[no_mangle]
+            pub unsafe extern "C" fn $name(
+                c: $crate::types::fmi2Component,
+                s: $crate::types::fmi2StatusKind,
+                value: *mut $c,
+            ) -> $crate::types::fmi2Status {
+                unsafe { $crate::exports::$name::<$model>(c, s, value) }
+            }
+        )*
+    };
+}

@@ -1,0 +1,441 @@
+//! One FMU instance: the safe logic behind the exported functions, generic
+//! over the model. Nothing here touches a raw pointer; the exports hand it
+//! slices and strings. Everything an instance needs hangs off it, so
+//! instances in different threads share nothing.
+
+use std::ffi::CString;
+
+use crate::fmu_states::{FmuStates, Handle, SavedInstance};
+use crate::log_category::LogCategory;
+use crate::logger::Logger;
+use crate::model::Fmi2Model;
+use crate::state_machine::FmiState;
+use crate::types::{fmi2Discard, fmi2Error, fmi2OK, fmi2Status};
+use crate::values::ValueKind;
+use crate::variable_access::{check_settable, lookup_typed};
+use crate::variables::{Causality, ValueReference, ValueType};
+
+/// What a call returns when it fails: the message for the log.
+pub type CallResult = Result<fmi2Status, String>;
+
+/// The instance behind an `fmi2Component`.
+pub struct Instance<M: Fmi2Model> {
+    pub state: FmiState,
+    pub logger: Logger,
+    model: M,
+    start_time: f64,
+    /// The stop time `fmi2SetupExperiment` defined, if any.
+    stop_time: Option<f64>,
+    /// Parameters or inputs were set in initialization mode since the
+    /// model was last initialized, so outputs must be recomputed.
+    initialization_outdated: bool,
+    /// The FMU states handed out and not yet freed.
+    fmu_states: FmuStates<M>,
+    /// The strings of the last `fmi2GetString`: the standard lets the
+    /// master read them until the next call into the instance.
+    strings: Vec<CString>,
+}
+
+/// How far `currentCommunicationPoint` may be from the instance time:
+/// masters compute communication points as `start + n * h` while the FMU
+/// adds step sizes, so the two drift apart by rounding only.
+fn communication_point_tolerance(time: f64) -> f64 {
+    1e-9 * time.abs().max(1.0)
+}
+
+impl<M: Fmi2Model> Instance<M> {
+    pub fn new(logger: Logger) -> Instance<M> {
+        Instance {
+            state: FmiState::Instantiated,
+            logger,
+            model: M::instantiate(),
+            start_time: 0.0,
+            stop_time: None,
+            initialization_outdated: true,
+            fmu_states: FmuStates::default(),
+            strings: Vec::new(),
+        }
+    }
+
+    /// Logs why a call failed and enters the error state.
+    pub fn fail(&mut self, function: &str, message: &str) {
+        self.state = FmiState::Error;
+        self.logger.log(
+            fmi2Error,
+            LogCategory::StatusError,
+            &format!("{function}: {message}"),
+        );
+    }
+
+    /// Logs a call (category `logCalls`).
+    pub fn log_call(&self, call: impl FnOnce() -> String) {
+        if self.logger.is_enabled(LogCategory::Calls) {
+            self.logger.log(fmi2OK, LogCategory::Calls, &call());
+        }
+    }
+
+    /// `fmi2SetupExperiment`: the start time, the stop time if defined, and
+    /// the tolerance if defined, which goes to the model (FMI 2.0 section
+    /// 2.1.6 suggests using it as the relative tolerance of a
+    /// co-simulation FMU's internal integrator).
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> CallResult {
+        if !start_time.is_finite() {
+            return Err(format!("startTime must be finite, got {start_time}"));
+        }
+        if let Some(stop) = stop_time {
+            if !(stop.is_finite() && stop >= start_time) {
+                return Err(format!(
+                    "stopTime must be finite and not before startTime {start_time}, got {stop}"
+                ));
+            }
+        }
+        if let Some(tolerance) = tolerance {
+            self.model
+                .set_tolerance(tolerance)
+                .map_err(|e| format!("tolerance: {e}"))?;
+        }
+        self.start_time = start_time;
+        self.stop_time = stop_time;
+        Ok(fmi2OK)
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> CallResult {
+        self.state = FmiState::InitializationMode;
+        self.initialization_outdated = true;
+        Ok(fmi2OK)
+    }
+
+    /// Checks the parameters together and initializes the model at the
+    /// start time.
+    pub fn exit_initialization_mode(&mut self) -> CallResult {
+        self.model.initialize(self.start_time)?;
+        self.initialization_outdated = false;
+        self.state = FmiState::StepComplete;
+        Ok(fmi2OK)
+    }
+
+    pub fn terminate(&mut self) -> CallResult {
+        self.state = FmiState::Terminated;
+        Ok(fmi2OK)
+    }
+
+    /// `fmi2Reset`: back to the just-instantiated state with the start
+    /// values; the logging settings are the master's and stay.
+    pub fn reset(&mut self) -> CallResult {
+        self.model.reset();
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.initialization_outdated = true;
+        self.state = FmiState::Instantiated;
+        Ok(fmi2OK)
+    }
+
+    /// In initialization mode the outputs follow the values set so far.
+    fn bring_outputs_up_to_date(&mut self) -> Result<(), String> {
+        if self.state == FmiState::InitializationMode && self.initialization_outdated {
+            self.model.initialize(self.start_time)?;
+            self.initialization_outdated = false;
+        }
+        Ok(())
+    }
+
+    /// `fmi2Get{Real,Integer,Boolean,String}`: every reference must be a
+    /// variable of the call's type.
+    pub fn get_values<K: ValueKind>(
+        &mut self,
+        vrs: &[ValueReference],
+        values: &mut [K::C],
+    ) -> CallResult {
+        self.bring_outputs_up_to_date()?;
+        if K::TYPE == ValueType::String {
+            self.strings.clear();
+        }
+        for (&vr, slot) in vrs.iter().zip(values.iter_mut()) {
+            lookup_typed::<M>(vr, K::TYPE)?;
+            let value = K::read(&self.model, vr)?;
+            *slot = K::to_c(value, &mut self.strings)?;
+        }
+        Ok(fmi2OK)
+    }
+
+    /// `fmi2Set{Real,Integer,Boolean,String}` with the values already
+    /// converted from C (a conversion error stops the call at that entry).
+    /// Between steps a changed tunable parameter is applied at once, so
+    /// that an invalid combination is reported by this call.
+    pub fn set_values<K: ValueKind>(
+        &mut self,
+        vrs: &[ValueReference],
+        values: impl Iterator<Item = Result<K::Value, String>>,
+    ) -> CallResult {
+        let mut parameters_changed = false;
+        for (&vr, value) in vrs.iter().zip(values) {
+            let v = lookup_typed::<M>(vr, K::TYPE)?;
+            check_settable(v, self.state)?;
+            K::write(&mut self.model, vr, value?)?;
+            parameters_changed |= v.causality == Causality::Parameter;
+        }
+        match self.state {
+            FmiState::InitializationMode => self.initialization_outdated = true,
+            FmiState::StepComplete if parameters_changed => self.model.apply_parameters()?,
+            _ => {}
+        }
+        Ok(fmi2OK)
+    }
+
+    /// `fmi2SetRealInputDerivatives` (FMI 2.0 section 4.2.1): derivatives
+    /// of inputs, with which each following step interpolates the input
+    /// from the value it has at the step's start. Like a value, a
+    /// derivative may be set wherever `fmi2SetReal` may set the input.
+    /// Every entry is checked before any is applied.
+    pub fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[ValueReference],
+        orders: &[i32],
+        values: &[f64],
+    ) -> CallResult {
+        let mut derivatives = Vec::with_capacity(vrs.len());
+        for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
+            let v = lookup_typed::<M>(vr, ValueType::Real)?;
+            if v.causality != Causality::Input {
+                return Err(format!(
+                    "{} is not an input: only inputs have derivatives to set",
+                    v.name
+                ));
+            }
+            check_settable(v, self.state)?;
+            if !(1..=M::MAX_INPUT_DERIVATIVE_ORDER).contains(&order) {
+                return Err(match M::MAX_INPUT_DERIVATIVE_ORDER {
+                    0 => format!(
+                        "order {order} for {}: this FMU does not interpolate its inputs (canInterpolateInputs=\"false\")",
+                        v.name
+                    ),
+                    1 => format!(
+                        "order {order} for {}: this FMU interpolates inputs linearly and accepts first derivatives (order 1) only",
+                        v.name
+                    ),
+                    max => format!(
+                        "order {order} for {}: this FMU accepts derivatives of order 1 to {max}",
+                        v.name
+                    ),
+                });
+            }
+            if !value.is_finite() {
+                return Err(format!(
+                    "the derivative of {} must be a finite number, got {value}",
+                    v.name
+                ));
+            }
+            derivatives.push((vr, order, value));
+        }
+        self.model.set_input_derivatives(&derivatives)?;
+        Ok(fmi2OK)
+    }
+
+    /// `fmi2DoStep`: advances exactly [t, t + h] from the instance time t,
+    /// which must be `current_communication_point` (FMI 2.0 section 4.2.2),
+    /// and not past the stop time.
+    pub fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> CallResult {
+        let time = self.model.time();
+        if !current_communication_point.is_finite()
+            || (current_communication_point - time).abs() > communication_point_tolerance(time)
+        {
+            return Err(format!(
+                "currentCommunicationPoint {current_communication_point} is not the time of the FMU, {time}"
+            ));
+        }
+        if let Some(stop) = self.stop_time {
+            // Section 2.1.6: computing past a defined stopTime is an error.
+            if time + step_size > stop + communication_point_tolerance(stop) {
+                return Err(format!(
+                    "the step to {} would pass the stopTime {stop} of fmi2SetupExperiment",
+                    time + step_size
+                ));
+            }
+        }
+        self.model.do_step(step_size)?;
+        if self.logger.is_enabled(LogCategory::Solver) {
+            if let Some(report) = self.model.step_report() {
+                self.logger.log(fmi2OK, LogCategory::Solver, &report);
+            }
+        }
+        Ok(fmi2OK)
+    }
+
+    fn saved(&self) -> SavedInstance<M> {
+        SavedInstance {
+            model: self.model.clone(),
+            fmi_state: self.state,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            initialization_outdated: self.initialization_outdated,
+        }
+    }
+
+    fn restore(&mut self, saved: SavedInstance<M>) {
+        self.model = saved.model;
+        self.state = saved.fmi_state;
+        self.start_time = saved.start_time;
+        self.stop_time = saved.stop_time;
+        self.initialization_outdated = saved.initialization_outdated;
+    }
+
+    /// `fmi2GetFMUstate`: saves the instance into `existing` (one of its
+    /// states) or, for 0, into a new state; returns the state's handle.
+    pub fn get_fmu_state(&mut self, existing: Handle) -> Result<Handle, String> {
+        let saved = self.saved();
+        self.fmu_states.store(existing, saved)
+    }
+
+    /// `fmi2SetFMUstate`: the instance becomes what it was when the state
+    /// was saved, state-machine state included.
+    pub fn set_fmu_state(&mut self, handle: Handle) -> CallResult {
+        let saved = self.fmu_states.get(handle)?.clone();
+        self.restore(saved);
+        Ok(fmi2OK)
+    }
+
+    /// `fmi2FreeFMUstate`.
+    pub fn free_fmu_state(&mut self, handle: Handle) -> CallResult {
+        self.fmu_states.free(handle)?;
+        Ok(fmi2OK)
+    }
+
+    /// The bytes of `fmi2SerializeFMUstate` for a state of this instance.
+    pub fn serialize_fmu_state(&self, handle: Handle) -> Result<Vec<u8>, String> {
+        Ok(self.fmu_states.get(handle)?.to_bytes())
+    }
+
+    /// `fmi2DeSerializeFMUstate`: checks `bytes` and stores them as a state
+    /// of this instance (in `existing`, or in a new one for 0).
+    pub fn deserialize_fmu_state(
+        &mut self,
+        bytes: &[u8],
+        existing: Handle,
+    ) -> Result<Handle, String> {
+        let saved = SavedInstance::from_bytes(bytes).map_err(|e| e.to_string())?;
+        self.fmu_states.store(existing, saved)
+    }
+
+    /// How many FMU states this instance holds.
+    pub fn fmu_state_count(&self) -> usize {
+        self.fmu_states.len()
+    }
+
+    /// The instance time (`fmi2LastSuccessfulTime`).
+    pub fn time(&self) -> f64 {
+        self.model.time()
+    }
+
+    /// The model, for a model-specific addition to the layer.
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+
+    /// A status query with no answer here (FMI 2.0 section 4.2.3: such
+    /// calls return fmi2Discard).
+    pub fn discard(&self, function: &str, message: &str) -> CallResult {
+        self.logger.log(
+            fmi2Discard,
+            LogCategory::StatusDiscard,
+            &format!("{function}: {message}"),
+        );
+        Ok(fmi2Discard)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_model::{Counter, GAIN, N, RATE, U, Y};
+    use crate::values::{Boolean, Integer, Real, Str};
+
+    fn instance() -> Instance<Counter> {
+        Instance::new(Logger::new(None, std::ptr::null_mut(), "test", false))
+    }
+
+    fn real(i: &mut Instance<Counter>, vr: ValueReference) -> f64 {
+        let mut out = [f64::NAN];
+        i.get_values::<Real>(&[vr], &mut out).unwrap();
+        out[0]
+    }
+
+    fn set_real(i: &mut Instance<Counter>, vr: ValueReference, value: f64) -> CallResult {
+        i.set_values::<Real>(&[vr], [Ok(value)].into_iter())
+    }
+
+    #[test]
+    fn values_reach_the_model_and_steps_advance_it() {
+        let mut i = instance();
+        set_real(&mut i, RATE, 2.0).unwrap();
+        i.set_values::<Integer>(&[N], [Ok(7)].into_iter()).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        set_real(&mut i, U, 1.0).unwrap();
+        i.do_step(0.0, 0.5).unwrap();
+        assert_eq!(real(&mut i, Y), (2.0 + 1.0) * 0.5);
+        let mut n = [0];
+        i.get_values::<Integer>(&[N], &mut n).unwrap();
+        assert_eq!(n, [7]);
+        let e = i.do_step(0.25, 0.5).unwrap_err();
+        assert!(e.contains("0.25") && e.contains("0.5"), "{e}");
+    }
+
+    #[test]
+    fn wrong_types_and_states_are_refused_with_the_name() {
+        let mut i = instance();
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        let e = set_real(&mut i, RATE, 3.0).unwrap_err();
+        assert!(e.contains("rate is a fixed parameter"), "{e}");
+        set_real(&mut i, GAIN, 3.0).unwrap();
+        let e = set_real(&mut i, Y, 3.0).unwrap_err();
+        assert!(e.contains("y is an output"), "{e}");
+        let mut flags = [0];
+        let e = i.get_values::<Boolean>(&[U], &mut flags).unwrap_err();
+        assert!(
+            e.contains("u (value reference 3) is of type Real, not Boolean"),
+            "{e}"
+        );
+        let mut strings = [std::ptr::null()];
+        let e = i.get_values::<Str>(&[77], &mut strings).unwrap_err();
+        assert!(e.contains("unknown value reference 77"), "{e}");
+        // A model that does not interpolate refuses input derivatives.
+        let e = i
+            .set_real_input_derivatives(&[U], &[1], &[1.0])
+            .unwrap_err();
+        assert!(e.contains("u") && e.contains("canInterpolateInputs"), "{e}");
+        let e = i
+            .set_real_input_derivatives(&[GAIN], &[1], &[1.0])
+            .unwrap_err();
+        assert!(e.contains("gain is not an input"), "{e}");
+    }
+
+    #[test]
+    fn a_saved_state_brings_back_model_and_instance() {
+        let mut i = instance();
+        i.setup_experiment(None, 1.0, Some(3.0)).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        i.do_step(1.0, 0.5).unwrap();
+        let handle = i.get_fmu_state(0).unwrap();
+        let bytes = i.serialize_fmu_state(handle).unwrap();
+        i.do_step(1.5, 0.5).unwrap();
+        i.terminate().unwrap();
+        let copy = i.deserialize_fmu_state(&bytes, 0).unwrap();
+        assert_eq!(i.fmu_state_count(), 2);
+        i.set_fmu_state(copy).unwrap();
+        assert_eq!(i.state, FmiState::StepComplete);
+        assert_eq!(i.time(), 1.5);
+        assert_eq!(real(&mut i, Y), 0.5);
+        let e = i.do_step(1.5, 2.0).unwrap_err();
+        assert!(e.contains("stopTime 3"), "{e}");
+        i.free_fmu_state(handle).unwrap();
+        i.free_fmu_state(copy).unwrap();
+        assert_eq!(i.fmu_state_count(), 0);
+    }
+}

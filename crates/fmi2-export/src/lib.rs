@@ -1,0 +1,67 @@
+//! # fmi2-export: the FMI 2.0 co-simulation boundary, written once
+//!
+//! A model crate implements the safe trait [`Fmi2Model`] and invokes
+//! [`export_fmi2!`] once in its cdylib; the macro defines the 34 exported
+//! `fmi2…` functions of the standard (common and Co-Simulation functions,
+//! sections 2.1 and 4.2), each a one-line call of the generic function of
+//! the same name in [`exports`]. Every `unsafe` of an FMU lives in this
+//! crate: turning C arguments into slices and strings ([`c_args`]),
+//! the instance behind the `fmi2Component` ([`guard`]), the master's logger
+//! ([`logger`]).
+//!
+//! * [`types`]: the C types (no bindgen);
+//! * [`state_machine`]: which call is allowed in which state;
+//! * [`variable_access`]: which variable may be set when;
+//! * [`logger`], [`log_category`]: messages to the master;
+//! * [`instance`]: the safe logic of one instance, generic over the model;
+//! * [`fmu_states`], [`snapshot`]: saved FMU states, their handles and
+//!   their self-checking byte format;
+//! * [`values`]: the four value types, so that get/set exist once;
+//! * [`variables`]: the rows of a model's variable table.
+//!
+//! No panic crosses into C (every entry point runs under `catch_unwind`),
+//! and there is no global mutable state: everything lives in the instance,
+//! so instances in different threads are independent.
+//!
+//! Model Exchange is not offered; it is meant to come as a sub-trait of
+//! [`Fmi2Model`], more states in [`state_machine::FmiState`] and a second
+//! set of exports in the macro.
+// The standard's C names are kept as they are.
+#![allow(non_snake_case, non_upper_case_globals)]
+
+pub mod c_args;
+pub mod fmu_states;
+pub mod guard;
+pub mod instance;
+pub mod log_category;
+pub mod logger;
+pub mod model;
+pub mod snapshot;
+pub mod state_machine;
+pub mod types;
+pub mod values;
+pub mod variable_access;
+pub mod variables;
+
+/// The generic functions behind the exported symbols, grouped as in the
+/// standard.
+pub mod exports {
+    mod co_simulation;
+    mod common;
+    mod fmu_state;
+    mod unsupported;
+    mod values;
+
+    pub use co_simulation::*;
+    pub use common::*;
+    pub use fmu_state::*;
+    pub use unsupported::*;
+    pub use values::*;
+}
+
+mod export_macro;
+
+#[cfg(test)]
+mod test_model;
+
+pub use model::Fmi2Model;

@@ -1,0 +1,119 @@
+//! What a model provides to the FMI layer: the one trait an FMU's safe
+//! code implements. Everything FMI-generic (state machine, which variable
+//! may be set when, logging, FMU-state handles and framing, C pointers) is
+//! done by the layer before a method is called, so a model only ever sees
+//! value references of its own table with the right type, in a state where
+//! the call is allowed.
+//!
+//! Model Exchange, when it comes, is meant to be a second trait with this
+//! one as supertrait (continuous states, derivatives, event indicators),
+//! so that a co-simulation-only model implements nothing more.
+
+use crate::snapshot::{Reader, SnapshotError, Writer};
+use crate::variables::{ValueReference, Variable};
+
+/// The message for a type of variable the model does not have.
+fn no_variable(vr: ValueReference, kind: &str) -> String {
+    format!("value reference {vr} has no {kind} variable")
+}
+
+/// A co-simulation model behind an FMI 2.0 instance. Errors are messages
+/// for the master's log that name the variable and the value.
+pub trait Fmi2Model: Clone + Sized + 'static {
+    /// The `guid` of the generated modelDescription.xml, checked by
+    /// `fmi2Instantiate` and written into every serialized FMU state.
+    const GUID: &'static str;
+    /// The variable table, generated from the model's `variables.json`.
+    const VARIABLES: &'static [Variable];
+    /// The magic of this model's serialized FMU states.
+    const STATE_MAGIC: &'static [u8; 8];
+    /// The layout version of [`Fmi2Model::write_state`]'s fields.
+    const STATE_VERSION: u32;
+    /// The highest order `fmi2SetRealInputDerivatives` accepts: 0 for a
+    /// model that does not interpolate its inputs
+    /// (`canInterpolateInputs="false"`), 1 for linear interpolation.
+    const MAX_INPUT_DERIVATIVE_ORDER: i32 = 0;
+
+    /// A model with the start values of the table (`fmi2Instantiate`).
+    fn instantiate() -> Self;
+
+    /// `fmi2Reset`: the start values again.
+    fn reset(&mut self) {
+        *self = Self::instantiate();
+    }
+
+    /// The model time.
+    fn time(&self) -> f64;
+
+    /// The tolerance of `fmi2SetupExperiment`, when defined. A model with no
+    /// error-controlled integrator may ignore it (FMI 2.0 section 2.1.6).
+    fn set_tolerance(&mut self, _tolerance: f64) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Checks the parameters together and computes the initial state and
+    /// outputs at `start_time` (also called in initialization mode, so that
+    /// outputs follow the values set so far).
+    fn initialize(&mut self, start_time: f64) -> Result<(), String>;
+
+    /// Tunable parameters were set between steps: apply them now, so that
+    /// an invalid combination is reported by the `fmi2Set…` call.
+    fn apply_parameters(&mut self) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Advances the model by `step_size` from [`Fmi2Model::time`].
+    fn do_step(&mut self, step_size: f64) -> Result<(), String>;
+
+    /// What to log in category `logSolver` after a step, if anything.
+    fn step_report(&self) -> Option<String> {
+        None
+    }
+
+    fn get_real(&self, vr: ValueReference) -> Result<f64, String>;
+
+    fn set_real(&mut self, vr: ValueReference, value: f64) -> Result<(), String>;
+
+    fn get_integer(&self, vr: ValueReference) -> Result<i32, String> {
+        Err(no_variable(vr, "Integer"))
+    }
+
+    fn set_integer(&mut self, vr: ValueReference, _value: i32) -> Result<(), String> {
+        Err(no_variable(vr, "Integer"))
+    }
+
+    fn get_boolean(&self, vr: ValueReference) -> Result<bool, String> {
+        Err(no_variable(vr, "Boolean"))
+    }
+
+    fn set_boolean(&mut self, vr: ValueReference, _value: bool) -> Result<(), String> {
+        Err(no_variable(vr, "Boolean"))
+    }
+
+    fn get_string(&self, vr: ValueReference) -> Result<String, String> {
+        Err(no_variable(vr, "String"))
+    }
+
+    fn set_string(&mut self, vr: ValueReference, _value: &str) -> Result<(), String> {
+        Err(no_variable(vr, "String"))
+    }
+
+    /// `fmi2SetRealInputDerivatives` after the layer checked every entry
+    /// (a Real input, settable now, order 1 to
+    /// [`Fmi2Model::MAX_INPUT_DERIVATIVE_ORDER`], finite value): the
+    /// `(value reference, order, derivative)` entries in call order, a later
+    /// entry for the same input and order winning.
+    fn set_input_derivatives(
+        &mut self,
+        _derivatives: &[(ValueReference, i32, f64)],
+    ) -> Result<(), String> {
+        Err("this FMU does not interpolate its inputs".to_string())
+    }
+
+    /// Appends the model's part of a serialized FMU state.
+    fn write_state(&self, w: &mut Writer);
+
+    /// Reads [`Fmi2Model::write_state`]'s fields, checking every value as
+    /// if a master had set it.
+    fn read_state(r: &mut Reader) -> Result<Self, SnapshotError>;
+}

@@ -1,0 +1,137 @@
+//! The four FMI value types as one generic description, so that the
+//! `fmi2Get…`/`fmi2Set…` functions are written once (FMI 2.0 section
+//! 2.1.7): the C element type, the model's Rust type, the conversions
+//! between them, and which [`Fmi2Model`] methods read and write them.
+
+use std::ffi::CString;
+use std::os::raw::c_char;
+
+use crate::c_args::optional_string;
+use crate::model::Fmi2Model;
+use crate::types::{fmi2Boolean, fmi2False, fmi2Integer, fmi2Real, fmi2String, fmi2True};
+use crate::variables::{ValueReference, ValueType};
+
+/// One FMI value type.
+pub trait ValueKind {
+    /// The element type of the C arrays.
+    type C: Copy;
+    /// The type the model reads and writes.
+    type Value;
+    const TYPE: ValueType;
+    /// The names of the getter and setter, for the log.
+    const GET: &'static str;
+    const SET: &'static str;
+
+    fn read<M: Fmi2Model>(model: &M, vr: ValueReference) -> Result<Self::Value, String>;
+    fn write<M: Fmi2Model>(
+        model: &mut M,
+        vr: ValueReference,
+        value: Self::Value,
+    ) -> Result<(), String>;
+
+    /// The C value of a model value; strings are kept alive in `strings`
+    /// (the instance's buffer) and handed out as pointers into it.
+    fn to_c(value: Self::Value, strings: &mut Vec<CString>) -> Result<Self::C, String>;
+
+    /// The model value of the C value the master passed.
+    ///
+    /// # Safety
+    /// For strings, `value` is NULL or points to a NUL-terminated string.
+    unsafe fn from_c(value: Self::C) -> Result<Self::Value, String>;
+}
+
+pub struct Real;
+pub struct Integer;
+pub struct Boolean;
+pub struct Str;
+
+impl ValueKind for Real {
+    type C = fmi2Real;
+    type Value = f64;
+    const TYPE: ValueType = ValueType::Real;
+    const GET: &'static str = "fmi2GetReal";
+    const SET: &'static str = "fmi2SetReal";
+
+    fn read<M: Fmi2Model>(model: &M, vr: ValueReference) -> Result<f64, String> {
+        model.get_real(vr)
+    }
+    fn write<M: Fmi2Model>(model: &mut M, vr: ValueReference, value: f64) -> Result<(), String> {
+        model.set_real(vr, value)
+    }
+    fn to_c(value: f64, _: &mut Vec<CString>) -> Result<fmi2Real, String> {
+        Ok(value)
+    }
+    unsafe fn from_c(value: fmi2Real) -> Result<f64, String> {
+        Ok(value)
+    }
+}
+
+impl ValueKind for Integer {
+    type C = fmi2Integer;
+    type Value = i32;
+    const TYPE: ValueType = ValueType::Integer;
+    const GET: &'static str = "fmi2GetInteger";
+    const SET: &'static str = "fmi2SetInteger";
+
+    fn read<M: Fmi2Model>(model: &M, vr: ValueReference) -> Result<i32, String> {
+        model.get_integer(vr)
+    }
+    fn write<M: Fmi2Model>(model: &mut M, vr: ValueReference, value: i32) -> Result<(), String> {
+        model.set_integer(vr, value)
+    }
+    fn to_c(value: i32, _: &mut Vec<CString>) -> Result<fmi2Integer, String> {
+        Ok(value)
+    }
+    unsafe fn from_c(value: fmi2Integer) -> Result<i32, String> {
+        Ok(value)
+    }
+}
+
+impl ValueKind for Boolean {
+    type C = fmi2Boolean;
+    type Value = bool;
+    const TYPE: ValueType = ValueType::Boolean;
+    const GET: &'static str = "fmi2GetBoolean";
+    const SET: &'static str = "fmi2SetBoolean";
+
+    fn read<M: Fmi2Model>(model: &M, vr: ValueReference) -> Result<bool, String> {
+        model.get_boolean(vr)
+    }
+    fn write<M: Fmi2Model>(model: &mut M, vr: ValueReference, value: bool) -> Result<(), String> {
+        model.set_boolean(vr, value)
+    }
+    fn to_c(value: bool, _: &mut Vec<CString>) -> Result<fmi2Boolean, String> {
+        Ok(if value { fmi2True } else { fmi2False })
+    }
+    /// Any non-zero value is true, as in C.
+    unsafe fn from_c(value: fmi2Boolean) -> Result<bool, String> {
+        Ok(value != fmi2False)
+    }
+}
+
+impl ValueKind for Str {
+    type C = fmi2String;
+    type Value = String;
+    const TYPE: ValueType = ValueType::String;
+    const GET: &'static str = "fmi2GetString";
+    const SET: &'static str = "fmi2SetString";
+
+    fn read<M: Fmi2Model>(model: &M, vr: ValueReference) -> Result<String, String> {
+        model.get_string(vr)
+    }
+    fn write<M: Fmi2Model>(model: &mut M, vr: ValueReference, value: String) -> Result<(), String> {
+        model.set_string(vr, &value)
+    }
+    fn to_c(value: String, strings: &mut Vec<CString>) -> Result<fmi2String, String> {
+        let c = CString::new(value).map_err(|_| "a string value holds a NUL byte".to_string())?;
+        // The pointer stays valid while the CString lives in the buffer:
+        // moving the CString into the vector does not move its bytes.
+        let pointer: *const c_char = c.as_ptr();
+        strings.push(c);
+        Ok(pointer)
+    }
+    unsafe fn from_c(value: fmi2String) -> Result<String, String> {
+        // SAFETY: NULL or NUL-terminated, by the caller's guarantee.
+        unsafe { optional_string(value) }.ok_or_else(|| "a string value is NULL".to_string())
+    }
+}

@@ -1,0 +1,157 @@
+//! BearingRotor as an FMI model: [`Simulation`] behind the generic
+//! instance of `fmi2-export`. Every method hands the simulation's own
+//! error, which names the variable and the value, to the master's log.
+
+use fmi2_export::snapshot::{Reader, SnapshotError, Writer};
+use fmi2_export::Fmi2Model;
+
+use crate::generated::GUID;
+use crate::snapshot::FORMAT_VERSION;
+use crate::variables::{self as var, ValueReference, Variable};
+use crate::{SimError, Simulation};
+
+/// The simulation's own words.
+fn message(e: SimError) -> String {
+    e.to_string()
+}
+
+impl Fmi2Model for Simulation {
+    const GUID: &'static str = GUID;
+    const VARIABLES: &'static [Variable] = var::VARIABLES;
+    const STATE_MAGIC: &'static [u8; 8] = b"BRFMU2ST";
+    const STATE_VERSION: u32 = FORMAT_VERSION;
+    // Inputs are ramped linearly over a step (canInterpolateInputs).
+    const MAX_INPUT_DERIVATIVE_ORDER: i32 = 1;
+
+    fn instantiate() -> Simulation {
+        Simulation::new()
+    }
+
+    fn reset(&mut self) {
+        Simulation::reset(self);
+    }
+
+    fn time(&self) -> f64 {
+        Simulation::time(self)
+    }
+
+    /// The tolerance of fmi2SetupExperiment is the `solver.tolerance`
+    /// parameter.
+    fn set_tolerance(&mut self, tolerance: f64) -> Result<(), String> {
+        self.set_real(var::SOLVER_TOLERANCE, tolerance)
+            .map_err(message)
+    }
+
+    /// Checks the parameters together and puts the system at rest.
+    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
+        Simulation::initialize(self, start_time).map_err(message)
+    }
+
+    fn apply_parameters(&mut self) -> Result<(), String> {
+        Simulation::apply_parameters(self).map_err(message)
+    }
+
+    fn do_step(&mut self, step_size: f64) -> Result<(), String> {
+        Simulation::do_step(self, step_size).map_err(message)
+    }
+
+    fn step_report(&self) -> Option<String> {
+        Some(format!("t = {}: {:?}", self.time(), self.solver_stats()))
+    }
+
+    fn get_real(&self, vr: ValueReference) -> Result<f64, String> {
+        Simulation::get_real(self, vr).map_err(message)
+    }
+
+    fn set_real(&mut self, vr: ValueReference, value: f64) -> Result<(), String> {
+        Simulation::set_real(self, vr, value).map_err(message)
+    }
+
+    fn get_integer(&self, vr: ValueReference) -> Result<i32, String> {
+        Simulation::get_integer(self, vr).map_err(message)
+    }
+
+    fn set_integer(&mut self, vr: ValueReference, value: i32) -> Result<(), String> {
+        Simulation::set_integer(self, vr, value).map_err(message)
+    }
+
+    /// First derivatives of `shaft.speed`, `load.Fx` and `load.Fy` (the
+    /// layer has checked them); a derivative stays in effect until it is
+    /// set again, 0 holds the input.
+    fn set_input_derivatives(
+        &mut self,
+        derivatives: &[(ValueReference, i32, f64)],
+    ) -> Result<(), String> {
+        let (mut speed_rate, mut force_rate) = self.input_rates();
+        for &(vr, _order, value) in derivatives {
+            match vr {
+                var::SHAFT_SPEED => speed_rate = value,
+                var::LOAD_FX => force_rate[0] = value,
+                var::LOAD_FY => force_rate[1] = value,
+                _ => unreachable!("the inputs are shaft.speed, load.Fx and load.Fy"),
+            }
+        }
+        self.set_speed_rate(speed_rate).map_err(message)?;
+        self.set_force_rate(force_rate).map_err(message)
+    }
+
+    fn write_state(&self, w: &mut Writer) {
+        self.write_body(w);
+    }
+
+    fn read_state(r: &mut Reader) -> Result<Simulation, SnapshotError> {
+        Simulation::read_body(r)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use fmi2_export::state_machine::FmiState;
+    use fmi2_export::variable_access::{check_settable, lookup_typed};
+    use fmi2_export::variables::ValueType;
+
+    use super::*;
+
+    #[test]
+    fn settability_follows_causality_and_variability() {
+        let fixed = var::by_name("rotor.mass").unwrap();
+        let tunable = var::by_name("bearing1.outer.depth").unwrap();
+        let input = var::by_name("shaft.speed").unwrap();
+        let output = var::by_name("resonator1.ay").unwrap();
+        for state in [FmiState::Instantiated, FmiState::InitializationMode] {
+            assert!(check_settable(fixed, state).is_ok());
+            assert!(check_settable(tunable, state).is_ok());
+            assert!(check_settable(input, state).is_ok());
+            assert!(check_settable(output, state)
+                .unwrap_err()
+                .contains("resonator1.ay"));
+        }
+        let e = check_settable(fixed, FmiState::StepComplete).unwrap_err();
+        assert!(e.contains("rotor.mass") && e.contains("fixed"), "{e}");
+        assert!(check_settable(tunable, FmiState::StepComplete).is_ok());
+        assert!(check_settable(input, FmiState::StepComplete).is_ok());
+    }
+
+    #[test]
+    fn a_serialized_simulation_is_not_an_fmu_state() {
+        use fmi2_export::fmu_states::SavedInstance;
+        let mut simulation = Simulation::new();
+        simulation.initialize(0.25).unwrap();
+        assert_eq!(
+            SavedInstance::<Simulation>::from_bytes(&simulation.to_bytes(GUID)).unwrap_err(),
+            SnapshotError::WrongMagic
+        );
+    }
+
+    #[test]
+    fn unknown_and_mistyped_references_are_named() {
+        assert!(lookup_typed::<Simulation>(9999, ValueType::Real)
+            .unwrap_err()
+            .contains("9999"));
+        let e = lookup_typed::<Simulation>(var::BEARING_BALL_COUNT, ValueType::Real).unwrap_err();
+        assert!(
+            e.contains("bearing.ballCount") && e.contains("Integer"),
+            "{e}"
+        );
+    }
+}
