@@ -5,15 +5,16 @@ use std::fs::File;
 use std::io::Write;
 use std::path::Path;
 
-use bearing_rotor::generated;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
 
+use crate::fmus::FmuSpec;
+
 /// Where the FMI 2.0 standard puts the 64-bit Linux binary (section 2.3).
-pub fn binary_entry() -> String {
+pub fn binary_entry(spec: &FmuSpec) -> String {
     format!(
         "binaries/linux64/{}{}",
-        bearing_rotor::variables::MODEL_IDENTIFIER,
+        spec.model_identifier,
         std::env::consts::DLL_SUFFIX
     )
 }
@@ -23,7 +24,7 @@ pub const DOCUMENTATION_ENTRY: &str = "documentation/index.html";
 
 /// Writes the archive next to `fmu` and renames it into place, so that a
 /// failed run never leaves a half-written FMU behind.
-pub fn write_fmu(fmu: &Path, shared_library: &Path) -> Result<(), String> {
+pub fn write_fmu(spec: &FmuSpec, fmu: &Path, shared_library: &Path) -> Result<(), String> {
     let library = std::fs::read(shared_library)
         .map_err(|e| format!("cannot read {}: {e}", shared_library.display()))?;
     let dir = fmu.parent().expect("the FMU path has a directory");
@@ -39,13 +40,13 @@ pub fn write_fmu(fmu: &Path, shared_library: &Path) -> Result<(), String> {
     let entries: [(String, &[u8], SimpleFileOptions); 3] = [
         (
             MODEL_DESCRIPTION_ENTRY.to_string(),
-            generated::MODEL_DESCRIPTION_XML.as_bytes(),
+            spec.model_description_xml.as_bytes(),
             text,
         ),
-        (binary_entry(), &library, executable),
+        (binary_entry(spec), &library, executable),
         (
             DOCUMENTATION_ENTRY.to_string(),
-            generated::DOCUMENTATION_HTML.as_bytes(),
+            spec.documentation_html.as_bytes(),
             text,
         ),
     ];

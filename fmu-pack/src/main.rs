@@ -1,13 +1,15 @@
 //! `cargo run --release -p fmu-pack [-- --write-docs]`: builds the release
-//! cdylib, packs `target/fmu/BearingRotor.fmu`, reopens and checks it, and
-//! prints its path. With `--write-docs` it also refreshes
-//! `docs/VARIABLES.md` and the README's variable table from the variable table.
+//! cdylibs, packs `target/fmu/BearingRotor.fmu` and
+//! `target/fmu/Drivetrain.fmu`, reopens and checks them, and prints their
+//! paths. With `--write-docs` it also refreshes `docs/VARIABLES.md`, the
+//! README's variable table and `drivetrain/VARIABLES.md` from the variable
+//! tables.
 //!
-//! Everything the archive holds besides the library comes from the
-//! library crate's `generated` module, i.e. from the one generator in
-//! `build.rs`.
+//! Everything an archive holds besides the library comes from the model
+//! crate's `generated` module, i.e. from its build script (`fmu-build`).
 
 mod archive;
+mod fmus;
 mod library;
 mod verify;
 
@@ -32,23 +34,36 @@ fn target_dir(root: &Path) -> PathBuf {
     }
 }
 
-fn run(write_docs: bool) -> Result<PathBuf, String> {
+/// Writes `text` to `path` (relative to the workspace root), saying so.
+fn write_doc(root: &Path, path: &str, text: &str) -> Result<(), String> {
+    let path = root.join(path);
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    }
+    std::fs::write(&path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    eprintln!("fmu-pack: wrote {}", path.display());
+    Ok(())
+}
+
+fn run(write_docs: bool) -> Result<Vec<PathBuf>, String> {
     let root = workspace_root();
     let target = target_dir(&root);
-    let shared_library = library::build_release_cdylib(&root, &target)?;
-    let fmu = target.join("fmu").join(format!(
-        "{}.fmu",
-        bearing_rotor::variables::MODEL_IDENTIFIER
-    ));
-    archive::write_fmu(&fmu, &shared_library)?;
-    verify::check_fmu(&fmu)?;
+    let libraries = library::build_release_cdylibs(&root, &target, &fmus::ALL)?;
+    let mut written = Vec::new();
+    for (spec, shared_library) in fmus::ALL.iter().zip(&libraries) {
+        let fmu = target.join("fmu").join(spec.file_name());
+        archive::write_fmu(spec, &fmu, shared_library)?;
+        verify::check_fmu(spec, &fmu)?;
+        written.push(fmu);
+    }
     if write_docs {
-        let docs = root.join("docs").join("VARIABLES.md");
-        std::fs::create_dir_all(root.join("docs"))
-            .map_err(|e| format!("cannot create docs/: {e}"))?;
-        std::fs::write(&docs, generated::VARIABLES_MARKDOWN)
-            .map_err(|e| format!("cannot write {}: {e}", docs.display()))?;
-        eprintln!("fmu-pack: wrote {}", docs.display());
+        write_doc(
+            &root,
+            "drivetrain/VARIABLES.md",
+            drivetrain::generated::VARIABLES_MARKDOWN,
+        )?;
+        write_doc(&root, "docs/VARIABLES.md", generated::VARIABLES_MARKDOWN)?;
         let readme = root.join("README.md");
         let text = std::fs::read_to_string(&readme)
             .map_err(|e| format!("cannot read {}: {e}", readme.display()))?;
@@ -61,7 +76,7 @@ fn run(write_docs: bool) -> Result<PathBuf, String> {
             readme.display()
         );
     }
-    Ok(fmu)
+    Ok(written)
 }
 
 fn main() -> ExitCode {
@@ -75,8 +90,10 @@ fn main() -> ExitCode {
         }
     };
     match run(write_docs) {
-        Ok(path) => {
-            println!("{}", path.display());
+        Ok(paths) => {
+            for path in paths {
+                println!("{}", path.display());
+            }
             ExitCode::SUCCESS
         }
         Err(message) => {

@@ -4,11 +4,10 @@ use std::fs::File;
 use std::io::Read;
 use std::path::Path;
 
-use bearing_rotor::generated::GUID;
-use bearing_rotor::variables::{MODEL_IDENTIFIER, VARIABLES};
 use zip::{CompressionMethod, ZipArchive};
 
 use crate::archive::{binary_entry, DOCUMENTATION_ENTRY, MODEL_DESCRIPTION_ENTRY};
+use crate::fmus::FmuSpec;
 
 fn read_entry(archive: &mut ZipArchive<File>, name: &str) -> Result<Vec<u8>, String> {
     let mut entry = archive
@@ -29,7 +28,8 @@ fn read_entry(archive: &mut ZipArchive<File>, name: &str) -> Result<Vec<u8>, Str
 
 /// The model description parses, names this FMU and carries the GUID that
 /// is compiled into the library, and the documentation is there.
-pub fn check_fmu(fmu: &Path) -> Result<(), String> {
+pub fn check_fmu(spec: &FmuSpec, fmu: &Path) -> Result<(), String> {
+    let (guid, model_identifier) = (spec.guid, spec.model_identifier);
     let file = File::open(fmu).map_err(|e| format!("cannot reopen {}: {e}", fmu.display()))?;
     let mut archive =
         ZipArchive::new(file).map_err(|e| format!("{} is not a zip: {e}", fmu.display()))?;
@@ -45,9 +45,9 @@ pub fn check_fmu(fmu: &Path) -> Result<(), String> {
             "{MODEL_DESCRIPTION_ENTRY} is not an FMI 2.0 model description"
         ));
     }
-    if attribute("guid") != GUID {
+    if attribute("guid") != guid {
         return Err(format!(
-            "{MODEL_DESCRIPTION_ENTRY} has guid {}, the library {GUID}",
+            "{MODEL_DESCRIPTION_ENTRY} has guid {}, the library {guid}",
             attribute("guid")
         ));
     }
@@ -55,30 +55,30 @@ pub fn check_fmu(fmu: &Path) -> Result<(), String> {
         .children()
         .find(|n| n.has_tag_name("CoSimulation"))
         .ok_or("no CoSimulation element")?;
-    if co_simulation.attribute("modelIdentifier") != Some(MODEL_IDENTIFIER) {
+    if co_simulation.attribute("modelIdentifier") != Some(model_identifier) {
         return Err(format!(
-            "CoSimulation modelIdentifier is not {MODEL_IDENTIFIER}"
+            "CoSimulation modelIdentifier is not {model_identifier}"
         ));
     }
     let variables = root
         .descendants()
         .filter(|n| n.has_tag_name("ScalarVariable"))
         .count();
-    if variables != VARIABLES.len() {
+    if variables != spec.variable_count {
         return Err(format!(
             "{variables} ScalarVariables, the table has {}",
-            VARIABLES.len()
+            spec.variable_count
         ));
     }
-    let library = read_entry(&mut archive, &binary_entry())?;
-    if !library.windows(GUID.len()).any(|w| w == GUID.as_bytes()) {
+    let library = read_entry(&mut archive, &binary_entry(spec))?;
+    if !library.windows(guid.len()).any(|w| w == guid.as_bytes()) {
         return Err(format!(
-            "{} does not contain the GUID {GUID}",
-            binary_entry()
+            "{} does not contain the GUID {guid}",
+            binary_entry(spec)
         ));
     }
     let html = read_entry(&mut archive, DOCUMENTATION_ENTRY)?;
-    if !String::from_utf8_lossy(&html).contains(GUID) {
+    if !String::from_utf8_lossy(&html).contains(guid) {
         return Err(format!(
             "{DOCUMENTATION_ENTRY} does not describe this build"
         ));
@@ -90,6 +90,9 @@ pub fn check_fmu(fmu: &Path) -> Result<(), String> {
 mod tests {
     use super::*;
     use crate::archive::write_fmu;
+    use crate::fmus::{BEARING_ROTOR, DRIVETRAIN};
+
+    const GUID: &str = BEARING_ROTOR.guid;
 
     /// A scratch directory in the system temp directory, removed at the end.
     struct Scratch(std::path::PathBuf);
@@ -115,8 +118,8 @@ mod tests {
         let library = scratch.0.join("lib.so");
         std::fs::write(&library, format!("\x7fELF...{GUID}...")).unwrap();
         let fmu = scratch.0.join("Good.fmu");
-        write_fmu(&fmu, &library).unwrap();
-        check_fmu(&fmu).unwrap();
+        write_fmu(&BEARING_ROTOR, &fmu, &library).unwrap();
+        check_fmu(&BEARING_ROTOR, &fmu).unwrap();
     }
 
     #[test]
@@ -129,9 +132,20 @@ mod tests {
         )
         .unwrap();
         let fmu = scratch.0.join("Stale.fmu");
-        write_fmu(&fmu, &library).unwrap();
-        let e = check_fmu(&fmu).unwrap_err();
+        write_fmu(&BEARING_ROTOR, &fmu, &library).unwrap();
+        let e = check_fmu(&BEARING_ROTOR, &fmu).unwrap_err();
         assert!(e.contains("does not contain the GUID"), "{e}");
+    }
+
+    #[test]
+    fn an_fmu_checked_as_another_is_caught() {
+        let scratch = Scratch::new("other");
+        let library = scratch.0.join("lib.so");
+        std::fs::write(&library, format!("\x7fELF...{GUID}...")).unwrap();
+        let fmu = scratch.0.join("BearingRotor.fmu");
+        write_fmu(&BEARING_ROTOR, &fmu, &library).unwrap();
+        let e = check_fmu(&DRIVETRAIN, &fmu).unwrap_err();
+        assert!(e.contains("has guid"), "{e}");
     }
 
     #[test]
@@ -139,7 +153,7 @@ mod tests {
         let scratch = Scratch::new("nozip");
         let fmu = scratch.0.join("Broken.fmu");
         std::fs::write(&fmu, "not a zip").unwrap();
-        let e = check_fmu(&fmu).unwrap_err();
+        let e = check_fmu(&BEARING_ROTOR, &fmu).unwrap_err();
         assert!(e.contains("is not a zip"), "{e}");
     }
 }
