@@ -1,7 +1,8 @@
 //! `cargo run --release -p fmu-pack [-- --write-docs]`: builds the release
 //! cdylibs, packs `target/fmu/BearingRotor.fmu` and
-//! `target/fmu/Drivetrain.fmu`, reopens and checks them, and prints their
-//! paths. With `--write-docs` it also refreshes `docs/VARIABLES.md`, the
+//! `target/fmu/Drivetrain.fmu`, reopens and checks them, writes the run-up
+//! example's `examples/runup/SystemStructure.ssd` and packs it with both
+//! FMUs into `target/fmu/RunUp.ssp`, and prints the paths. With `--write-docs` it also refreshes `docs/VARIABLES.md`, the
 //! README's variable table and `drivetrain/VARIABLES.md` from the variable
 //! tables.
 //!
@@ -11,6 +12,7 @@
 mod archive;
 mod fmus;
 mod library;
+mod ssp;
 mod verify;
 
 use std::path::{Path, PathBuf};
@@ -57,6 +59,11 @@ fn run(write_docs: bool) -> Result<Vec<PathBuf>, String> {
         verify::check_fmu(spec, &fmu)?;
         written.push(fmu);
     }
+    let ssd = ssp::runup_ssd()?;
+    write_doc(&root, ssp::SSD_IN_REPOSITORY, &ssd)?;
+    let package = target.join("fmu").join(ssp::SSP_FILE);
+    ssp::write_ssp(&package, &ssd, &target.join("fmu"))?;
+    written.push(package);
     if write_docs {
         write_doc(
             &root,
