@@ -7,9 +7,6 @@
 //! and invokes [`fmi2_export::export_fmi2!`], which defines the exported
 //! `fmi2…` symbols of the cdylib here. modelDescription.xml comes from
 //! `build.rs`.
-// The standard's C names are kept as they are.
-#![allow(non_snake_case)]
-
 pub mod model;
 
 pub use fmi2_export::{log_category, types};

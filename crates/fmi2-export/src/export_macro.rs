@@ -8,18 +8,22 @@
 /// there the model type is known.
 ///
 /// Invoke it once per cdylib: two invocations would define every symbol
-/// twice.
+/// twice. Nor may two crates that invoke it be linked into one binary
+/// (their symbols clash); keep the invocation in a cdylib-only crate when
+/// the model crate is also used as a library elsewhere.
 #[macro_export]
 macro_rules! export_fmi2 {
     ($model:ty) => {
         /// `fmi2GetTypesPlatform`.
         #[no_mangle]
+        #[allow(non_snake_case)]
         pub extern "C" fn fmi2GetTypesPlatform() -> *const ::std::os::raw::c_char {
             $crate::exports::fmi2GetTypesPlatform()
         }
 
         /// `fmi2GetVersion`.
         #[no_mangle]
+        #[allow(non_snake_case)]
         pub extern "C" fn fmi2GetVersion() -> *const ::std::os::raw::c_char {
             $crate::exports::fmi2GetVersion()
         }
@@ -29,6 +33,7 @@ macro_rules! export_fmi2 {
         /// # Safety
         /// Every non-NULL pointer points to what the standard says.
         #[no_mangle]
+        #[allow(non_snake_case)]
         pub unsafe extern "C" fn fmi2Instantiate(
             instanceName: $crate::types::fmi2String,
             fmuType: $crate::types::fmi2Type,
@@ -56,6 +61,7 @@ macro_rules! export_fmi2 {
         /// # Safety
         /// `c` is NULL or a live instance, not used again afterwards.
         #[no_mangle]
+        #[allow(non_snake_case)]
         pub unsafe extern "C" fn fmi2FreeInstance(c: $crate::types::fmi2Component) {
             unsafe { $crate::exports::fmi2FreeInstance::<$model>(c) }
         }
@@ -66,6 +72,7 @@ macro_rules! export_fmi2 {
         /// `c` is NULL or a live instance; `categories` NULL or
         /// `nCategories` strings.
         #[no_mangle]
+        #[allow(non_snake_case)]
         pub unsafe extern "C" fn fmi2SetDebugLogging(
             c: $crate::types::fmi2Component,
             loggingOn: $crate::types::fmi2Boolean,
@@ -82,6 +89,7 @@ macro_rules! export_fmi2 {
         /// # Safety
         /// `c` is NULL or a live instance.
         #[no_mangle]
+        #[allow(non_snake_case)]
         pub unsafe extern "C" fn fmi2SetupExperiment(
             c: $crate::types::fmi2Component,
             toleranceDefined: $crate::types::fmi2Boolean,
@@ -130,6 +138,7 @@ macro_rules! export_fmi2 {
         /// # Safety
         /// `c` is NULL or a live instance; `FMUstate` NULL or valid.
         #[no_mangle]
+        #[allow(non_snake_case)]
         pub unsafe extern "C" fn fmi2GetFMUstate(
             c: $crate::types::fmi2Component,
             FMUstate: *mut $crate::types::fmi2FMUstate,
@@ -142,6 +151,7 @@ macro_rules! export_fmi2 {
         /// # Safety
         /// `c` is NULL or a live instance.
         #[no_mangle]
+        #[allow(non_snake_case)]
         pub unsafe extern "C" fn fmi2SetFMUstate(
             c: $crate::types::fmi2Component,
             FMUstate: $crate::types::fmi2FMUstate,
@@ -154,6 +164,7 @@ macro_rules! export_fmi2 {
         /// # Safety
         /// `c` is NULL or a live instance; `FMUstate` NULL or valid.
         #[no_mangle]
+        #[allow(non_snake_case)]
         pub unsafe extern "C" fn fmi2FreeFMUstate(
             c: $crate::types::fmi2Component,
             FMUstate: *mut $crate::types::fmi2FMUstate,
@@ -166,6 +177,7 @@ macro_rules! export_fmi2 {
         /// # Safety
         /// `c` is NULL or a live instance; `size` NULL or writable.
         #[no_mangle]
+        #[allow(non_snake_case)]
         pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
             c: $crate::types::fmi2Component,
             FMUstate: $crate::types::fmi2FMUstate,
@@ -180,6 +192,7 @@ macro_rules! export_fmi2 {
         /// `c` is NULL or a live instance; `serializedState` NULL or `size`
         /// writable bytes.
         #[no_mangle]
+        #[allow(non_snake_case)]
         pub unsafe extern "C" fn fmi2SerializeFMUstate(
             c: $crate::types::fmi2Component,
             FMUstate: $crate::types::fmi2FMUstate,
@@ -197,6 +210,7 @@ macro_rules! export_fmi2 {
         /// `c` is NULL or a live instance; `serializedState` NULL or `size`
         /// readable bytes; `FMUstate` NULL or valid.
         #[no_mangle]
+        #[allow(non_snake_case)]
         pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             c: $crate::types::fmi2Component,
             serializedState: *const $crate::types::fmi2Byte,
@@ -213,6 +227,7 @@ macro_rules! export_fmi2 {
         /// # Safety
         /// `c` is NULL or a live instance.
         #[no_mangle]
+        #[allow(non_snake_case)]
         pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
             c: $crate::types::fmi2Component,
             vUnknown_ref: *const $crate::types::fmi2ValueReference,
@@ -235,6 +250,7 @@ macro_rules! export_fmi2 {
         /// `c` is NULL or a live instance; `vr`, `order` and `value` hold
         /// `nvr` elements.
         #[no_mangle]
+        #[allow(non_snake_case)]
         pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
             c: $crate::types::fmi2Component,
             vr: *const $crate::types::fmi2ValueReference,
@@ -250,6 +266,7 @@ macro_rules! export_fmi2 {
         /// # Safety
         /// `c` is NULL or a live instance.
         #[no_mangle]
+        #[allow(non_snake_case)]
         pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
             c: $crate::types::fmi2Component,
             vr: *const $crate::types::fmi2ValueReference,
@@ -265,6 +282,7 @@ macro_rules! export_fmi2 {
         /// # Safety
         /// `c` is NULL or a live instance.
         #[no_mangle]
+        #[allow(non_snake_case)]
         pub unsafe extern "C" fn fmi2DoStep(
             c: $crate::types::fmi2Component,
             currentCommunicationPoint: $crate::types::fmi2Real,
@@ -290,6 +308,7 @@ macro_rules! export_fmi2 {
             /// # Safety
             /// `c` is NULL or a live instance.
             #[no_mangle]
+            #[allow(non_snake_case)]
             pub unsafe extern "C" fn $name(c: $crate::types::fmi2Component) -> $crate::types::fmi2Status {
                 unsafe { $crate::exports::$name::<$model>(c) }
             }
@@ -305,6 +324,7 @@ macro_rules! export_fmi2 {
             /// `c` is NULL or a live instance; `vr` and `value` hold `nvr`
             /// elements.
             #[no_mangle]
+            #[allow(non_snake_case)]
             pub unsafe extern "C" fn $get(
                 c: $crate::types::fmi2Component,
                 vr: *const $crate::types::fmi2ValueReference,
@@ -320,6 +340,7 @@ macro_rules! export_fmi2 {
             /// `c` is NULL or a live instance; `vr` and `value` hold `nvr`
             /// elements.
             #[no_mangle]
+            #[allow(non_snake_case)]
             pub unsafe extern "C" fn $set(
                 c: $crate::types::fmi2Component,
                 vr: *const $crate::types::fmi2ValueReference,
@@ -339,6 +360,7 @@ macro_rules! export_fmi2 {
             /// # Safety
             /// `c` is NULL or a live instance; `value` writable.
             #[no_mangle]
+            #[allow(non_snake_case)]
             pub unsafe extern "C" fn $name(
                 c: $crate::types::fmi2Component,
                 s: $crate::types::fmi2StatusKind,

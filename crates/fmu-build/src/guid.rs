@@ -28,3 +28,25 @@ pub fn guid_of(content: &str) -> String {
         &h[20..32]
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fnv1a_128_matches_the_published_parameters() {
+        // The empty input hashes to the offset basis.
+        assert_eq!(fnv1a_128(b""), 0x6c62272e07bb014262b821756295c58d);
+        assert_ne!(fnv1a_128(b"a"), fnv1a_128(b"b"));
+    }
+
+    #[test]
+    fn a_guid_is_spelled_as_usual_and_follows_the_content() {
+        let guid = guid_of("<fmiModelDescription/>");
+        assert_eq!(guid.len(), 38);
+        assert!(guid.starts_with('{') && guid.ends_with('}'));
+        assert_eq!(guid.matches('-').count(), 4);
+        assert_eq!(guid, guid_of("<fmiModelDescription/>"));
+        assert_ne!(guid, guid_of("<fmiModelDescription />"));
+    }
+}

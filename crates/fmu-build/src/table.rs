@@ -134,3 +134,39 @@ impl Table {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TABLE: &str = r#"{ "modelName": "M", "modelIdentifier": "M", "description": "d", "author": "a",
+        "units": { "s": { "s": 1 } },
+        "variables": [
+          { "name": "t0", "valueReference": 1, "type": "Real", "causality": "parameter",
+            "variability": "fixed", "start": 0.5, "unit": "s", "min": 0.0, "positive": true },
+          { "name": "y", "valueReference": 2, "type": "Real", "causality": "output",
+            "variability": "continuous", "initial": "calculated" } ] }"#;
+
+    #[test]
+    fn rows_come_back_typed() {
+        let table = Table::parse(TABLE);
+        assert_eq!(table.model_identifier, "M");
+        assert_eq!(table.rows.len(), 2);
+        assert!(table.rows[0].strictly_positive);
+        assert_eq!(table.rows[0].start, Some(0.5));
+        assert_eq!(table.rows[1].initial.as_deref(), Some("calculated"));
+        assert_eq!(table.used_units().count(), 1);
+    }
+
+    #[test]
+    #[should_panic(expected = "duplicate valueReference 1")]
+    fn a_duplicate_value_reference_fails_the_build() {
+        Table::parse(&TABLE.replace("\"valueReference\": 2", "\"valueReference\": 1"));
+    }
+
+    #[test]
+    #[should_panic(expected = "unit ms is not in 'units'")]
+    fn an_undefined_unit_fails_the_build() {
+        Table::parse(&TABLE.replace("\"unit\": \"s\"", "\"unit\": \"ms\""));
+    }
+}
