@@ -1,0 +1,74 @@
+//! Functions of capabilities this FMU does not offer (yet): directional
+//! derivatives (`providesDirectionalDerivative="false"`) and output
+//! derivatives (`maxOutputDerivativeOrder="0"`). They are exported all the same, as
+//! masters resolve every function of the interface when they load the
+//! library (fmpy and the `fmi` crate do); each one checks the state like any
+//! other and returns fmi2Error with the reason.
+
+use crate::guard::with_instance;
+use crate::model::Fmi2Model;
+use crate::state_machine::{self as allowed, Allowed};
+use crate::types::*;
+
+/// Refuses a call of a capability the modelDescription does not declare.
+///
+/// # Safety
+/// `c` is NULL or a live instance.
+unsafe fn not_offered<M: Fmi2Model>(
+    c: fmi2Component,
+    function: &'static str,
+    allowed: Allowed,
+    capability: &str,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, function, allowed, String::new, |_| {
+            Err(format!(
+                "not supported: the modelDescription.xml declares {capability}"
+            ))
+        })
+    }
+}
+
+/// `fmi2GetDirectionalDerivative`.
+///
+/// # Safety
+/// `c` is NULL or a live instance.
+pub unsafe fn fmi2GetDirectionalDerivative<M: Fmi2Model>(
+    c: fmi2Component,
+    _vUnknown_ref: *const fmi2ValueReference,
+    _nUnknown: usize,
+    _vKnown_ref: *const fmi2ValueReference,
+    _nKnown: usize,
+    _dvKnown: *const fmi2Real,
+    _dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        not_offered::<M>(
+            c,
+            "fmi2GetDirectionalDerivative",
+            allowed::GET_DIRECTIONAL_DERIVATIVE,
+            "providesDirectionalDerivative=\"false\"",
+        )
+    }
+}
+
+/// `fmi2GetRealOutputDerivatives`.
+///
+/// # Safety
+/// `c` is NULL or a live instance.
+pub unsafe fn fmi2GetRealOutputDerivatives<M: Fmi2Model>(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        not_offered::<M>(
+            c,
+            "fmi2GetRealOutputDerivatives",
+            allowed::GET_OUTPUT_DERIVATIVES,
+            "maxOutputDerivativeOrder=\"0\"",
+        )
+    }
+}
