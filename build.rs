@@ -23,6 +23,12 @@ mod log_category;
 mod model_description;
 #[path = "build/rust_constants.rs"]
 mod rust_constants;
+#[allow(dead_code)]
+#[path = "src/model/state_layout.rs"]
+mod state_layout;
+#[allow(dead_code)]
+#[path = "src/model/structure.rs"]
+mod structure;
 #[path = "build/table.rs"]
 mod table;
 
@@ -31,6 +37,8 @@ fn main() {
     println!("cargo:rerun-if-changed={}", table_path.display());
     println!("cargo:rerun-if-changed=build");
     println!("cargo:rerun-if-changed=src/fmi2/log_category.rs");
+    println!("cargo:rerun-if-changed=src/model/state_layout.rs");
+    println!("cargo:rerun-if-changed=src/model/structure.rs");
     let json = fs::read_to_string(table_path).expect("read modelDescription/variables.json");
     let table = table::Table::parse(&json);
     let version = env::var("CARGO_PKG_VERSION").expect("CARGO_PKG_VERSION");

@@ -5,6 +5,8 @@
 use std::fmt::Write as _;
 
 use crate::log_category::LogCategory;
+use crate::state_layout::STATE_COUNT;
+use crate::structure::{self, Dependencies, EVENT_INDICATOR_COUNT};
 use crate::table::{Row, Table};
 
 /// `DefaultExperiment` (FMI 2.0 section 2.2.5): 1 s at the 50 kHz output
@@ -35,7 +37,7 @@ fn xml_number(x: f64) -> String {
 }
 
 /// The attributes of the `<Real>` or `<Integer>` element of a row.
-fn type_attributes(row: &Row) -> String {
+fn type_attributes(table: &Table, row: &Row) -> String {
     let mut attributes = String::new();
     let integer = row.value_type == "Integer";
     if let Some(unit) = &row.unit {
@@ -64,10 +66,13 @@ fn type_attributes(row: &Row) -> String {
     if let Some(start) = row.start {
         let _ = write!(attributes, " start=\"{}\"", number(start));
     }
+    if let Some(k) = table.derivative_state(row) {
+        let _ = write!(attributes, " derivative=\"{}\"", table.state_index(k));
+    }
     attributes
 }
 
-fn scalar_variable(index: usize, row: &Row) -> String {
+fn scalar_variable(table: &Table, index: usize, row: &Row) -> String {
     let initial = match &row.initial {
         Some(initial) => format!(" initial=\"{initial}\""),
         None => String::new(),
@@ -80,7 +85,7 @@ fn scalar_variable(index: usize, row: &Row) -> String {
         row.causality,
         row.variability,
         row.value_type,
-        type_attributes(row),
+        type_attributes(table, row),
     )
 }
 
@@ -107,32 +112,74 @@ fn unit_definitions(table: &Table) -> String {
     xml
 }
 
-/// `ModelStructure` (FMI 2.0 section 2.2.8). Indices are 1-based positions
-/// in `ModelVariables`.
-///
-/// * `Outputs`: `dependencies=""`. A co-simulation FMU exposes no states, so
-///   the knowns an output could depend on directly are the inputs; every
-///   output is a function of the internal state alone (accelerations from the
-///   contact forces, positions and angles), so no input has direct
-///   feedthrough. The test `outputs_do_not_depend_directly_on_inputs` checks it.
-/// * `InitialUnknowns`: every output (they are `initial="calculated"`), with
-///   no `dependencies` attribute, meaning "depends on all knowns": at
-///   initialization they depend on the parameters through the model build.
-fn model_structure(table: &Table) -> String {
-    let output_indices: Vec<usize> = table
-        .rows
-        .iter()
-        .enumerate()
-        .filter(|(_, r)| r.causality == "output")
-        .map(|(i, _)| i + 1)
-        .collect();
-    let mut xml = String::from("  <ModelStructure>\n    <Outputs>\n");
-    for i in &output_indices {
-        let _ = writeln!(xml, "      <Unknown index=\"{i}\" dependencies=\"\"/>");
+/// The `dependencies` attribute value of `d`: the ScalarVariable indices
+/// of the states and inputs it names, ascending.
+fn dependency_list(table: &Table, d: Dependencies) -> String {
+    let mut indices: Vec<usize> = d.state_indices().map(|k| table.state_index(k)).collect();
+    for (bit, input) in [
+        (structure::INPUT_SPEED, "shaft.speed"),
+        (structure::INPUT_FORCE_X, "load.Fx"),
+        (structure::INPUT_FORCE_Y, "load.Fy"),
+    ] {
+        if d.inputs & bit != 0 {
+            indices.push(table.index_of(input));
+        }
     }
-    xml.push_str("    </Outputs>\n    <InitialUnknowns>\n");
+    indices.sort_unstable();
+    indices
+        .iter()
+        .map(|i| i.to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// `ModelStructure` (FMI 2.0 section 2.2.8). Indices are 1-based positions
+/// in `ModelVariables`; dependencies come from `model::structure`, the
+/// structure of Eq. 4 (a test checks the Jacobian's non-zeros against it).
+///
+/// * `Outputs`: each output with the continuous states it depends on
+///   (Model Exchange knowns are the inputs and the states). No output lists
+///   an input: no input has direct feedthrough (the test
+///   `outputs_do_not_depend_directly_on_inputs` checks it), so for
+///   Co-Simulation, where the states are internal, the outputs depend on no
+///   known at all.
+/// * `Derivatives`: every `der(x)`, in state order, with its states and inputs.
+/// * `InitialUnknowns`: the outputs, states and derivatives that are
+///   `initial="calculated"`, in index order, with no `dependencies`
+///   attribute, meaning "depends on all knowns": at initialization they
+///   depend on the parameters through the model build.
+fn model_structure(table: &Table) -> String {
+    let mut xml = String::from("  <ModelStructure>\n    <Outputs>\n");
+    for (i, row) in table.rows.iter().enumerate() {
+        if row.causality == "output" {
+            let d = structure::output(&row.name)
+                .unwrap_or_else(|| panic!("model::structure does not know output {}", row.name));
+            let _ = writeln!(
+                xml,
+                "      <Unknown index=\"{}\" dependencies=\"{}\"/>",
+                i + 1,
+                dependency_list(table, d)
+            );
+        }
+    }
+    xml.push_str("    </Outputs>\n    <Derivatives>\n");
+    for k in 0..STATE_COUNT {
+        let (i, _) = table
+            .rows
+            .iter()
+            .enumerate()
+            .find(|(_, r)| table.derivative_state(r) == Some(k))
+            .expect("every state has a derivative variable");
+        let _ = writeln!(
+            xml,
+            "      <Unknown index=\"{}\" dependencies=\"{}\"/>",
+            i + 1,
+            dependency_list(table, structure::derivative(k))
+        );
+    }
+    xml.push_str("    </Derivatives>\n    <InitialUnknowns>\n");
     let initial_unknowns = table.rows.iter().enumerate().filter(|(_, r)| {
-        r.causality == "output"
+        (r.causality == "output" || r.state.is_some() || r.derivative_of.is_some())
             && matches!(
                 r.initial.as_deref(),
                 None | Some("calculated") | Some("approx")
@@ -150,12 +197,20 @@ fn render(table: &Table, crate_version: &str, guid: &str) -> String {
     let mut xml = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         xml,
-        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{guid}\" description=\"{}\" author=\"{}\" version=\"{crate_version}\" generationTool=\"bearing-rotor {crate_version} (build.rs)\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">",
+        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{guid}\" description=\"{}\" author=\"{}\" version=\"{crate_version}\" generationTool=\"bearing-rotor {crate_version} (build.rs)\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"{EVENT_INDICATOR_COUNT}\">",
         xml_escape(&table.model_name),
         xml_escape(&table.description),
         xml_escape(&table.author),
     );
-    // Capabilities (FMI 2.0 section 4.3.1). Memory comes from Rust's
+    // Model Exchange capabilities (FMI 2.0 section 3.3.1): no discrete
+    // states, so fmi2CompletedIntegratorStep never asks for an event; the
+    // directional derivatives are the exact Jacobian of Eq. 4.
+    let _ = writeln!(
+        xml,
+        "  <ModelExchange modelIdentifier=\"{}\" needsExecutionTool=\"false\" completedIntegratorStepNotNeeded=\"true\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"true\"/>",
+        xml_escape(&table.model_identifier)
+    );
+    // Co-Simulation capabilities (FMI 2.0 section 4.3.1). Memory comes from Rust's
     // allocator, so the master's allocateMemory is never called.
     let _ = writeln!(
         xml,
@@ -179,7 +234,7 @@ fn render(table: &Table, crate_version: &str, guid: &str) -> String {
     );
     xml.push_str("  <ModelVariables>\n");
     for (i, row) in table.rows.iter().enumerate() {
-        xml.push_str(&scalar_variable(i + 1, row));
+        xml.push_str(&scalar_variable(table, i + 1, row));
     }
     xml.push_str("  </ModelVariables>\n");
     xml.push_str(&model_structure(table));

@@ -25,6 +25,10 @@ pub struct Row {
     pub max: Option<f64>,
     pub strictly_positive: bool,
     pub description: String,
+    /// The index in the model's state vector, for a continuous state.
+    pub state: Option<usize>,
+    /// The name of the state this variable is the derivative of.
+    pub derivative_of: Option<String>,
 }
 
 /// The whole table.
@@ -93,6 +97,10 @@ impl Table {
                     max: v.get("max").and_then(Value::as_f64),
                     strictly_positive: v.get("positive").and_then(Value::as_bool).unwrap_or(false),
                     description: optional_text(v, "description").unwrap_or_default(),
+                    state: v
+                        .get("state")
+                        .map(|k| k.as_u64().expect("state must be a state-vector index") as usize),
+                    derivative_of: optional_text(v, "derivativeOf"),
                 };
                 assert!(
                     seen_vr.insert(row.value_reference),
@@ -113,7 +121,8 @@ impl Table {
                 }
                 row
             })
-            .collect();
+            .collect::<Vec<Row>>();
+        check_states(&rows);
         Table {
             model_name: text(&root, "modelName"),
             model_identifier: text(&root, "modelIdentifier"),
@@ -124,6 +133,33 @@ impl Table {
         }
     }
 
+    /// The ScalarVariable index (1-based) of the variable named `name`.
+    pub fn index_of(&self, name: &str) -> usize {
+        1 + self
+            .rows
+            .iter()
+            .position(|r| r.name == name)
+            .unwrap_or_else(|| panic!("variables.json has no variable {name}"))
+    }
+
+    /// The ScalarVariable index of state k.
+    pub fn state_index(&self, k: usize) -> usize {
+        1 + self
+            .rows
+            .iter()
+            .position(|r| r.state == Some(k))
+            .expect("every state has a variable")
+    }
+
+    /// The state-vector index that row `row` is the derivative of.
+    pub fn derivative_state(&self, row: &Row) -> Option<usize> {
+        let of = row.derivative_of.as_deref()?;
+        self.rows
+            .iter()
+            .find(|r| r.name == of)
+            .and_then(|r| r.state)
+    }
+
     /// The units that some variable uses, sorted by name (serde_json keeps
     /// object keys sorted), so the XML does not depend on the file order.
     pub fn used_units(&self) -> impl Iterator<Item = &Unit> {
@@ -132,5 +168,39 @@ impl Table {
                 .iter()
                 .any(|r| r.unit.as_deref() == Some(u.name.as_str()))
         })
+    }
+}
+
+/// Every state of `state_layout` has exactly one variable, named as
+/// `STATE_NAMES` says, and one derivative variable `der(name)`.
+fn check_states(rows: &[Row]) {
+    use crate::state_layout::{STATE_COUNT, STATE_NAMES};
+    for (k, &name) in STATE_NAMES.iter().enumerate() {
+        let states: Vec<&Row> = rows.iter().filter(|r| r.state == Some(k)).collect();
+        assert!(
+            states.len() == 1,
+            "state {k} must have exactly one variable"
+        );
+        assert_eq!(states[0].name, name, "the variable of state {k}");
+        let derivatives = rows
+            .iter()
+            .filter(|r| r.derivative_of.as_deref() == Some(name))
+            .count();
+        assert!(derivatives == 1, "state {name} must have one derivative");
+    }
+    for r in rows {
+        assert!(
+            r.state.is_none_or(|k| k < STATE_COUNT),
+            "{}: state index",
+            r.name
+        );
+        if let Some(of) = &r.derivative_of {
+            assert_eq!(
+                r.name,
+                format!("der({of})"),
+                "derivative names follow der(x)"
+            );
+            assert!(r.causality == "local", "{}: derivatives are local", r.name);
+        }
     }
 }

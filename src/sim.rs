@@ -4,6 +4,7 @@
 
 use std::fmt;
 
+mod model_exchange;
 mod snapshot;
 
 use crate::model::parameters::Parameters;
@@ -27,6 +28,9 @@ pub enum SimError {
     },
     /// The variable cannot be set (an output).
     NotSettable { name: &'static str },
+    /// A continuous state or state derivative: set only through the
+    /// Model Exchange state vector.
+    LocalNotSettable { name: &'static str },
     /// The value is outside what the variable accepts; the message says why.
     InvalidValue {
         name: &'static str,
@@ -48,6 +52,10 @@ impl fmt::Display for SimError {
             SimError::UnknownName(name) => write!(f, "unknown variable name '{name}'"),
             SimError::WrongType { name, expected } => write!(f, "{name} is of type {expected:?}"),
             SimError::NotSettable { name } => write!(f, "{name} is an output and cannot be set"),
+            SimError::LocalNotSettable { name } => write!(
+                f,
+                "{name} is a continuous state or state derivative and cannot be set as a variable (Model Exchange sets the states with fmi2SetContinuousStates)"
+            ),
             SimError::InvalidValue { reason, .. } => write!(f, "{reason}"),
             SimError::InvalidParameters(reason) => write!(f, "invalid parameters: {reason}"),
             SimError::InvalidStepSize(h) => write!(
@@ -413,6 +421,9 @@ impl Simulation {
         if v.causality == Causality::Output {
             return Err(SimError::NotSettable { name: v.name });
         }
+        if v.causality == Causality::Local {
+            return Err(SimError::LocalNotSettable { name: v.name });
+        }
         v.check_value(value)
             .map_err(|reason| SimError::InvalidValue {
                 name: v.name,
@@ -446,8 +457,15 @@ impl Simulation {
 
     fn value(&self, v: &'static Variable) -> f64 {
         let vr = v.value_reference;
+        if let Some(k) = v.state {
+            return self.state[k];
+        }
+        if let Some(k) = v.derivative_of {
+            return self.state_derivative(k);
+        }
         match v.causality {
             Causality::Output => output_value(&self.outputs, vr),
+            Causality::Local => unreachable!("the local variables are states and derivatives"),
             Causality::Input => match vr {
                 var::SHAFT_SPEED => self.inputs.speed_rad_s,
                 var::LOAD_FX => self.inputs.force_n[0],
@@ -566,7 +584,7 @@ mod tests {
             if let Some(start) = v.start {
                 assert_eq!(value, start, "{}", v.name);
             }
-            if v.causality != Causality::Output {
+            if matches!(v.causality, Causality::Parameter | Causality::Input) {
                 let probe = match v.value_type {
                     ValueType::Integer => start_or(v, 9.0),
                     _ => v

@@ -55,6 +55,11 @@ pub struct Variable {
     pub strictly_positive: bool,
     pub unit: &'static str,
     pub description: &'static str,
+    /// For a continuous state: its index in the model's state vector
+    /// (`model::state`).
+    pub state: Option<usize>,
+    /// For a state derivative `der(x)`: the state-vector index of x.
+    pub derivative_of: Option<usize>,
 }
 
 impl Variable {
@@ -105,6 +110,22 @@ pub fn by_value_reference(vr: ValueReference) -> Option<&'static Variable> {
 /// The variable with this name, if any.
 pub fn by_name(name: &str) -> Option<&'static Variable> {
     VARIABLES.iter().find(|v| v.name == name)
+}
+
+/// The variable of state k (`model::state`).
+pub fn of_state(k: usize) -> &'static Variable {
+    VARIABLES
+        .iter()
+        .find(|v| v.state == Some(k))
+        .expect("build.rs checks that every state has a variable")
+}
+
+/// The variable `der(x)` of state k.
+pub fn derivative_of_state(k: usize) -> &'static Variable {
+    VARIABLES
+        .iter()
+        .find(|v| v.derivative_of == Some(k))
+        .expect("build.rs checks that every state has a derivative variable")
 }
 
 /// The output variables, in table order (the CSV columns).

@@ -6,6 +6,7 @@ use std::str::FromStr;
 
 use bearing_rotor::fmi2::log_category::LogCategory;
 use bearing_rotor::generated::{GUID, MODEL_DESCRIPTION_XML, VARIABLES_MARKDOWN};
+use bearing_rotor::model::state::{STATE_COUNT, STATE_NAMES};
 use bearing_rotor::variables::{self as var, Causality};
 use bearing_rotor::Simulation;
 use fmi::schema::fmi2::Fmi2ModelDescription;
@@ -21,7 +22,10 @@ fn header_and_capabilities() {
     assert_eq!(md.model_name, "BearingRotor");
     assert_eq!(md.guid, GUID);
     assert_eq!(md.variable_naming_convention.as_deref(), Some("structured"));
-    assert_eq!(md.number_of_event_indicators, Some(0));
+    assert_eq!(
+        md.number_of_event_indicators,
+        Some(bearing_rotor::model::EVENT_INDICATOR_COUNT as u32)
+    );
     assert_eq!(
         md.generation_tool.as_deref(),
         Some(concat!(
@@ -30,9 +34,18 @@ fn header_and_capabilities() {
             " (build.rs)"
         ))
     );
-    assert!(
-        md.model_exchange.is_none(),
-        "Model Exchange is not offered yet"
+    let me = md
+        .model_exchange
+        .as_ref()
+        .expect("Model Exchange is offered");
+    assert_eq!(me.model_identifier, "BearingRotor");
+    assert!(MODEL_DESCRIPTION_XML.contains("completedIntegratorStepNotNeeded=\"true\""));
+    assert_eq!(
+        MODEL_DESCRIPTION_XML
+            .matches("providesDirectionalDerivative=\"true\"")
+            .count(),
+        1,
+        "Model Exchange provides directional derivatives, Co-Simulation does not"
     );
     let cs = md.co_simulation.as_ref().unwrap();
     assert_eq!(cs.model_identifier, "BearingRotor");
@@ -98,6 +111,11 @@ fn log_categories_are_those_of_the_fmu() {
     assert_eq!(names, ours);
 }
 
+/// The 1-based ScalarVariable index of a variable.
+fn index_of(name: &str) -> u32 {
+    1 + var::VARIABLES.iter().position(|v| v.name == name).unwrap() as u32
+}
+
 #[test]
 fn model_structure_lists_the_outputs_without_direct_feedthrough() {
     let md = parsed();
@@ -112,17 +130,90 @@ fn model_structure_lists_the_outputs_without_direct_feedthrough() {
         outputs.iter().map(|u| u.index).collect::<Vec<_>>(),
         output_indices
     );
-    assert!(outputs.iter().all(|u| u.dependencies.is_empty()));
+    let inputs: Vec<u32> = ["shaft.speed", "load.Fx", "load.Fy"].map(index_of).to_vec();
+    let states: Vec<u32> = (0..STATE_COUNT)
+        .map(|k| index_of(var::of_state(k).name))
+        .collect();
+    for u in outputs {
+        // Model Exchange: states only; no input has direct feedthrough, so
+        // for Co-Simulation an output depends on no known.
+        assert!(!u.dependencies.is_empty(), "{u:?}");
+        assert!(u.dependencies.iter().all(|d| states.contains(d)), "{u:?}");
+        assert!(u.dependencies.iter().all(|d| !inputs.contains(d)), "{u:?}");
+    }
+    let resonator = outputs
+        .iter()
+        .find(|u| u.index == index_of("resonator1.ay"))
+        .unwrap();
+    assert_eq!(
+        resonator.dependencies,
+        [
+            index_of("resonator1.deflection"),
+            index_of("resonator1.deflectionRate")
+        ]
+    );
+    // InitialUnknowns: the calculated outputs, states and derivatives, in
+    // index order, with no `dependencies` attribute ("depends on all knowns").
     let initial = &md.model_structure.initial_unknowns.unknowns;
+    let expected: Vec<u32> = var::VARIABLES
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| {
+            v.causality == Causality::Output || v.state.is_some() || v.derivative_of.is_some()
+        })
+        .map(|(i, _)| i as u32 + 1)
+        .collect();
     assert_eq!(
         initial.iter().map(|u| u.index).collect::<Vec<_>>(),
-        output_indices
+        expected
     );
-    // No `dependencies` attribute: "depends on all knowns" at initialization.
-    assert_eq!(
-        MODEL_DESCRIPTION_XML.matches("dependencies=\"\"").count(),
-        output_indices.len()
-    );
+    assert!(initial.iter().all(|u| u.dependencies.is_empty()));
+}
+
+/// `ModelStructure/Derivatives`: der(x) of every state in state order, each
+/// a `derivative=` of its state, with the dependencies of Eq. 4.
+#[test]
+fn derivatives_point_at_their_states() {
+    let md = parsed();
+    let derivatives = &md.model_structure.derivatives.unknowns;
+    assert_eq!(derivatives.len(), STATE_COUNT);
+    let variables = &md.model_variables.variables;
+    for (k, u) in derivatives.iter().enumerate() {
+        let v = &variables[u.index as usize - 1];
+        assert_eq!(v.name, format!("der({})", STATE_NAMES[k]));
+        let state_index = index_of(STATE_NAMES[k]);
+        assert!(
+            MODEL_DESCRIPTION_XML.contains(&format!(
+                "valueReference=\"{}\"",
+                var::derivative_of_state(k).value_reference
+            )),
+            "{}",
+            v.name
+        );
+        let element = MODEL_DESCRIPTION_XML
+            .split("<ScalarVariable")
+            .find(|e| e.contains(&format!("name=\"{}\"", v.name)))
+            .unwrap();
+        assert!(
+            element.contains(&format!("derivative=\"{state_index}\"")),
+            "{element}"
+        );
+    }
+    // dx_s/dt = v_x; the rotor's acceleration depends on both pedestals,
+    // the angles and the speed and load inputs.
+    assert_eq!(derivatives[0].dependencies, [index_of("rotor.vx")]);
+    let rotor_ax = &derivatives[8].dependencies;
+    for name in [
+        "pedestal2.y",
+        "cage.angle",
+        "shaft.angle",
+        "shaft.speed",
+        "load.Fx",
+    ] {
+        assert!(rotor_ax.contains(&index_of(name)), "{name}: {rotor_ax:?}");
+    }
+    assert!(!rotor_ax.contains(&index_of("load.Fy")));
+    assert_eq!(derivatives[17].dependencies, [index_of("shaft.speed")]);
 }
 
 /// What `dependencies=""` claims: changing the inputs alone leaves every

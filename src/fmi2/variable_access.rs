@@ -29,9 +29,11 @@ pub fn lookup_typed(vr: ValueReference, call_type: ValueType) -> Result<&'static
 /// * between steps: inputs and tunable parameters only.
 pub fn check_settable(v: &Variable, state: FmiState) -> Result<(), String> {
     match (v.causality, state) {
-        (Causality::Output | Causality::Local, _) => {
-            Err(format!("{} is an output and cannot be set", v.name))
-        }
+        (Causality::Output, _) => Err(format!("{} is an output and cannot be set", v.name)),
+        (Causality::Local, _) => Err(format!(
+            "{} is a continuous state or state derivative and cannot be set with fmi2SetReal",
+            v.name
+        )),
         (_, FmiState::Instantiated | FmiState::InitializationMode) => Ok(()),
         (Causality::Input, FmiState::StepComplete) => Ok(()),
         (Causality::Parameter, FmiState::StepComplete) if v.variability == Variability::Tunable => {

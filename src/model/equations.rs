@@ -106,13 +106,13 @@ pub struct Outputs {
 /// it allocates nothing.
 #[derive(Debug, Clone)]
 pub struct Model {
-    params: Parameters,
-    cage_ratio: f64,
-    balls: BallSet,
+    pub(super) params: Parameters,
+    pub(super) cage_ratio: f64,
+    pub(super) balls: BallSet,
     defects: [ActiveDefect; 4],
     defect_count: usize,
     /// m_u e_u [kg m].
-    unbalance: f64,
+    pub(super) unbalance: f64,
 }
 
 impl Model {
@@ -169,7 +169,7 @@ impl Model {
     /// Ball 0's angle past the leading edge of `d`, in [0, 2π), and its
     /// rate and acceleration, all relative to the race carrying the defect.
     #[inline]
-    fn relative_motion(
+    pub(super) fn relative_motion(
         &self,
         d: &ActiveDefect,
         y: &State,
@@ -192,7 +192,7 @@ impl Model {
 
     /// The balls over each bearing's defects (outer, inner) at state y.
     #[inline]
-    fn defect_windows(&self, y: &State) -> [[DefectWindow; 2]; 2] {
+    pub(super) fn defect_windows(&self, y: &State) -> [[DefectWindow; 2]; 2] {
         let mut windows = [[DefectWindow::EMPTY; 2]; 2];
         for d in self.active_defects() {
             let slot = match d.race {
@@ -403,16 +403,30 @@ impl Model {
         eps: f64,
         horizon: f64,
     ) -> Option<f64> {
-        let window = self.balls.window(&d.defect, motion.angle);
+        let forward = motion.rate > 0.0 || (motion.rate == 0.0 && motion.acceleration > 0.0);
+        // A step that ended on a leading edge may leave the ball a rounding
+        // error short of it, outside the defect: look at the balls as if a
+        // little further on, so that the switch just past the edge is not
+        // stepped over, and measure from their true angles.
+        let spacing = self.balls.spacing_rad();
+        let past_lattice = motion.angle - spacing * super::angle::floor(motion.angle / spacing);
+        let shift = if forward && spacing - past_lattice < eps {
+            eps
+        } else {
+            0.0
+        };
+        let window = self
+            .balls
+            .window(&d.defect, wrap_to_turn(motion.angle + shift));
         let mut inside = window.balls_with_angles().peekable();
         inside.peek()?;
         let geometry = &self.params.bearing;
         let i = d.bearing;
         let relative = [y[ROTOR_X] - y[PEDESTAL_X[i]], y[ROTOR_Y] - y[PEDESTAL_Y[i]]];
         let (s, c) = y[CAGE_ANGLE].sin_cos();
-        let forward = motion.rate > 0.0 || (motion.rate == 0.0 && motion.acceleration > 0.0);
         let mut best: Option<f64> = None;
         for (j, u) in inside {
+            let u = u - shift;
             let (cj, sj) = self.balls.direction((c, s), j);
             let nominal = relative[0] * cj + relative[1] * sj - geometry.clearance_m;
             let Some((lost, regained)) =

@@ -6,13 +6,19 @@ pub mod ball_set;
 pub mod contact;
 pub mod defect_edges;
 pub mod equations;
+pub mod event_indicators;
+pub mod jacobian;
 pub mod kinematics;
 pub mod parameters;
 pub mod state;
+pub mod state_layout;
+pub mod structure;
 
 pub use contact::BallLoads;
 pub use defect_edges::EdgeCrossing;
 pub use equations::{ActiveDefect, BearingForces, Inputs, Model, Outputs, Race};
+pub use event_indicators::{IndicatorKind, EVENT_INDICATOR_COUNT};
+pub use jacobian::Jacobian;
 pub use kinematics::{cage_speed_ratio, FaultFrequencies};
 pub use parameters::{
     BearingGeometry, Defect, ParameterError, Parameters, RaceDefects, Rotor, Support, MAX_BALLS,

@@ -162,7 +162,7 @@ impl Simulation {
 fn settable_variables() -> impl Iterator<Item = &'static var::Variable> {
     var::VARIABLES
         .iter()
-        .filter(|v| v.causality != Causality::Output)
+        .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input))
 }
 
 fn finite(value: f64, what: &str) -> Result<f64, SnapshotError> {

@@ -1,0 +1,205 @@
+//! Event indicators for Model Exchange (FMI 2.0 section 3.1: state events
+//! where an indicator z_j changes sign): continuous functions of the state
+//! whose zero crossings are exactly the points where the co-simulation
+//! solver ends a step ([`Model::next_defect_edge`]), so that a master's
+//! integrator with root finding never carries a ball across a defect edge
+//! or across the near-step of its contact force inside one step.
+//!
+//! Three indicators for each of the four possible defects (bearing 1
+//! outer, bearing 1 inner, bearing 2 outer, bearing 2 inner), always
+//! [`EVENT_INDICATOR_COUNT`] of them; a defect of depth 0 gives the
+//! constant 1 for its three.
+//!
+//! * **Leading edge** `sin(N_b u/2)`, with u = θ_c − θ_d (outer race) or
+//!   θ_c − φ_s − φ_i (inner race) unwrapped: zero exactly when some ball j
+//!   sits on the leading edge, u + 2π j/N_b = 0 mod 2π (the lattice of
+//!   `defect_edges`), with slope N_b/2 · du/dt there, smooth everywhere.
+//! * **Trailing edge** `sin(N_b (u − φ_d)/2)`: the same for the trailing edge.
+//! * **Contact** the contact deformation δ_j (Eqs. 1-2, both races' dips)
+//!   of the ball over the defect, so zero where it loses or regains contact
+//!   ([`EdgeCrossing::ContactSwitch`](super::EdgeCrossing::ContactSwitch)).
+//!   Between two balls' passages it blends linearly from the deformation
+//!   of the ball that left to that of the ball coming next; both ends
+//!   have zero dip, so the indicator is continuous. It can change sign in
+//!   that gap only when one of the two balls is loaded and the other is
+//!   not (the defect near the edge of the load zone): a harmless extra
+//!   event. For a defect at least as wide as the ball spacing (several
+//!   balls over it at once) it follows the ball that entered last and
+//!   jumps when the next one enters: piecewise continuous, as section 3.1
+//!   allows.
+
+use super::angle::floor;
+use super::equations::{ActiveDefect, Model, Race};
+use super::state::*;
+
+pub use super::structure::{EVENT_INDICATOR_COUNT, INDICATORS_PER_DEFECT};
+
+/// What an indicator marks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum IndicatorKind {
+    /// Some ball on the leading edge (an entry when the balls move forward
+    /// over the defect, as over an outer-race one; an exit over an
+    /// inner-race one, which the balls pass backwards).
+    LeadingEdge,
+    /// Some ball on the trailing edge.
+    TrailingEdge,
+    /// The ball over the defect loses or regains contact.
+    Contact,
+}
+
+/// The defect slot (0: bearing 1 outer, 1: bearing 1 inner, 2: bearing 2
+/// outer, 3: bearing 2 inner) and kind of indicator `k`.
+pub fn indicator_of(k: usize) -> (usize, IndicatorKind) {
+    let kind = match k % INDICATORS_PER_DEFECT {
+        0 => IndicatorKind::LeadingEdge,
+        1 => IndicatorKind::TrailingEdge,
+        _ => IndicatorKind::Contact,
+    };
+    (k / INDICATORS_PER_DEFECT, kind)
+}
+
+/// The slot of a defect in the indicator vector.
+fn slot(d: &ActiveDefect) -> usize {
+    2 * d.bearing
+        + match d.race {
+            Race::Outer => 0,
+            Race::Inner => 1,
+        }
+}
+
+impl Model {
+    /// The event indicators at state `y` (see the module documentation).
+    pub fn event_indicators(&self, y: &State, z: &mut [f64; EVENT_INDICATOR_COUNT]) {
+        z.fill(1.0);
+        let n = self.balls.count() as f64;
+        for d in self.active_defects() {
+            let base = INDICATORS_PER_DEFECT * slot(d);
+            let unwrapped = match d.race {
+                Race::Outer => y[CAGE_ANGLE] - d.defect.angle_rad,
+                Race::Inner => y[CAGE_ANGLE] - y[SHAFT_ANGLE] - d.defect.angle_rad,
+            };
+            z[base] = (0.5 * n * unwrapped).sin();
+            z[base + 1] = (0.5 * n * (unwrapped - d.defect.width_rad)).sin();
+            z[base + 2] = self.contact_indicator(d, y);
+        }
+    }
+
+    /// The contact indicator of defect `d`.
+    fn contact_indicator(&self, d: &ActiveDefect, y: &State) -> f64 {
+        let count = self.balls.count();
+        let spacing = self.balls.spacing_rad();
+        let u = self.relative_motion(d, y, 0.0, 0.0).angle;
+        // Ball `last` sits at v = u mod spacing past the leading edge: the
+        // one that entered last; ball `next` at v − spacing enters next.
+        let q = floor(u / spacing);
+        let v = (u - q * spacing).clamp(0.0, spacing);
+        let last = (count - (q as usize).min(count - 1)) % count;
+        let next = (last + count - 1) % count;
+        let windows = self.defect_windows(y)[d.bearing];
+        let deformation = |j: usize| {
+            let i = d.bearing;
+            let relative = [y[ROTOR_X] - y[PEDESTAL_X[i]], y[ROTOR_Y] - y[PEDESTAL_Y[i]]];
+            let (s, c) = y[CAGE_ANGLE].sin_cos();
+            let (cj, sj) = self.balls.direction((c, s), j);
+            relative[0] * cj + relative[1] * sj
+                - self.params.bearing.clearance_m
+                - windows[0].clearance(j)
+                - windows[1].clearance(j)
+        };
+        let width = d.defect.width_rad;
+        if v < width || width >= spacing {
+            return deformation(last);
+        }
+        let w = (v - width) / (spacing - width);
+        (1.0 - w) * deformation(last) + w * deformation(next)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::angle::wrap_to_turn;
+    use crate::Simulation;
+    use std::f64::consts::TAU;
+
+    fn weight_outer() -> Model {
+        let mut sim = Simulation::new();
+        sim.set_by_name("unbalance.mass", 0.0).unwrap();
+        sim.model().unwrap().clone()
+    }
+
+    #[test]
+    fn absent_defects_give_constant_indicators() {
+        let model = weight_outer();
+        let mut z = [0.0; EVENT_INDICATOR_COUNT];
+        let mut y = State::zeros();
+        y[CAGE_ANGLE] = 1.234;
+        model.event_indicators(&y, &mut z);
+        assert!(z[3..].iter().all(|&x| x == 1.0), "{z:?}");
+        assert!(z[0] != 1.0 && z[1] != 1.0);
+        assert_eq!(indicator_of(5), (1, IndicatorKind::Contact));
+        assert_eq!(indicator_of(6), (2, IndicatorKind::LeadingEdge));
+    }
+
+    #[test]
+    fn entry_and_exit_vanish_on_the_edges() {
+        let model = weight_outer();
+        let d = model.active_defects()[0];
+        let balls = model.balls.count();
+        let mut z = [0.0; EVENT_INDICATOR_COUNT];
+        let mut y = State::zeros();
+        for j in 0..balls {
+            let offset = TAU * j as f64 / balls as f64;
+            // Ball j on the leading edge, then on the trailing edge.
+            y[CAGE_ANGLE] = d.defect.angle_rad - offset + 3.0 * TAU;
+            model.event_indicators(&y, &mut z);
+            assert!(z[0].abs() < 1e-12 && z[1].abs() > 1e-4, "{j}: {z:?}");
+            y[CAGE_ANGLE] += d.defect.width_rad;
+            model.event_indicators(&y, &mut z);
+            assert!(z[1].abs() < 1e-12 && z[0].abs() > 1e-4, "{j}: {z:?}");
+        }
+    }
+
+    /// Sweeping the cage angle over a turn with a loaded rotor: the contact
+    /// indicator has no jump (steps of the sweep change it by little), and
+    /// it changes sign exactly where the force of the ball over the defect
+    /// switches.
+    #[test]
+    fn the_contact_indicator_is_continuous_and_marks_the_switches() {
+        let model = weight_outer();
+        let d = model.active_defects()[0];
+        let mut y = State::zeros();
+        y[ROTOR_Y] = -1.3e-5;
+        let mut z = [0.0; EVENT_INDICATOR_COUNT];
+        let n = 2_000_000;
+        let mut previous: Option<f64> = None;
+        let mut crossings = 0;
+        let mut largest_jump: f64 = 0.0;
+        for k in 0..=n {
+            y[CAGE_ANGLE] = d.defect.angle_rad - 0.3 + TAU * k as f64 / n as f64;
+            model.event_indicators(&y, &mut z);
+            if let Some(p) = previous {
+                largest_jump = largest_jump.max((z[2] - p).abs());
+                if (p > 0.0) != (z[2] > 0.0) {
+                    crossings += 1;
+                    // Within the defect of some ball: the dip is what unloads it.
+                    let u = y[CAGE_ANGLE] - d.defect.angle_rad;
+                    let spacing = TAU / 8.0;
+                    let r = wrap_to_turn(u) % spacing;
+                    assert!(r < d.defect.width_rad, "crossing outside the defect at {u}");
+                }
+            }
+            previous = Some(z[2]);
+        }
+        // Each of the 8 balls passes the defect, near the bottom of the load
+        // zone, loaded: it loses and regains contact there.
+        assert_eq!(crossings, 16);
+        // A 1 mm dip swept in 3e-6 rad steps: at most h π/φ_d · step.
+        let step = TAU / n as f64;
+        assert!(
+            largest_jump
+                <= 1.01 * d.defect.depth_m * std::f64::consts::PI / d.defect.width_rad * step,
+            "{largest_jump}"
+        );
+    }
+}

@@ -1,0 +1,322 @@
+//! The exact Jacobian of the right-hand side of Eq. 4 with respect to the
+//! 18 states and the three inputs, for `fmi2GetDirectionalDerivative`.
+//!
+//! The contact forces are where it is not trivial. With Eq. 1-2
+//! δ_j = r·e_j − c_r − Σ_races h sin(π u_j/φ_d) and Eq. 3
+//! F_b = Σ_j Q(δ_j) e_j, Q = K_c δ^{3/2} (δ > 0), e_j = (cos θ_j, sin θ_j),
+//! r the rotor displacement relative to the pedestal:
+//!
+//! * ∂F_b/∂r = Σ_j Q′(δ_j) e_j e_jᵀ with Q′ = (3/2) K_c δ^{1/2} (0 for δ ≤ 0);
+//! * ∂F_b/∂θ_c = Σ_j [Q′(δ_j) ∂δ_j/∂θ_c e_j + Q(δ_j) e_j⊥], e_j⊥ = (−sin θ_j, cos θ_j),
+//!   ∂δ_j/∂θ_c = r·e_j⊥ − Σ_races (π h/φ_d) cos(π u_j/φ_d) over the balls inside;
+//! * ∂F_b/∂φ_s = Σ_j Q′(δ_j) (π h/φ_d) cos(π u_j/φ_d) e_j for an inner-race
+//!   defect (u_j = θ_j − φ_s − φ_i).
+//!
+//! The unbalance force m_u e_u (ω² cos φ_s + α sin φ_s, ω² sin φ_s − α cos φ_s)
+//! (NOTES.md) gives the φ_s and ω_s columns. The dip's slope jumps at the
+//! defect edges and Q′ is not differentiable at δ = 0: there the one-sided
+//! value of the side the right-hand side evaluates is returned.
+
+use nalgebra::SMatrix;
+
+use super::angle::wrap_to_turn;
+use super::equations::{Inputs, Model, Race};
+use super::state::*;
+
+/// The input columns: ω_s, F_x, F_y.
+pub const INPUT_COUNT: usize = 3;
+
+/// ∂f/∂y, ∂f/∂u and ∂F_b/∂y at one point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Jacobian {
+    /// ∂f_i/∂y_k.
+    pub states: SMatrix<f64, STATE_COUNT, STATE_COUNT>,
+    /// ∂f_i/∂u_m, u = (ω_s, F_x, F_y).
+    pub inputs: SMatrix<f64, STATE_COUNT, INPUT_COUNT>,
+    /// ∂F_b/∂y_k, rows bearing 1 x, bearing 1 y, bearing 2 x, bearing 2 y.
+    pub bearing_forces: SMatrix<f64, 4, STATE_COUNT>,
+}
+
+/// Derivatives of one bearing's force (Eq. 3): ∂F/∂r (2×2), ∂F/∂θ_c, ∂F/∂φ_s.
+struct ForceDerivatives {
+    by_relative: [[f64; 2]; 2],
+    by_cage: [f64; 2],
+    by_shaft: [f64; 2],
+}
+
+impl Model {
+    /// The exact Jacobian of [`Model::derivatives`] at (t, y, inputs).
+    pub fn jacobian(&self, t: f64, y: &State, inputs: &Inputs) -> Jacobian {
+        let p = &self.params;
+        let mut j = Jacobian {
+            states: SMatrix::zeros(),
+            inputs: SMatrix::zeros(),
+            bearing_forces: SMatrix::zeros(),
+        };
+        let forces = [0, 1].map(|i| self.force_derivatives(y, i));
+        for (i, f) in forces.iter().enumerate() {
+            for axis in 0..2 {
+                let row = 2 * i + axis;
+                j.bearing_forces[(row, ROTOR_X)] = f.by_relative[axis][0];
+                j.bearing_forces[(row, ROTOR_Y)] = f.by_relative[axis][1];
+                j.bearing_forces[(row, PEDESTAL_X[i])] = -f.by_relative[axis][0];
+                j.bearing_forces[(row, PEDESTAL_Y[i])] = -f.by_relative[axis][1];
+                j.bearing_forces[(row, CAGE_ANGLE)] = f.by_cage[axis];
+                j.bearing_forces[(row, SHAFT_ANGLE)] = f.by_shaft[axis];
+            }
+        }
+        for k in 0..VELOCITY {
+            j.states[(k, k + VELOCITY)] = 1.0;
+        }
+        // Rotor (Eq. 4, rows of x_s and y_s).
+        let rotor = &p.rotor;
+        let speed = inputs.speed_at(t);
+        let alpha = inputs.speed_rate;
+        let (sin_phi, cos_phi) = y[SHAFT_ANGLE].sin_cos();
+        let u = self.unbalance;
+        let by_phi = [
+            u * (-speed * speed * sin_phi + alpha * cos_phi),
+            u * (speed * speed * cos_phi + alpha * sin_phi),
+        ];
+        let by_speed = [2.0 * u * speed * cos_phi, 2.0 * u * speed * sin_phi];
+        for (axis, &position) in [ROTOR_X, ROTOR_Y].iter().enumerate() {
+            let row = position + VELOCITY;
+            for k in 0..STATE_COUNT {
+                j.states[(row, k)] = -(j.bearing_forces[(axis, k)]
+                    + j.bearing_forces[(2 + axis, k)])
+                    / rotor.mass_kg;
+            }
+            j.states[(row, position)] -= rotor.stiffness / rotor.mass_kg;
+            j.states[(row, row)] -= rotor.damping / rotor.mass_kg;
+            j.states[(row, SHAFT_ANGLE)] += by_phi[axis] / rotor.mass_kg;
+            j.inputs[(row, 0)] = by_speed[axis] / rotor.mass_kg;
+            j.inputs[(row, 1 + axis)] = 1.0 / rotor.mass_kg;
+        }
+        // Pedestals and resonators.
+        for (i, s) in p.supports.iter().enumerate() {
+            let (x, yp, r) = (PEDESTAL_X[i], PEDESTAL_Y[i], RESONATOR_DEFLECTION[i]);
+            for (axis, position) in [x, yp].into_iter().enumerate() {
+                let row = position + VELOCITY;
+                for k in 0..STATE_COUNT {
+                    j.states[(row, k)] = j.bearing_forces[(2 * i + axis, k)] / s.pedestal_mass_kg;
+                }
+                j.states[(row, position)] -= s.pedestal_stiffness / s.pedestal_mass_kg;
+                j.states[(row, row)] -= s.pedestal_damping / s.pedestal_mass_kg;
+            }
+            let ay = yp + VELOCITY;
+            j.states[(ay, r)] += s.resonator_stiffness / s.pedestal_mass_kg;
+            j.states[(ay, r + VELOCITY)] += s.resonator_damping / s.pedestal_mass_kg;
+            // r̈ = −(k_r r + c_r ṙ)/m_r − ÿ_p.
+            let rr = r + VELOCITY;
+            for k in 0..STATE_COUNT {
+                j.states[(rr, k)] = -j.states[(ay, k)];
+            }
+            j.states[(rr, r)] -= s.resonator_stiffness / s.resonator_mass_kg;
+            j.states[(rr, rr)] -= s.resonator_damping / s.resonator_mass_kg;
+        }
+        j.inputs[(SHAFT_ANGLE, 0)] = 1.0;
+        j.inputs[(CAGE_ANGLE, 0)] = self.cage_ratio;
+        j
+    }
+
+    /// The derivatives of bearing `i`'s force, ball by ball.
+    fn force_derivatives(&self, y: &State, i: usize) -> ForceDerivatives {
+        let geometry = &self.params.bearing;
+        let relative = [y[ROTOR_X] - y[PEDESTAL_X[i]], y[ROTOR_Y] - y[PEDESTAL_Y[i]]];
+        let (s, c) = y[CAGE_ANGLE].sin_cos();
+        let windows = self.defect_windows(y)[i];
+        let mut out = ForceDerivatives {
+            by_relative: [[0.0; 2]; 2],
+            by_cage: [0.0; 2],
+            by_shaft: [0.0; 2],
+        };
+        for ball in 0..self.balls.count() {
+            let (cj, sj) = self.balls.direction((c, s), ball);
+            let deformation = relative[0] * cj + relative[1] * sj
+                - geometry.clearance_m
+                - windows[0].clearance(ball)
+                - windows[1].clearance(ball);
+            if deformation <= 0.0 {
+                continue;
+            }
+            let root = deformation.sqrt();
+            let q = geometry.contact_stiffness * deformation * root;
+            let slope = 1.5 * geometry.contact_stiffness * root;
+            // d(dip)/du of each race's defect over this ball, 0 elsewhere.
+            let (mut dip_outer, mut dip_inner) = (0.0, 0.0);
+            for d in self.active_defects().iter().filter(|d| d.bearing == i) {
+                let u = wrap_to_turn(
+                    self.relative_motion(d, y, 0.0, 0.0).angle
+                        + ball as f64 * self.balls.spacing_rad(),
+                );
+                let inside = match d.race {
+                    Race::Outer => windows[0].contains(ball),
+                    Race::Inner => windows[1].contains(ball),
+                };
+                if inside && u < d.defect.width_rad {
+                    let k = std::f64::consts::PI / d.defect.width_rad;
+                    let dip_slope = d.defect.depth_m * k * (k * u).cos();
+                    match d.race {
+                        Race::Outer => dip_outer = dip_slope,
+                        Race::Inner => dip_inner = dip_slope,
+                    }
+                }
+            }
+            let e = [cj, sj];
+            let e_perp = [-sj, cj];
+            let by_cage = relative[0] * e_perp[0] + relative[1] * e_perp[1] - dip_outer - dip_inner;
+            for a in 0..2 {
+                for b in 0..2 {
+                    out.by_relative[a][b] += slope * e[a] * e[b];
+                }
+                out.by_cage[a] += slope * by_cage * e[a] + q * e_perp[a];
+                out.by_shaft[a] += slope * dip_inner * e[a];
+            }
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Simulation;
+
+    /// Central differences of `derivatives` against the Jacobian, entry
+    /// by entry: the worst relative error over the entries that stand out
+    /// of the difference quotient's rounding noise, and the number of
+    /// entries checked. Panics on an entry off by more than 1e-6 relative
+    /// plus that noise.
+    fn check(model: &Model, y: &State, inputs: &Inputs) -> (f64, usize) {
+        let j = model.jacobian(0.3, y, inputs);
+        let (mut worst, mut checked): (f64, usize) = (0.0, 0);
+        for k in 0..STATE_COUNT {
+            let h = match k {
+                SHAFT_ANGLE | CAGE_ANGLE => 1e-7,
+                k if k >= VELOCITY => 1e-6,
+                _ => 1e-11,
+            };
+            // Central differences at h and h/2, Richardson-extrapolated
+            // (error O(h⁴)): the Hertz law's δ^{1/2} curves sharply for a
+            // lightly loaded ball.
+            let central = |h: f64| {
+                let (mut plus, mut minus) = (*y, *y);
+                plus[k] += h;
+                minus[k] -= h;
+                let (mut fp, mut fm) = (State::zeros(), State::zeros());
+                model.derivatives(0.3, &plus, inputs, &mut fp);
+                model.derivatives(0.3, &minus, inputs, &mut fm);
+                ((fp - fm) / (2.0 * h), fp.abs().sup(&fm.abs()))
+            };
+            let (coarse, size) = central(h);
+            let (fine, _) = central(0.5 * h);
+            for row in 0..STATE_COUNT {
+                let fd = (4.0 * fine[row] - coarse[row]) / 3.0;
+                let exact = j.states[(row, k)];
+                let noise = 1e4 * f64::EPSILON * size[row] / h;
+                let error = (fd - exact).abs();
+                assert!(
+                    error <= 1e-6 * exact.abs() + noise,
+                    "d f[{row}] / d y[{k}]: exact {exact}, differences {fd}"
+                );
+                if exact.abs() > 1e3 * noise {
+                    worst = worst.max(error / exact.abs());
+                    checked += 1;
+                }
+            }
+        }
+        (worst, checked)
+    }
+
+    #[test]
+    fn jacobian_matches_central_differences() {
+        let mut sim = Simulation::new();
+        sim.set_by_name("bearing1.inner.depth", 2e-6).unwrap();
+        sim.set_by_name("bearing1.inner.width", 0.4).unwrap();
+        sim.set_by_name("bearing2.outer.depth", 3e-6).unwrap();
+        sim.set_by_name("bearing2.outer.width", 0.5).unwrap();
+        let model = sim.model().unwrap().clone();
+        let mut inputs = Inputs::held(35.0, [3.0, -7.0]);
+        inputs.speed_rate = 40.0;
+        let mut y = State::zeros();
+        y[ROTOR_X] = 2e-6;
+        y[ROTOR_Y] = -1.4e-5;
+        y[PEDESTAL_Y[0]] = -1e-6;
+        y[PEDESTAL_X[1]] = 3e-7;
+        y[RESONATOR_DEFLECTION[0]] = 2e-10;
+        y[ROTOR_X + VELOCITY] = 1e-4;
+        let (mut worst, mut checked): (f64, usize) = (0.0, 0);
+        for k in 0..40 {
+            y[CAGE_ANGLE] = 0.05 + 0.157 * k as f64;
+            y[SHAFT_ANGLE] = 0.3 + 0.411 * k as f64;
+            let (w, c) = check(&model, &y, &inputs);
+            worst = worst.max(w);
+            checked += c;
+        }
+        // The input columns (ω_s, F_x, F_y), linear in the forces.
+        let j = model.jacobian(0.3, &y, &inputs);
+        for m in 0..INPUT_COUNT {
+            let h = 1e-4;
+            let shifted = |sign: f64| {
+                let mut u = inputs;
+                match m {
+                    0 => u.speed_rad_s += sign * h,
+                    _ => u.force_n[m - 1] += sign * h,
+                }
+                let mut f = State::zeros();
+                model.derivatives(0.3, &y, &u, &mut f);
+                f
+            };
+            let fd = (shifted(1.0) - shifted(-1.0)) / (2.0 * h);
+            for row in 0..STATE_COUNT {
+                let exact = j.inputs[(row, m)];
+                assert!(
+                    (fd[row] - exact).abs() <= 1e-7 * exact.abs() + 1e-9,
+                    "d f[{row}] / d u[{m}]: exact {exact}, differences {}",
+                    fd[row]
+                );
+            }
+        }
+        println!("Jacobian vs central differences: worst relative error {worst:e} over {checked} entries");
+        assert!(checked > 40 * 60, "{checked}");
+        assert!(worst < 1e-6, "{worst}");
+    }
+
+    /// Every non-zero of the Jacobian lies in the structure that
+    /// modelDescription.xml declares (`model::structure`).
+    #[test]
+    fn non_zeros_lie_in_the_declared_structure() {
+        use crate::model::structure;
+        let mut sim = Simulation::new();
+        sim.set_by_name("bearing2.inner.depth", 2e-6).unwrap();
+        sim.set_by_name("bearing2.inner.width", 0.6).unwrap();
+        sim.set_by_name("rotor.stiffness", 1e6).unwrap();
+        let model = sim.model().unwrap().clone();
+        let mut inputs = Inputs::held(50.0, [1.0, 2.0]);
+        inputs.speed_rate = 3.0;
+        let mut y = State::zeros();
+        y[ROTOR_Y] = -1.5e-5;
+        y[ROTOR_X] = 1e-6;
+        for k in 0..30 {
+            y[CAGE_ANGLE] = 0.21 * k as f64;
+            y[SHAFT_ANGLE] = 0.37 * k as f64;
+            let j = model.jacobian(0.0, &y, &inputs);
+            for row in 0..STATE_COUNT {
+                let declared = structure::derivative(row);
+                for col in 0..STATE_COUNT {
+                    assert!(
+                        j.states[(row, col)] == 0.0 || declared.has_state(col),
+                        "d f[{row}] / d y[{col}] = {} is not declared",
+                        j.states[(row, col)]
+                    );
+                }
+                for m in 0..INPUT_COUNT {
+                    assert!(
+                        j.inputs[(row, m)] == 0.0 || declared.inputs & (1 << m) != 0,
+                        "d f[{row}] / d u[{m}] is not declared"
+                    );
+                }
+            }
+        }
+    }
+}
