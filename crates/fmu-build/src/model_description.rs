@@ -4,16 +4,10 @@
 
 use std::fmt::Write as _;
 
-use crate::log_category::LogCategory;
-use crate::state_layout::STATE_COUNT;
-use crate::structure::{self, Dependencies, EVENT_INDICATOR_COUNT};
-use crate::table::{Row, Table};
+use fmi2_export::log_category::LogCategory;
 
-/// `DefaultExperiment` (FMI 2.0 section 2.2.5): 1 s at the 50 kHz output
-/// rate of the paper's figures.
-const DEFAULT_START_TIME: &str = "0";
-const DEFAULT_STOP_TIME: &str = "1";
-const DEFAULT_STEP_SIZE: &str = "2e-5";
+use crate::table::{Row, Table};
+use crate::Settings;
 
 /// Escapes text for an XML attribute value.
 pub fn xml_escape(text: &str) -> String {
@@ -112,19 +106,10 @@ fn unit_definitions(table: &Table) -> String {
     xml
 }
 
-/// The `dependencies` attribute value of `d`: the ScalarVariable indices
-/// of the states and inputs it names, ascending.
-fn dependency_list(table: &Table, d: Dependencies) -> String {
-    let mut indices: Vec<usize> = d.state_indices().map(|k| table.state_index(k)).collect();
-    for (bit, input) in [
-        (structure::INPUT_SPEED, "shaft.speed"),
-        (structure::INPUT_FORCE_X, "load.Fx"),
-        (structure::INPUT_FORCE_Y, "load.Fy"),
-    ] {
-        if d.inputs & bit != 0 {
-            indices.push(table.index_of(input));
-        }
-    }
+/// The `dependencies` attribute value for the knowns named `knowns`: their
+/// ScalarVariable indices, ascending.
+fn dependency_list(table: &Table, knowns: &[String]) -> String {
+    let mut indices: Vec<usize> = knowns.iter().map(|name| table.index_of(name)).collect();
     indices.sort_unstable();
     indices
         .iter()
@@ -134,50 +119,64 @@ fn dependency_list(table: &Table, d: Dependencies) -> String {
 }
 
 /// `ModelStructure` (FMI 2.0 section 2.2.8). Indices are 1-based positions
-/// in `ModelVariables`; dependencies come from `model::structure`, the
-/// structure of Eq. 4 (a test checks the Jacobian's non-zeros against it).
+/// in `ModelVariables`.
 ///
-/// * `Outputs`: each output with the continuous states it depends on
-///   (Model Exchange knowns are the inputs and the states). No output lists
-///   an input: no input has direct feedthrough (the test
-///   `outputs_do_not_depend_directly_on_inputs` checks it), so for
-///   Co-Simulation, where the states are internal, the outputs depend on no
-///   known at all.
-/// * `Derivatives`: every `der(x)`, in state order, with its states and inputs.
+/// Co-Simulation only: `Outputs` with `dependencies=""` (the knowns of an
+/// output are the inputs, and no input has direct feedthrough) and
+/// `InitialUnknowns` with the calculated outputs.
+///
+/// With Model Exchange ([`crate::ModelExchange`]): the knowns are the inputs
+/// and the continuous states, and the model names them.
+/// * `Outputs`: each output with the knowns it depends on;
+/// * `Derivatives`: every derivative variable, in state order, with its knowns;
 /// * `InitialUnknowns`: the outputs, states and derivatives that are
-///   `initial="calculated"`, in index order, with no `dependencies`
-///   attribute, meaning "depends on all knowns": at initialization they
-///   depend on the parameters through the model build.
-fn model_structure(table: &Table) -> String {
+///   `initial="calculated"` (or approx), in index order.
+///
+/// `InitialUnknowns` carry no `dependencies` attribute, meaning "depends on
+/// all knowns": at initialization they depend on the parameters.
+fn model_structure(table: &Table, settings: &Settings) -> String {
+    let me = settings.model_exchange;
+    let knowns_of = |name: &str| -> String {
+        match me {
+            Some(me) => {
+                let knowns = (me.dependencies)(name)
+                    .unwrap_or_else(|| panic!("the model names no dependencies for {name}"));
+                dependency_list(table, &knowns)
+            }
+            None => String::new(),
+        }
+    };
     let mut xml = String::from("  <ModelStructure>\n    <Outputs>\n");
     for (i, row) in table.rows.iter().enumerate() {
         if row.causality == "output" {
-            let d = structure::output(&row.name)
-                .unwrap_or_else(|| panic!("model::structure does not know output {}", row.name));
             let _ = writeln!(
                 xml,
                 "      <Unknown index=\"{}\" dependencies=\"{}\"/>",
                 i + 1,
-                dependency_list(table, d)
+                knowns_of(&row.name)
             );
         }
     }
-    xml.push_str("    </Outputs>\n    <Derivatives>\n");
-    for k in 0..STATE_COUNT {
-        let (i, _) = table
-            .rows
-            .iter()
-            .enumerate()
-            .find(|(_, r)| table.derivative_state(r) == Some(k))
-            .expect("every state has a derivative variable");
-        let _ = writeln!(
-            xml,
-            "      <Unknown index=\"{}\" dependencies=\"{}\"/>",
-            i + 1,
-            dependency_list(table, structure::derivative(k))
-        );
+    xml.push_str("    </Outputs>\n");
+    if me.is_some() {
+        xml.push_str("    <Derivatives>\n");
+        for k in 0..table.state_count() {
+            let (i, row) = table
+                .rows
+                .iter()
+                .enumerate()
+                .find(|(_, r)| table.derivative_state(r) == Some(k))
+                .expect("the table checks that every state has a derivative");
+            let _ = writeln!(
+                xml,
+                "      <Unknown index=\"{}\" dependencies=\"{}\"/>",
+                i + 1,
+                knowns_of(&row.name)
+            );
+        }
+        xml.push_str("    </Derivatives>\n");
     }
-    xml.push_str("    </Derivatives>\n    <InitialUnknowns>\n");
+    xml.push_str("    <InitialUnknowns>\n");
     let initial_unknowns = table.rows.iter().enumerate().filter(|(_, r)| {
         (r.causality == "output" || r.state.is_some() || r.derivative_of.is_some())
             && matches!(
@@ -193,29 +192,38 @@ fn model_structure(table: &Table) -> String {
 }
 
 /// The XML with the given `guid` attribute value.
-fn render(table: &Table, crate_version: &str, guid: &str) -> String {
+fn render(
+    table: &Table,
+    crate_version: &str,
+    tool: &str,
+    settings: &Settings,
+    guid: &str,
+) -> String {
     let mut xml = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         xml,
-        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{guid}\" description=\"{}\" author=\"{}\" version=\"{crate_version}\" generationTool=\"bearing-rotor {crate_version} (build.rs)\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"{EVENT_INDICATOR_COUNT}\">",
-        xml_escape(&table.model_name),
+        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{guid}\" description=\"{}\" author=\"{}\" version=\"{crate_version}\" generationTool=\"{tool} (build.rs)\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"{}\">",        xml_escape(&table.model_name),
         xml_escape(&table.description),
         xml_escape(&table.author),
+        settings.model_exchange.map_or(0, |me| me.event_indicators),
     );
     // Model Exchange capabilities (FMI 2.0 section 3.3.1): no discrete
-    // states, so fmi2CompletedIntegratorStep never asks for an event; the
-    // directional derivatives are the exact Jacobian of Eq. 4.
-    let _ = writeln!(
-        xml,
-        "  <ModelExchange modelIdentifier=\"{}\" needsExecutionTool=\"false\" completedIntegratorStepNotNeeded=\"true\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"true\"/>",
-        xml_escape(&table.model_identifier)
-    );
+    // states, so fmi2CompletedIntegratorStep never asks for an event.
+    if let Some(me) = settings.model_exchange {
+        let _ = writeln!(
+            xml,
+            "  <ModelExchange modelIdentifier=\"{}\" needsExecutionTool=\"false\" completedIntegratorStepNotNeeded=\"true\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"{}\"/>",
+            xml_escape(&table.model_identifier),
+            me.provides_directional_derivative,
+        );
+    }
     // Co-Simulation capabilities (FMI 2.0 section 4.3.1). Memory comes from Rust's
     // allocator, so the master's allocateMemory is never called.
     let _ = writeln!(
         xml,
-        "  <CoSimulation modelIdentifier=\"{}\" needsExecutionTool=\"false\" canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"true\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>",
-        xml_escape(&table.model_identifier)
+        "  <CoSimulation modelIdentifier=\"{}\" needsExecutionTool=\"false\" canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"{}\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>",
+        xml_escape(&table.model_identifier),
+        settings.can_interpolate_inputs,
     );
     xml.push_str(&unit_definitions(table));
     xml.push_str("  <LogCategories>\n");
@@ -228,22 +236,30 @@ fn render(table: &Table, crate_version: &str, guid: &str) -> String {
         );
     }
     xml.push_str("  </LogCategories>\n");
+    let experiment = settings.default_experiment;
     let _ = writeln!(
         xml,
-        "  <DefaultExperiment startTime=\"{DEFAULT_START_TIME}\" stopTime=\"{DEFAULT_STOP_TIME}\" stepSize=\"{DEFAULT_STEP_SIZE}\"/>"
+        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
+        experiment.start_time, experiment.stop_time, experiment.step_size
     );
     xml.push_str("  <ModelVariables>\n");
     for (i, row) in table.rows.iter().enumerate() {
         xml.push_str(&scalar_variable(table, i + 1, row));
     }
     xml.push_str("  </ModelVariables>\n");
-    xml.push_str(&model_structure(table));
+    xml.push_str(&model_structure(table, settings));
     xml.push_str("</fmiModelDescription>\n");
     xml
 }
 
 /// The XML and its GUID: the hash of the XML rendered with an empty guid.
-pub fn model_description(table: &Table, crate_version: &str) -> (String, String) {
-    let guid = crate::guid::guid_of(&render(table, crate_version, ""));
-    (render(table, crate_version, &guid), guid)
+/// `tool` is the generating crate and its version.
+pub fn model_description(
+    table: &Table,
+    crate_version: &str,
+    tool: &str,
+    settings: &Settings,
+) -> (String, String) {
+    let guid = crate::guid::guid_of(&render(table, crate_version, tool, settings, ""));
+    (render(table, crate_version, tool, settings, &guid), guid)
 }

@@ -151,6 +151,11 @@ impl Table {
             .expect("every state has a variable")
     }
 
+    /// The number of continuous states.
+    pub fn state_count(&self) -> usize {
+        self.rows.iter().filter(|r| r.state.is_some()).count()
+    }
+
     /// The state-vector index that row `row` is the derivative of.
     pub fn derivative_state(&self, row: &Row) -> Option<usize> {
         let of = row.derivative_of.as_deref()?;
@@ -171,29 +176,26 @@ impl Table {
     }
 }
 
-/// Every state of `state_layout` has exactly one variable, named as
-/// `STATE_NAMES` says, and one derivative variable `der(name)`.
+/// The continuous states (rows with `"state": k`) are numbered 0..n
+/// without gaps or repeats, and each has exactly one derivative variable
+/// `der(name)`, a local one (FMI 2.0 section 2.2.7: the `derivative`
+/// attribute).
 fn check_states(rows: &[Row]) {
-    use crate::state_layout::{STATE_COUNT, STATE_NAMES};
-    for (k, &name) in STATE_NAMES.iter().enumerate() {
+    let count = rows.iter().filter(|r| r.state.is_some()).count();
+    for k in 0..count {
         let states: Vec<&Row> = rows.iter().filter(|r| r.state == Some(k)).collect();
         assert!(
             states.len() == 1,
             "state {k} must have exactly one variable"
         );
-        assert_eq!(states[0].name, name, "the variable of state {k}");
+        let name = &states[0].name;
         let derivatives = rows
             .iter()
-            .filter(|r| r.derivative_of.as_deref() == Some(name))
+            .filter(|r| r.derivative_of.as_deref() == Some(name.as_str()))
             .count();
         assert!(derivatives == 1, "state {name} must have one derivative");
     }
     for r in rows {
-        assert!(
-            r.state.is_none_or(|k| k < STATE_COUNT),
-            "{}: state index",
-            r.name
-        );
         if let Some(of) = &r.derivative_of {
             assert_eq!(
                 r.name,
@@ -201,6 +203,11 @@ fn check_states(rows: &[Row]) {
                 "derivative names follow der(x)"
             );
             assert!(r.causality == "local", "{}: derivatives are local", r.name);
+            assert!(
+                rows.iter().any(|s| &s.name == of && s.state.is_some()),
+                "{}: {of} is not a state",
+                r.name
+            );
         }
     }
 }
