@@ -57,6 +57,37 @@ same_type! {
     fmi2GetIntegerStatus => fmi2GetIntegerStatusTYPE,
     fmi2GetBooleanStatus => fmi2GetBooleanStatusTYPE,
     fmi2GetStringStatus => fmi2GetStringStatusTYPE,
+    fmi2EnterEventMode => fmi2EnterEventModeTYPE,
+    fmi2EnterContinuousTimeMode => fmi2EnterContinuousTimeModeTYPE,
+    fmi2CompletedIntegratorStep => fmi2CompletedIntegratorStepTYPE,
+    fmi2SetTime => fmi2SetTimeTYPE,
+    fmi2SetContinuousStates => fmi2SetContinuousStatesTYPE,
+    fmi2GetDerivatives => fmi2GetDerivativesTYPE,
+    fmi2GetEventIndicators => fmi2GetEventIndicatorsTYPE,
+    fmi2GetContinuousStates => fmi2GetContinuousStatesTYPE,
+    fmi2GetNominalsOfContinuousStates => fmi2GetNominalsOfContinuousStatesTYPE,
+}
+
+/// fmi2NewDiscreteStates takes the crate's own `fmi2EventInfo`: the same
+/// layout as the header's, field by field.
+#[test]
+fn event_info_has_the_standard_layout() {
+    use bearing_rotor::fmi2::types::fmi2EventInfo as Ours;
+    use standard::fmi2EventInfo as Theirs;
+    use std::mem::{offset_of, size_of};
+    assert_eq!(size_of::<Ours>(), size_of::<Theirs>());
+    assert_eq!(
+        offset_of!(Ours, nextEventTime),
+        offset_of!(Theirs, nextEventTime)
+    );
+    assert_eq!(
+        offset_of!(Ours, nextEventTimeDefined),
+        offset_of!(Theirs, nextEventTimeDefined)
+    );
+    assert_eq!(
+        offset_of!(Ours, newDiscreteStatesNeeded),
+        offset_of!(Theirs, newDiscreteStatesNeeded)
+    );
 }
 
 #[test]
@@ -146,11 +177,13 @@ fn constants_have_the_standard_values() {
 }
 
 #[test]
-fn every_common_and_co_simulation_function_is_checked() {
+fn every_exported_function_is_checked() {
     let mut checked: Vec<&str> = CHECKED.to_vec();
     checked.push("fmi2Instantiate");
+    checked.push("fmi2NewDiscreteStates");
     checked.sort_unstable();
     let mut standard = fmu_support::FMI2_CO_SIMULATION_FUNCTIONS.to_vec();
+    standard.extend(fmu_support::FMI2_MODEL_EXCHANGE_FUNCTIONS);
     standard.sort_unstable();
     assert_eq!(checked, standard);
 }

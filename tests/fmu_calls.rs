@@ -66,7 +66,7 @@ fn callbacks() -> c::fmi2CallbackFunctions {
 }
 
 #[test]
-fn instantiate_refuses_wrong_guid_model_exchange_and_incomplete_callbacks() {
+fn instantiate_refuses_wrong_guid_and_incomplete_callbacks() {
     let guid = bearing_rotor::generated::GUID;
     let good = callbacks();
     assert!(raw_instantiate(
@@ -87,13 +87,13 @@ fn instantiate_refuses_wrong_guid_model_exchange_and_incomplete_callbacks() {
         &["fmuGUID {not-this-one} does not match", guid]
     ));
 
-    assert!(!raw_instantiate(
+    // Model Exchange is offered too (tests/fmu_model_exchange.rs).
+    assert!(raw_instantiate(
         "model-exchange",
         c::fmi2Type_fmi2ModelExchange,
         guid,
         Some(&good)
     ));
-    assert!(logged("model-exchange", &["Model Exchange is not offered"]));
 
     assert!(!raw_instantiate("bad-type", 7, guid, Some(&good)));
     assert!(logged("bad-type", &["fmuType 7"]));

@@ -56,6 +56,7 @@ fn exports_exactly_the_fmi_functions() {
         .collect();
     exported.sort_unstable();
     let mut expected = fmu_support::FMI2_CO_SIMULATION_FUNCTIONS.to_vec();
+    expected.extend(fmu_support::FMI2_MODEL_EXCHANGE_FUNCTIONS);
     expected.sort_unstable();
     assert_eq!(exported, expected);
 }

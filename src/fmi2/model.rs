@@ -6,6 +6,7 @@ use fmi2_export::snapshot::{Reader, SnapshotError, Writer};
 use fmi2_export::Fmi2Model;
 
 use crate::generated::GUID;
+use crate::model::{EVENT_INDICATOR_COUNT, STATE_COUNT};
 use crate::snapshot::FORMAT_VERSION;
 use crate::variables::{self as var, ValueReference, Variable};
 use crate::{SimError, Simulation};
@@ -93,6 +94,50 @@ impl Fmi2Model for Simulation {
         }
         self.set_speed_rate(speed_rate).map_err(message)?;
         self.set_force_rate(force_rate).map_err(message)
+    }
+
+    // Model Exchange (FMI 2.0 section 3): the 18 states of model::state,
+    // the 12 indicators of model::event_indicators.
+    const MODEL_EXCHANGE: bool = true;
+    const CONTINUOUS_STATES: usize = STATE_COUNT;
+    const EVENT_INDICATORS: usize = EVENT_INDICATOR_COUNT;
+
+    fn set_time(&mut self, time: f64) -> Result<(), String> {
+        Simulation::set_time(self, time).map_err(message)
+    }
+
+    fn get_continuous_states(&self, x: &mut [f64]) -> Result<(), String> {
+        x.copy_from_slice(self.state().as_slice());
+        Ok(())
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
+        Simulation::set_continuous_states(self, x).map_err(message)
+    }
+
+    fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
+        dx.copy_from_slice(self.state_derivatives().map_err(message)?.as_slice());
+        Ok(())
+    }
+
+    fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), String> {
+        z.copy_from_slice(&self.event_indicators().map_err(message)?);
+        Ok(())
+    }
+
+    fn get_nominals(&mut self, nominals: &mut [f64]) -> Result<(), String> {
+        nominals.copy_from_slice(self.state_nominals().map_err(message)?.as_slice());
+        Ok(())
+    }
+
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[ValueReference],
+        knowns: &[ValueReference],
+        seed: &[f64],
+        result: &mut [f64],
+    ) -> Result<(), String> {
+        Simulation::directional_derivative(self, unknowns, knowns, seed, result).map_err(message)
     }
 
     fn write_state(&self, w: &mut Writer) {

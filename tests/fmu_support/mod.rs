@@ -135,6 +135,21 @@ pub const FMI2_CO_SIMULATION_FUNCTIONS: [&str; 34] = [
     "fmi2GetStringStatus",
 ];
 
+/// The functions of Model Exchange (FMI 2.0 section 3.2) that the FMU
+/// exports besides.
+pub const FMI2_MODEL_EXCHANGE_FUNCTIONS: [&str; 10] = [
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
+];
+
 /// The FMU's shared library inside the importer's unpacked copy of the
 /// packed FMU (valid while `import` lives).
 pub fn shared_library(import: &Fmi2Import) -> PathBuf {

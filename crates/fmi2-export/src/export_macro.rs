@@ -1,7 +1,8 @@
 //! [`export_fmi2!`]: the exported symbols of an FMU.
 
 /// Defines, in the invoking crate (its cdylib is the FMU's library), the
-/// 34 `#[no_mangle] extern "C"` functions of FMI 2.0 Co-Simulation for the
+/// 44 `#[no_mangle] extern "C"` functions of FMI 2.0 (common, Model Exchange
+/// and Co-Simulation) for the
 /// model type `$model` (an [`Fmi2Model`](crate::Fmi2Model)). Each is one
 /// call of the generic function in [`exports`](crate::exports) that does
 /// the work; the symbols must be defined in the model's crate because only
@@ -108,6 +109,8 @@ macro_rules! export_fmi2 {
             fmi2Terminate,
             fmi2Reset,
             fmi2CancelStep,
+            fmi2EnterEventMode,
+            fmi2EnterContinuousTimeMode,
         );
 
         $crate::export_fmi2!(@values $model:
@@ -229,6 +232,71 @@ macro_rules! export_fmi2 {
             }
         }
 
+        /// `fmi2NewDiscreteStates`.
+        ///
+        /// # Safety
+        /// `c` is NULL or a live instance; `fmi2eventInfo` NULL or writable.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2NewDiscreteStates(
+            c: $crate::types::fmi2Component,
+            fmi2eventInfo: *mut $crate::types::fmi2EventInfo,
+        ) -> $crate::types::fmi2Status {
+            unsafe { $crate::exports::fmi2NewDiscreteStates::<$model>(c, fmi2eventInfo) }
+        }
+
+        /// `fmi2CompletedIntegratorStep`.
+        ///
+        /// # Safety
+        /// `c` is NULL or a live instance; the flags NULL or writable.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+            c: $crate::types::fmi2Component,
+            noSetFMUStatePriorToCurrentPoint: $crate::types::fmi2Boolean,
+            enterEventMode: *mut $crate::types::fmi2Boolean,
+            terminateSimulation: *mut $crate::types::fmi2Boolean,
+        ) -> $crate::types::fmi2Status {
+            unsafe {
+                $crate::exports::fmi2CompletedIntegratorStep::<$model>(
+                    c,
+                    noSetFMUStatePriorToCurrentPoint,
+                    enterEventMode,
+                    terminateSimulation,
+                )
+            }
+        }
+
+        /// `fmi2SetTime`.
+        ///
+        /// # Safety
+        /// `c` is NULL or a live instance.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2SetTime(
+            c: $crate::types::fmi2Component,
+            time: $crate::types::fmi2Real,
+        ) -> $crate::types::fmi2Status {
+            unsafe { $crate::exports::fmi2SetTime::<$model>(c, time) }
+        }
+
+        /// `fmi2SetContinuousStates`.
+        ///
+        /// # Safety
+        /// `c` is NULL or a live instance; `x` NULL or `nx` values.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2SetContinuousStates(
+            c: $crate::types::fmi2Component,
+            x: *const $crate::types::fmi2Real,
+            nx: usize,
+        ) -> $crate::types::fmi2Status {
+            unsafe { $crate::exports::fmi2SetContinuousStates::<$model>(c, x, nx) }
+        }
+
+        $crate::export_fmi2!(@vectors $model:
+            fmi2GetDerivatives,
+            fmi2GetEventIndicators,
+            fmi2GetContinuousStates,
+            fmi2GetNominalsOfContinuousStates,
+        );
+
         /// `fmi2SetRealInputDerivatives`.
         ///
         /// # Safety
@@ -280,6 +348,24 @@ macro_rules! export_fmi2 {
                 )
             }
         }
+    };
+
+    // The Model Exchange getters of a vector of reals.
+    (@vectors $model:ty: $($name:ident),* $(,)?) => {
+        $(
+            #[doc = concat!("`", stringify!($name), "`.")]
+            ///
+            /// # Safety
+            /// `c` is NULL or a live instance; the array NULL or of `n` writable values.
+            #[no_mangle]
+            pub unsafe extern "C" fn $name(
+                c: $crate::types::fmi2Component,
+                values: *mut $crate::types::fmi2Real,
+                n: usize,
+            ) -> $crate::types::fmi2Status {
+                unsafe { $crate::exports::$name::<$model>(c, values, n) }
+            }
+        )*
     };
 
     // Functions that take only the instance.

@@ -46,8 +46,12 @@ pub unsafe fn with_instance<M: Fmi2Model>(
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         instance.log_call(|| format!("{function}({})", describe_call()));
         if !allowed.contains(instance.state) {
+            let section = match instance.interface {
+                crate::instance::Interface::ModelExchange => "3.2.3",
+                crate::instance::Interface::CoSimulation => "4.2.4",
+            };
             return Err(format!(
-                "not allowed in state {:?} (FMI 2.0 section 4.2.4)",
+                "not allowed in state {:?} (FMI 2.0 section {section})",
                 instance.state
             ));
         }
@@ -74,7 +78,10 @@ mod tests {
     /// An instance behind a raw pointer, as fmi2Instantiate makes it.
     fn raw_instance() -> fmi2Component {
         let logger = Logger::new(None, std::ptr::null_mut(), "test", true);
-        Box::into_raw(Box::new(Instance::<Counter>::new(logger))) as fmi2Component
+        Box::into_raw(Box::new(Instance::<Counter>::new(
+            logger,
+            crate::instance::Interface::CoSimulation,
+        ))) as fmi2Component
     }
 
     fn free(c: fmi2Component) -> FmiState {

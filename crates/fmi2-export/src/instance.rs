@@ -18,9 +18,17 @@ use crate::variables::{Causality, ValueReference, ValueType};
 /// What a call returns when it fails: the message for the log.
 pub type CallResult = Result<fmi2Status, String>;
 
+/// The interface an instance was made for (`fmi2Type` of fmi2Instantiate).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interface {
+    ModelExchange,
+    CoSimulation,
+}
+
 /// The instance behind an `fmi2Component`.
 pub struct Instance<M: Fmi2Model> {
     pub state: FmiState,
+    pub interface: Interface,
     pub logger: Logger,
     model: M,
     start_time: f64,
@@ -44,9 +52,10 @@ fn communication_point_tolerance(time: f64) -> f64 {
 }
 
 impl<M: Fmi2Model> Instance<M> {
-    pub fn new(logger: Logger) -> Instance<M> {
+    pub fn new(logger: Logger, interface: Interface) -> Instance<M> {
         Instance {
             state: FmiState::Instantiated,
+            interface,
             logger,
             model: M::instantiate(),
             start_time: 0.0,
@@ -115,7 +124,11 @@ impl<M: Fmi2Model> Instance<M> {
     pub fn exit_initialization_mode(&mut self) -> CallResult {
         self.model.initialize(self.start_time)?;
         self.initialization_outdated = false;
-        self.state = FmiState::StepComplete;
+        // Model Exchange starts in event mode (FMI 2.0 section 3.2.3).
+        self.state = match self.interface {
+            Interface::CoSimulation => FmiState::StepComplete,
+            Interface::ModelExchange => FmiState::EventMode,
+        };
         Ok(fmi2OK)
     }
 
@@ -181,7 +194,9 @@ impl<M: Fmi2Model> Instance<M> {
         }
         match self.state {
             FmiState::InitializationMode => self.initialization_outdated = true,
-            FmiState::StepComplete if parameters_changed => self.model.apply_parameters()?,
+            FmiState::StepComplete | FmiState::EventMode if parameters_changed => {
+                self.model.apply_parameters()?
+            }
             _ => {}
         }
         Ok(fmi2OK)
@@ -295,6 +310,19 @@ impl<M: Fmi2Model> Instance<M> {
     /// was saved, state-machine state included.
     pub fn set_fmu_state(&mut self, handle: Handle) -> CallResult {
         let saved = self.fmu_states.get(handle)?.clone();
+        let saved_interface = match saved.fmi_state {
+            FmiState::StepComplete => Some(Interface::CoSimulation),
+            s if s.is_model_exchange() => Some(Interface::ModelExchange),
+            _ => None,
+        };
+        if saved_interface.is_some_and(|i| i != self.interface) {
+            return Err(format!(
+                "the FMU state was saved by a {:?} instance in state {:?}; this instance is {:?}",
+                saved_interface.unwrap(),
+                saved.fmi_state,
+                self.interface
+            ));
+        }
         self.restore(saved);
         Ok(fmi2OK)
     }
@@ -326,6 +354,109 @@ impl<M: Fmi2Model> Instance<M> {
         self.fmu_states.len()
     }
 
+    /// Refuses a co-simulation function on a Model Exchange instance.
+    pub fn require_co_simulation(&self) -> Result<(), String> {
+        match self.interface {
+            Interface::CoSimulation => Ok(()),
+            Interface::ModelExchange => {
+                Err("a Co-Simulation function, and this is a Model Exchange instance".to_string())
+            }
+        }
+    }
+
+    /// `fmi2EnterEventMode`.
+    pub fn enter_event_mode(&mut self) -> CallResult {
+        self.state = FmiState::EventMode;
+        Ok(fmi2OK)
+    }
+
+    /// `fmi2EnterContinuousTimeMode`.
+    pub fn enter_continuous_time_mode(&mut self) -> CallResult {
+        self.state = FmiState::ContinuousTimeMode;
+        Ok(fmi2OK)
+    }
+
+    /// `fmi2SetTime`: time may not run backwards past the start time.
+    pub fn set_time(&mut self, time: f64) -> CallResult {
+        if !time.is_finite() {
+            return Err(format!("time must be finite, got {time}"));
+        }
+        if time < self.start_time {
+            return Err(format!(
+                "time {time} is before the startTime {} of fmi2SetupExperiment",
+                self.start_time
+            ));
+        }
+        self.model.set_time(time)?;
+        Ok(fmi2OK)
+    }
+
+    /// Checks the `nx` or `ni` argument of a call against the model's count.
+    pub fn check_count(what: &str, given: usize, expected: usize) -> Result<(), String> {
+        if given != expected {
+            return Err(format!("{what} = {given}, but this FMU has {expected}"));
+        }
+        Ok(())
+    }
+
+    /// `fmi2SetContinuousStates`.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> CallResult {
+        Self::check_count("nx", x.len(), M::CONTINUOUS_STATES)?;
+        self.model.set_continuous_states(x)?;
+        Ok(fmi2OK)
+    }
+
+    /// `fmi2GetContinuousStates`.
+    pub fn get_continuous_states(&mut self, x: &mut [f64]) -> CallResult {
+        Self::check_count("nx", x.len(), M::CONTINUOUS_STATES)?;
+        self.bring_outputs_up_to_date()?;
+        self.model.get_continuous_states(x)?;
+        Ok(fmi2OK)
+    }
+
+    /// `fmi2GetDerivatives`.
+    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> CallResult {
+        Self::check_count("nx", dx.len(), M::CONTINUOUS_STATES)?;
+        self.bring_outputs_up_to_date()?;
+        self.model.get_derivatives(dx)?;
+        Ok(fmi2OK)
+    }
+
+    /// `fmi2GetEventIndicators`.
+    pub fn get_event_indicators(&mut self, z: &mut [f64]) -> CallResult {
+        Self::check_count("ni", z.len(), M::EVENT_INDICATORS)?;
+        self.bring_outputs_up_to_date()?;
+        self.model.get_event_indicators(z)?;
+        Ok(fmi2OK)
+    }
+
+    /// `fmi2GetNominalsOfContinuousStates`.
+    pub fn get_nominals(&mut self, nominals: &mut [f64]) -> CallResult {
+        Self::check_count("nx", nominals.len(), M::CONTINUOUS_STATES)?;
+        self.model.get_nominals(nominals)?;
+        Ok(fmi2OK)
+    }
+
+    /// `fmi2GetDirectionalDerivative`.
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[ValueReference],
+        knowns: &[ValueReference],
+        seed: &[f64],
+        result: &mut [f64],
+    ) -> CallResult {
+        if self.interface == Interface::CoSimulation {
+            return Err(
+                "not supported for Co-Simulation: the CoSimulation element declares providesDirectionalDerivative=\"false\""
+                    .to_string(),
+            );
+        }
+        self.bring_outputs_up_to_date()?;
+        self.model
+            .directional_derivative(unknowns, knowns, seed, result)?;
+        Ok(fmi2OK)
+    }
+
     /// The instance time (`fmi2LastSuccessfulTime`).
     pub fn time(&self) -> f64 {
         self.model.time()
@@ -355,7 +486,10 @@ mod tests {
     use crate::values::{Boolean, Integer, Real, Str};
 
     fn instance() -> Instance<Counter> {
-        Instance::new(Logger::new(None, std::ptr::null_mut(), "test", false))
+        Instance::new(
+            Logger::new(None, std::ptr::null_mut(), "test", false),
+            Interface::CoSimulation,
+        )
     }
 
     fn real(i: &mut Instance<Counter>, vr: ValueReference) -> f64 {

@@ -23,9 +23,11 @@
 //! and there is no global mutable state: everything lives in the instance,
 //! so instances in different threads are independent.
 //!
-//! Model Exchange is not offered; it is meant to come as a sub-trait of
-//! [`Fmi2Model`], more states in [`state_machine::FmiState`] and a second
-//! set of exports in the macro.
+//! Model Exchange (section 3): a model that sets `Fmi2Model::MODEL_EXCHANGE`
+//! and implements its continuous-state methods is instantiated with
+//! `fmi2ModelExchange` too; the macro always exports the ten Model
+//! Exchange functions (masters resolve every function when they load the
+//! library), which refuse a co-simulation instance by its state.
 // The standard's C names are kept as they are.
 #![allow(non_snake_case, non_upper_case_globals)]
 
@@ -49,12 +51,14 @@ pub mod exports {
     mod co_simulation;
     mod common;
     mod fmu_state;
+    mod model_exchange;
     mod unsupported;
     mod values;
 
     pub use co_simulation::*;
     pub use common::*;
     pub use fmu_state::*;
+    pub use model_exchange::*;
     pub use unsupported::*;
     pub use values::*;
 }

@@ -5,12 +5,16 @@
 //! value references of its own table with the right type, in a state where
 //! the call is allowed.
 //!
-//! Model Exchange, when it comes, is meant to be a second trait with this
-//! one as supertrait (continuous states, derivatives, event indicators),
-//! so that a co-simulation-only model implements nothing more.
+//! Model Exchange (continuous states, derivatives, event indicators,
+//! directional derivatives) is a set of provided methods that refuse the
+//! call, switched on by `MODEL_EXCHANGE`: a co-simulation-only model
+//! implements nothing more.
 
 use crate::snapshot::{Reader, SnapshotError, Writer};
 use crate::variables::{ValueReference, Variable};
+
+/// Why a Model Exchange method of a co-simulation-only model fails.
+const NO_MODEL_EXCHANGE: &str = "this FMU provides Co-Simulation only";
 
 /// The message for a type of variable the model does not have.
 fn no_variable(vr: ValueReference, kind: &str) -> String {
@@ -108,6 +112,57 @@ pub trait Fmi2Model: Clone + Sized + 'static {
         _derivatives: &[(ValueReference, i32, f64)],
     ) -> Result<(), String> {
         Err("this FMU does not interpolate its inputs".to_string())
+    }
+
+    /// Whether the model offers Model Exchange (FMI 2.0 section 3):
+    /// `fmi2Instantiate` accepts `fmi2ModelExchange` and the methods below
+    /// are implemented. A co-simulation-only model implements none of them.
+    const MODEL_EXCHANGE: bool = false;
+    /// The number of continuous states (`nx`).
+    const CONTINUOUS_STATES: usize = 0;
+    /// The number of event indicators (`ni`, `numberOfEventIndicators`).
+    const EVENT_INDICATORS: usize = 0;
+
+    /// `fmi2SetTime`.
+    fn set_time(&mut self, _time: f64) -> Result<(), String> {
+        Err(NO_MODEL_EXCHANGE.to_string())
+    }
+
+    /// `fmi2GetContinuousStates` into `x` (length checked by the layer).
+    fn get_continuous_states(&self, _x: &mut [f64]) -> Result<(), String> {
+        Err(NO_MODEL_EXCHANGE.to_string())
+    }
+
+    /// `fmi2SetContinuousStates` (length checked; the model checks values).
+    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), String> {
+        Err(NO_MODEL_EXCHANGE.to_string())
+    }
+
+    /// `fmi2GetDerivatives` into `dx` at the current time, states and inputs.
+    fn get_derivatives(&mut self, _dx: &mut [f64]) -> Result<(), String> {
+        Err(NO_MODEL_EXCHANGE.to_string())
+    }
+
+    /// `fmi2GetEventIndicators` into `z`.
+    fn get_event_indicators(&mut self, _z: &mut [f64]) -> Result<(), String> {
+        Err(NO_MODEL_EXCHANGE.to_string())
+    }
+
+    /// `fmi2GetNominalsOfContinuousStates` into `nominals`.
+    fn get_nominals(&mut self, _nominals: &mut [f64]) -> Result<(), String> {
+        Err(NO_MODEL_EXCHANGE.to_string())
+    }
+
+    /// `fmi2GetDirectionalDerivative`: `result[i]` = Σ_k ∂unknown_i/∂known_k ·
+    /// `seed[k]` (the slices have matching lengths).
+    fn directional_derivative(
+        &mut self,
+        _unknowns: &[ValueReference],
+        _knowns: &[ValueReference],
+        _seed: &[f64],
+        _result: &mut [f64],
+    ) -> Result<(), String> {
+        Err("not supported: the modelDescription.xml declares providesDirectionalDerivative=\"false\"".to_string())
     }
 
     /// Appends the model's part of a serialized FMU state.

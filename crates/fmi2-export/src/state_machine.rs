@@ -23,16 +23,29 @@ pub enum FmiState {
     Terminated,
     /// After any call that returned fmi2Error.
     Error,
+    /// Model Exchange: after `fmi2ExitInitializationMode` and
+    /// `fmi2EnterEventMode` (section 3.2.3).
+    EventMode,
+    /// Model Exchange: after `fmi2EnterContinuousTimeMode`, where the
+    /// master integrates.
+    ContinuousTimeMode,
 }
 
 impl FmiState {
-    const ALL: [FmiState; 5] = [
+    const ALL: [FmiState; 7] = [
         FmiState::Instantiated,
         FmiState::InitializationMode,
         FmiState::StepComplete,
         FmiState::Terminated,
         FmiState::Error,
+        FmiState::EventMode,
+        FmiState::ContinuousTimeMode,
     ];
+
+    /// Whether the state belongs to Model Exchange only.
+    pub const fn is_model_exchange(self) -> bool {
+        matches!(self, FmiState::EventMode | FmiState::ContinuousTimeMode)
+    }
 
     const fn bit(self) -> u8 {
         1 << (self as u8)
@@ -80,6 +93,8 @@ pub const ANY_STATE: Allowed = Allowed::of(&[
     StepComplete,
     Terminated,
     Error,
+    EventMode,
+    ContinuousTimeMode,
 ]);
 /// `fmi2SetDebugLogging`.
 pub const SET_DEBUG_LOGGING: Allowed = ANY_STATE;
@@ -88,26 +103,80 @@ pub const BEFORE_INITIALIZATION: Allowed = Allowed::of(&[Instantiated]);
 /// `fmi2ExitInitializationMode`.
 pub const EXIT_INITIALIZATION: Allowed = Allowed::of(&[InitializationMode]);
 /// `fmi2Terminate`.
-pub const TERMINATE: Allowed = Allowed::of(&[StepComplete]);
+pub const TERMINATE: Allowed = Allowed::of(&[StepComplete, EventMode, ContinuousTimeMode]);
 /// `fmi2GetReal`, `…Integer`, `…Boolean`, `…String`.
-pub const GET_VALUES: Allowed = Allowed::of(&[InitializationMode, StepComplete, Terminated, Error]);
+pub const GET_VALUES: Allowed = Allowed::of(&[
+    InitializationMode,
+    StepComplete,
+    Terminated,
+    Error,
+    EventMode,
+    ContinuousTimeMode,
+]);
 /// `fmi2SetReal`, `…Integer`, `…Boolean`, `…String`; which variables may be
 /// set depends on the state too (see `variable_access`).
-pub const SET_VALUES: Allowed = Allowed::of(&[Instantiated, InitializationMode, StepComplete]);
+pub const SET_VALUES: Allowed = Allowed::of(&[
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    EventMode,
+    ContinuousTimeMode,
+]);
 /// `fmi2SetRealInputDerivatives`.
 pub const SET_INPUT_DERIVATIVES: Allowed =
     Allowed::of(&[Instantiated, InitializationMode, StepComplete]);
 /// `fmi2GetRealOutputDerivatives`.
 pub const GET_OUTPUT_DERIVATIVES: Allowed = Allowed::of(&[StepComplete, Terminated, Error]);
 /// `fmi2GetDirectionalDerivative`.
-pub const GET_DIRECTIONAL_DERIVATIVE: Allowed =
-    Allowed::of(&[InitializationMode, StepComplete, Terminated, Error]);
+pub const GET_DIRECTIONAL_DERIVATIVE: Allowed = Allowed::of(&[
+    InitializationMode,
+    StepComplete,
+    Terminated,
+    Error,
+    EventMode,
+    ContinuousTimeMode,
+]);
 /// `fmi2DoStep`.
 pub const DO_STEP: Allowed = Allowed::of(&[StepComplete]);
 /// `fmi2CancelStep`: only in *stepInProgress*, which this FMU never enters.
 pub const CANCEL_STEP: Allowed = Allowed::of(&[]);
 /// `fmi2GetStatus`, `fmi2Get{Real,Integer,Boolean,String}Status`.
 pub const GET_STATUS: Allowed = Allowed::of(&[StepComplete, Terminated]);
+
+// Model Exchange (FMI 2.0 section 3.2.3, table "Calling sequence of
+// Model Exchange C functions"). A co-simulation instance never enters
+// EventMode or ContinuousTimeMode, so these refuse it.
+
+/// `fmi2SetTime`.
+pub const SET_TIME: Allowed = Allowed::of(&[EventMode, ContinuousTimeMode]);
+/// `fmi2SetContinuousStates`.
+pub const SET_CONTINUOUS_STATES: Allowed = Allowed::of(&[ContinuousTimeMode]);
+/// `fmi2EnterEventMode` (also accepted in event mode, as the Modelica
+/// Reference FMUs do: it changes nothing there).
+pub const ENTER_EVENT_MODE: Allowed = Allowed::of(&[EventMode, ContinuousTimeMode]);
+/// `fmi2NewDiscreteStates`.
+pub const NEW_DISCRETE_STATES: Allowed = Allowed::of(&[EventMode]);
+/// `fmi2EnterContinuousTimeMode`.
+pub const ENTER_CONTINUOUS_TIME_MODE: Allowed = Allowed::of(&[EventMode]);
+/// `fmi2CompletedIntegratorStep`.
+pub const COMPLETED_INTEGRATOR_STEP: Allowed = Allowed::of(&[ContinuousTimeMode]);
+/// `fmi2GetDerivatives`, `fmi2GetEventIndicators`, `fmi2GetContinuousStates`.
+pub const GET_DERIVATIVES: Allowed = Allowed::of(&[
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+]);
+/// `fmi2GetNominalsOfContinuousStates`.
+pub const GET_NOMINALS: Allowed = Allowed::of(&[
+    Instantiated,
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+]);
 
 #[cfg(test)]
 mod tests {
@@ -124,6 +193,11 @@ mod tests {
             assert!(!CANCEL_STEP.contains(state));
             assert_eq!(FmiState::from_code(state.code()), Some(state));
         }
-        assert_eq!(FmiState::from_code(5), None);
+        assert_eq!(FmiState::from_code(7), None);
+        assert!(SET_CONTINUOUS_STATES.contains(ContinuousTimeMode));
+        assert!(!SET_CONTINUOUS_STATES.contains(EventMode));
+        assert!(!GET_DERIVATIVES.contains(StepComplete) && !GET_DERIVATIVES.contains(Instantiated));
+        assert!(GET_NOMINALS.contains(Instantiated));
+        assert!(!DO_STEP.contains(EventMode) && !DO_STEP.contains(ContinuousTimeMode));
     }
 }

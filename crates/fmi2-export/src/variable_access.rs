@@ -42,12 +42,22 @@ pub fn check_settable(v: &Variable, state: FmiState) -> Result<(), String> {
             v.name
         )),
         (_, FmiState::Instantiated | FmiState::InitializationMode) => Ok(()),
-        (Causality::Input, FmiState::StepComplete) => Ok(()),
-        (Causality::Parameter, FmiState::StepComplete) if v.variability == Variability::Tunable => {
+        (
+            Causality::Input,
+            FmiState::StepComplete | FmiState::EventMode | FmiState::ContinuousTimeMode,
+        ) => Ok(()),
+        (Causality::Parameter, FmiState::StepComplete | FmiState::EventMode)
+            if v.variability == Variability::Tunable =>
+        {
             Ok(())
         }
-        (Causality::Parameter, FmiState::StepComplete) => Err(format!(
+        (Causality::Parameter, FmiState::StepComplete | FmiState::EventMode) => Err(format!(
             "{} is a fixed parameter and can only be set before fmi2ExitInitializationMode",
+            v.name
+        )),
+        // FMI 2.0 section 3.2.3: tunable parameters change in event mode.
+        (Causality::Parameter, FmiState::ContinuousTimeMode) => Err(format!(
+            "{} is a parameter and cannot be set in continuous-time mode; tunable parameters can be set in event mode",
             v.name
         )),
         (_, other) => Err(format!("{} cannot be set in state {other:?}", v.name)),

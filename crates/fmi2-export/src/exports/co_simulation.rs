@@ -63,6 +63,7 @@ pub unsafe fn fmi2SetRealInputDerivatives<M: Fmi2Model>(
                 _ => format!("nvr = {nvr}, a NULL array"),
             },
             |instance| {
+                instance.require_co_simulation()?;
                 let vrs = input_slice(vr, nvr, "vr")?;
                 let orders = input_slice(order, nvr, "order")?;
                 let values = input_slice(value, nvr, "value")?;
@@ -115,12 +116,15 @@ pub unsafe fn fmi2GetStatus<M: Fmi2Model>(
             "fmi2GetStatus",
             allowed::GET_STATUS,
             || format!("s = {s}"),
-            |instance| match s {
-                fmi2DoStepStatus => answer(value, fmi2OK),
-                _ => instance.discard(
-                    "fmi2GetStatus",
-                    &format!("status kind {s} has no fmi2Status value"),
-                ),
+            |instance| {
+                instance.require_co_simulation()?;
+                match s {
+                    fmi2DoStepStatus => answer(value, fmi2OK),
+                    _ => instance.discard(
+                        "fmi2GetStatus",
+                        &format!("status kind {s} has no fmi2Status value"),
+                    ),
+                }
             },
         )
     }
@@ -141,12 +145,15 @@ pub unsafe fn fmi2GetRealStatus<M: Fmi2Model>(
             "fmi2GetRealStatus",
             allowed::GET_STATUS,
             || format!("s = {s}"),
-            |instance| match s {
-                fmi2LastSuccessfulTime => answer(value, instance.time()),
-                _ => instance.discard(
-                    "fmi2GetRealStatus",
-                    &format!("status kind {s} has no Real value"),
-                ),
+            |instance| {
+                instance.require_co_simulation()?;
+                match s {
+                    fmi2LastSuccessfulTime => answer(value, instance.time()),
+                    _ => instance.discard(
+                        "fmi2GetRealStatus",
+                        &format!("status kind {s} has no Real value"),
+                    ),
+                }
             },
         )
     }
@@ -168,6 +175,7 @@ pub unsafe fn fmi2GetIntegerStatus<M: Fmi2Model>(
             allowed::GET_STATUS,
             || format!("s = {s}"),
             |instance| {
+                instance.require_co_simulation()?;
                 instance.discard(
                     "fmi2GetIntegerStatus",
                     &format!("status kind {s} has no Integer value"),
@@ -193,12 +201,15 @@ pub unsafe fn fmi2GetBooleanStatus<M: Fmi2Model>(
             "fmi2GetBooleanStatus",
             allowed::GET_STATUS,
             || format!("s = {s}"),
-            |instance| match s {
-                fmi2Terminated => answer(value, fmi2False),
-                _ => instance.discard(
-                    "fmi2GetBooleanStatus",
-                    &format!("status kind {s} has no Boolean value"),
-                ),
+            |instance| {
+                instance.require_co_simulation()?;
+                match s {
+                    fmi2Terminated => answer(value, fmi2False),
+                    _ => instance.discard(
+                        "fmi2GetBooleanStatus",
+                        &format!("status kind {s} has no Boolean value"),
+                    ),
+                }
             },
         )
     }
@@ -221,6 +232,7 @@ pub unsafe fn fmi2GetStringStatus<M: Fmi2Model>(
             allowed::GET_STATUS,
             || format!("s = {s}"),
             |instance| {
+                instance.require_co_simulation()?;
                 instance.discard(
                     "fmi2GetStringStatus",
                     &format!("status kind {s}: no asynchronous step is pending"),

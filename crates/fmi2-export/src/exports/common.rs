@@ -8,7 +8,7 @@ use std::ptr::null_mut;
 
 use crate::c_args::{input_slice, optional_string};
 use crate::guard::{panic_message, with_instance};
-use crate::instance::Instance;
+use crate::instance::{Instance, Interface};
 use crate::log_category::LogCategory;
 use crate::logger::Logger;
 use crate::model::Fmi2Model;
@@ -27,11 +27,16 @@ pub const fn fmi2GetVersion() -> *const c_char {
 
 /// Why `fmi2Instantiate` refuses its arguments, checked in the order of
 /// the standard's parameter list once a logger is known.
-fn refuse_instantiation(fmu_type: fmi2Type, guid: Option<&str>, own: &str) -> Option<String> {
-    if fmu_type == fmi2ModelExchange {
+fn refuse_instantiation(
+    fmu_type: fmi2Type,
+    guid: Option<&str>,
+    own: &str,
+    model_exchange: bool,
+) -> Option<String> {
+    if fmu_type == fmi2ModelExchange && !model_exchange {
         return Some("this FMU provides Co-Simulation only; Model Exchange is not offered".into());
     }
-    if fmu_type != fmi2CoSimulation {
+    if fmu_type != fmi2CoSimulation && fmu_type != fmi2ModelExchange {
         return Some(format!(
             "fmuType {fmu_type} is neither fmi2ModelExchange nor fmi2CoSimulation"
         ));
@@ -87,7 +92,7 @@ pub unsafe fn fmi2Instantiate<M: Fmi2Model>(
             // Section 2.1.5: "at least one character that is no white space".
             Some("instanceName must be a string with a non-blank character".to_string())
         } else {
-            refuse_instantiation(fmuType, guid.as_deref(), M::GUID)
+            refuse_instantiation(fmuType, guid.as_deref(), M::GUID, M::MODEL_EXCHANGE)
         };
         if let Some(reason) = refusal {
             logger.log(
@@ -97,8 +102,13 @@ pub unsafe fn fmi2Instantiate<M: Fmi2Model>(
             );
             return null_mut();
         }
-        let instance = Box::new(Instance::<M>::new(logger));
-        instance.log_call(|| "fmi2Instantiate(fmi2CoSimulation)".to_string());
+        let interface = if fmuType == fmi2ModelExchange {
+            Interface::ModelExchange
+        } else {
+            Interface::CoSimulation
+        };
+        let instance = Box::new(Instance::<M>::new(logger, interface));
+        instance.log_call(|| format!("fmi2Instantiate({interface:?})"));
         Box::into_raw(instance) as fmi2Component
     }));
     outcome.unwrap_or_else(|payload| {

@@ -1,5 +1,4 @@
-//! Functions of capabilities this FMU does not offer (yet): directional
-//! derivatives (`providesDirectionalDerivative="false"`) and output
+//! Functions of capabilities this FMU does not offer (yet): output
 //! derivatives (`maxOutputDerivativeOrder="0"`). They are exported all the same, as
 //! masters resolve every function of the interface when they load the
 //! library (fmpy and the `fmi` crate do); each one checks the state like any
@@ -26,29 +25,6 @@ unsafe fn not_offered<M: Fmi2Model>(
                 "not supported: the modelDescription.xml declares {capability}"
             ))
         })
-    }
-}
-
-/// `fmi2GetDirectionalDerivative`.
-///
-/// # Safety
-/// `c` is NULL or a live instance.
-pub unsafe fn fmi2GetDirectionalDerivative<M: Fmi2Model>(
-    c: fmi2Component,
-    _vUnknown_ref: *const fmi2ValueReference,
-    _nUnknown: usize,
-    _vKnown_ref: *const fmi2ValueReference,
-    _nKnown: usize,
-    _dvKnown: *const fmi2Real,
-    _dvUnknown: *mut fmi2Real,
-) -> fmi2Status {
-    unsafe {
-        not_offered::<M>(
-            c,
-            "fmi2GetDirectionalDerivative",
-            allowed::GET_DIRECTIONAL_DERIVATIVE,
-            "providesDirectionalDerivative=\"false\"",
-        )
     }
 }
 
