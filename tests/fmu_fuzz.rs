@@ -1,5 +1,6 @@
 //! Random sequences of FMI calls with random arguments on the packed FMU's
-//! library, loaded with dlopen: every call returns a legal status
+//! library, loaded with dlopen, on a co-simulation and a Model Exchange
+//! instance: every call returns a legal status
 //! (fmi2OK, fmi2Warning, fmi2Discard or fmi2Error, never fmi2Fatal or
 //! fmi2Pending), every output read with fmi2OK is finite, and the process
 //! survives. Seeded and bounded in time, so a failure is reproducible from
@@ -158,7 +159,7 @@ impl Fuzzer<'_> {
         let b = &lib.binding;
         let c = f.fmu.component;
         let rng = &mut self.rng;
-        let (name, status): (String, raw::fmi2Status) = match rng.below(20) {
+        let (name, status): (String, raw::fmi2Status) = match rng.below(26) {
             0 => {
                 let tolerance = rng.pick(&[0, 1]);
                 let stop = rng.pick(&[0, 1]);
@@ -316,6 +317,104 @@ impl Fuzzer<'_> {
                 }
                 ("DeSerializeFMUstate".into(), s)
             }
+            // Model Exchange: on the ME instance mostly, refused by state on
+            // the co-simulation one.
+            20 => {
+                let t = rng.pick(&[0.0, 1e-4, 0.01, -1.0, f64::NAN, f64::INFINITY]);
+                ("SetTime".into(), unsafe { b.fmi2SetTime(c, t) })
+            }
+            21 | 22 => {
+                let nx = rng.pick(&[18, 18, 18, 17, 0, 19]);
+                let x: Vec<f64> = (0..nx)
+                    .map(|k| match k {
+                        _ if rng.chance(3) => rng.pick(&[f64::NAN, f64::INFINITY, 1e300]),
+                        16 | 17 => 10.0 * rng.unit(),
+                        1 => -1.3e-5 * (1.0 + 0.1 * rng.unit()),
+                        _ => 1e-7 * (rng.unit() - 0.5),
+                    })
+                    .collect();
+                let ptr = if rng.chance(5) {
+                    std::ptr::null()
+                } else {
+                    x.as_ptr()
+                };
+                let s = unsafe { b.fmi2SetContinuousStates(c, ptr, nx) };
+                (format!("SetContinuousStates({nx})"), s)
+            }
+            23 => {
+                let which = rng.below(4);
+                let expected = if which == 1 { 12 } else { 18 };
+                let n = rng.pick(&[expected, expected, expected, expected - 1, 0]);
+                let mut values = vec![f64::NAN; n];
+                let ptr = if rng.chance(5) {
+                    std::ptr::null_mut()
+                } else {
+                    values.as_mut_ptr()
+                };
+                let (function, s) = match which {
+                    0 => ("GetDerivatives", unsafe { b.fmi2GetDerivatives(c, ptr, n) }),
+                    1 => ("GetEventIndicators", unsafe {
+                        b.fmi2GetEventIndicators(c, ptr, n)
+                    }),
+                    2 => ("GetContinuousStates", unsafe {
+                        b.fmi2GetContinuousStates(c, ptr, n)
+                    }),
+                    _ => ("GetNominalsOfContinuousStates", unsafe {
+                        b.fmi2GetNominalsOfContinuousStates(c, ptr, n)
+                    }),
+                };
+                if s == raw::OK {
+                    assert!(
+                        values.iter().all(|x| x.is_finite()),
+                        "{function} gave {values:?}; last calls:\n{}",
+                        self.trace.join("\n")
+                    );
+                }
+                (format!("{function}({n})"), s)
+            }
+            24 => {
+                let s = match rng.below(4) {
+                    0 => unsafe { b.fmi2EnterEventMode(c) },
+                    1 => {
+                        let mut info: fmi::fmi2::binding::fmi2EventInfo =
+                            unsafe { std::mem::zeroed() };
+                        unsafe { b.fmi2NewDiscreteStates(c, &mut info) }
+                    }
+                    2 => unsafe { b.fmi2EnterContinuousTimeMode(c) },
+                    _ => {
+                        let (mut enter, mut terminate) = (0, 0);
+                        unsafe { b.fmi2CompletedIntegratorStep(c, 1, &mut enter, &mut terminate) }
+                    }
+                };
+                (
+                    "EventMode/NewDiscreteStates/ContinuousTimeMode/CompletedIntegratorStep".into(),
+                    s,
+                )
+            }
+            25 => {
+                let unknowns: Vec<u32> = (0..rng.below(4)).map(|_| value_reference(rng)).collect();
+                let knowns: Vec<u32> = (0..rng.below(3)).map(|_| value_reference(rng)).collect();
+                let seed: Vec<f64> = knowns
+                    .iter()
+                    .map(|_| if rng.chance(10) { f64::NAN } else { rng.unit() })
+                    .collect();
+                let mut out = vec![0.0; unknowns.len()];
+                let s = unsafe {
+                    b.fmi2GetDirectionalDerivative(
+                        c,
+                        unknowns.as_ptr(),
+                        unknowns.len(),
+                        knowns.as_ptr(),
+                        knowns.len(),
+                        seed.as_ptr(),
+                        out.as_mut_ptr(),
+                    )
+                };
+                (
+                    format!("GetDirectionalDerivative({unknowns:?}, {knowns:?})"),
+                    s,
+                )
+            }
             _ => {
                 // NULL arrays with a length, status queries, logging.
                 let s = match rng.below(4) {
@@ -400,7 +499,7 @@ fn random_call_sequences_return_legal_statuses_and_never_crash() {
                 blobs: Vec::new(),
             },
             Fuzzed {
-                fmu: RawFmu::quiet(&lib, "fuzz-b"),
+                fmu: RawFmu::quiet_model_exchange(&lib, "fuzz-b"),
                 states: Vec::new(),
                 blobs: Vec::new(),
             },
@@ -440,7 +539,13 @@ fn random_call_sequences_return_legal_statuses_and_never_crash() {
     // The sequences got past the error state into the interesting places,
     // and the refusals came from every kind of bad argument.
     let count = |function: &str| outcomes.get(function).copied().unwrap_or_default();
-    for function in ["ExitInitializationMode", "GetFMUstate", "SerializeFMUstate"] {
+    for function in [
+        "ExitInitializationMode",
+        "GetFMUstate",
+        "SerializeFMUstate",
+        "GetDerivatives",
+        "GetEventIndicators",
+    ] {
         assert!(count(function)[0] > 0, "{function}: {:?}", count(function));
     }
     for function in [
@@ -449,6 +554,8 @@ fn random_call_sequences_return_legal_statuses_and_never_crash() {
         "SetRealInputDerivatives",
         "SetFMUstate",
         "DeSerializeFMUstate",
+        "SetContinuousStates",
+        "SetTime",
     ] {
         let [ok, not_ok] = count(function);
         assert!(

@@ -74,6 +74,15 @@ impl Simulation {
         self.system
             .model
             .derivatives(self.time, &self.state, &self.inputs, &mut dx);
+        if let Some(k) = dx.iter().position(|v| !v.is_finite()) {
+            return Err(SimError::NumericalFailure {
+                time: self.time,
+                reason: format!(
+                    "the derivative of {} is {} at these states (a master's step too large for the contact or resonator stiffness?)",
+                    STATE_NAMES[k], dx[k]
+                ),
+            });
+        }
         Ok(dx)
     }
 

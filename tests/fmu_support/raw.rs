@@ -60,19 +60,31 @@ pub struct RawFmu<'a> {
 impl<'a> RawFmu<'a> {
     /// Instantiates with logging on; the log goes under `name`.
     pub fn new(lib: &'a Library, name: &str) -> RawFmu<'a> {
-        RawFmu::instantiate(lib, name, true)
+        RawFmu::instantiate(lib, name, true, c::fmi2Type_fmi2CoSimulation)
     }
 
     /// Instantiates with every log category off, errors included, so that
     /// a long test does not fill the captured log (which keeps every
     /// message).
     pub fn quiet(lib: &'a Library, name: &str) -> RawFmu<'a> {
-        let fmu = RawFmu::instantiate(lib, name, false);
+        let fmu = RawFmu::instantiate(lib, name, false, c::fmi2Type_fmi2CoSimulation);
         fmu.logging_off();
         fmu
     }
 
-    fn instantiate(lib: &'a Library, name: &str, logging_on: bool) -> RawFmu<'a> {
+    /// A quiet Model Exchange instance.
+    pub fn quiet_model_exchange(lib: &'a Library, name: &str) -> RawFmu<'a> {
+        let fmu = RawFmu::instantiate(lib, name, false, c::fmi2Type_fmi2ModelExchange);
+        fmu.logging_off();
+        fmu
+    }
+
+    fn instantiate(
+        lib: &'a Library,
+        name: &str,
+        logging_on: bool,
+        fmu_type: c::fmi2Type,
+    ) -> RawFmu<'a> {
         let callbacks = callbacks();
         let name = CString::new(name).unwrap();
         let guid = CString::new(bearing_rotor::generated::GUID).unwrap();
@@ -81,7 +93,7 @@ impl<'a> RawFmu<'a> {
         let component = unsafe {
             lib.binding.fmi2Instantiate(
                 name.as_ptr(),
-                c::fmi2Type_fmi2CoSimulation,
+                fmu_type,
                 guid.as_ptr(),
                 resources.as_ptr(),
                 &*callbacks,
