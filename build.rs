@@ -5,9 +5,43 @@
 //! `fmu-pack` takes them from the library instead of running a second
 //! generator.
 
-use fmu_build::{DefaultExperiment, Settings};
+use fmu_build::{DefaultExperiment, ModelExchange, Settings};
+
+// The state layout and the structure of Eq. 4, shared with the model.
+#[allow(dead_code)]
+#[path = "src/model/state_layout.rs"]
+mod state_layout;
+#[allow(dead_code)]
+#[path = "src/model/structure.rs"]
+mod structure;
+
+/// The inputs in the order of `structure`'s input bits.
+const INPUTS: [&str; 3] = ["shaft.speed", "load.Fx", "load.Fy"];
+
+/// The knowns an output or a `der(x)` depends on, by name (`model::structure`).
+fn dependencies(name: &str) -> Option<Vec<String>> {
+    let d = match name.strip_prefix("der(").and_then(|n| n.strip_suffix(')')) {
+        Some(state) => {
+            let k = state_layout::STATE_NAMES.iter().position(|&s| s == state)?;
+            structure::derivative(k)
+        }
+        None => structure::output(name)?,
+    };
+    let mut knowns: Vec<String> = d
+        .state_indices()
+        .map(|k| state_layout::STATE_NAMES[k].to_string())
+        .collect();
+    for (m, input) in INPUTS.iter().enumerate() {
+        if d.inputs & (1 << m) != 0 {
+            knowns.push(input.to_string());
+        }
+    }
+    Some(knowns)
+}
 
 fn main() {
+    println!("cargo:rerun-if-changed=src/model/state_layout.rs");
+    println!("cargo:rerun-if-changed=src/model/structure.rs");
     fmu_build::generate(
         "modelDescription/variables.json",
         &Settings {
@@ -19,6 +53,12 @@ fn main() {
             },
             // Speed and load are ramped over a step (fmi2SetRealInputDerivatives).
             can_interpolate_inputs: true,
+            // The exact Jacobian of Eq. 4 (model::jacobian).
+            model_exchange: Some(ModelExchange {
+                event_indicators: structure::EVENT_INDICATOR_COUNT,
+                provides_directional_derivative: true,
+                dependencies,
+            }),
         },
     );
     fmu_build::link_unwinder_statically();

@@ -16,6 +16,8 @@ fn main() {
             },
             // No inputs, so nothing to interpolate.
             can_interpolate_inputs: false,
+            // Co-Simulation only: a closed form of time has nothing to integrate.
+            model_exchange: None,
         },
     );
     fmu_build::link_unwinder_statically();

@@ -26,6 +26,22 @@ pub fn by_name(name: &str) -> Option<&'static Variable> {
     VARIABLES.iter().find(|v| v.name == name)
 }
 
+/// The variable of state k (`model::state`).
+pub fn of_state(k: usize) -> &'static Variable {
+    VARIABLES
+        .iter()
+        .find(|v| v.state == Some(k))
+        .expect("fmu-build checks that every state has a variable")
+}
+
+/// The variable `der(x)` of state k.
+pub fn derivative_of_state(k: usize) -> &'static Variable {
+    VARIABLES
+        .iter()
+        .find(|v| v.derivative_of == Some(k))
+        .expect("fmu-build checks that every state has a derivative variable")
+}
+
 /// The output variables, in table order (the CSV columns).
 pub fn outputs() -> impl Iterator<Item = &'static Variable> {
     VARIABLES

@@ -30,6 +30,8 @@ const fn row(
         strictly_positive: false,
         unit: "",
         description: "",
+        state: None,
+        derivative_of: None,
     }
 }
 

@@ -52,6 +52,11 @@ pub struct Variable {
     pub strictly_positive: bool,
     pub unit: &'static str,
     pub description: &'static str,
+    /// For a continuous state (Model Exchange): its position in the
+    /// model's state vector.
+    pub state: Option<usize>,
+    /// For a state derivative `der(x)`: the state-vector position of x.
+    pub derivative_of: Option<usize>,
 }
 
 impl Variable {

@@ -30,12 +30,31 @@ pub struct DefaultExperiment {
     pub step_size: &'static str,
 }
 
+/// A model that offers Model Exchange (FMI 2.0 section 3) as well. Its
+/// continuous states are the table's rows with `"state": k` (position k in
+/// the state vector), each with a local `der(name)` row with
+/// `"derivativeOf": name`.
+#[derive(Debug, Clone, Copy)]
+pub struct ModelExchange {
+    /// `numberOfEventIndicators`.
+    pub event_indicators: usize,
+    /// `providesDirectionalDerivative`.
+    pub provides_directional_derivative: bool,
+    /// The names of the knowns (inputs and continuous states) that the
+    /// output or derivative variable of the given name depends on, for
+    /// `ModelStructure`; `None` for a name the model does not know, which
+    /// fails the build.
+    pub dependencies: fn(&str) -> Option<Vec<String>>,
+}
+
 /// What the XML says beyond the variable table.
 #[derive(Debug, Clone, Copy)]
 pub struct Settings {
     pub default_experiment: DefaultExperiment,
     /// `canInterpolateInputs`: the model accepts first input derivatives.
     pub can_interpolate_inputs: bool,
+    /// Model Exchange, if offered besides Co-Simulation.
+    pub model_exchange: Option<ModelExchange>,
 }
 
 /// Generates every artefact of the table at `table_path` (relative to the

@@ -31,7 +31,7 @@ fn xml_number(x: f64) -> String {
 }
 
 /// The attributes of the `<Real>` or `<Integer>` element of a row.
-fn type_attributes(row: &Row) -> String {
+fn type_attributes(table: &Table, row: &Row) -> String {
     let mut attributes = String::new();
     let integer = row.value_type == "Integer";
     if let Some(unit) = &row.unit {
@@ -60,10 +60,13 @@ fn type_attributes(row: &Row) -> String {
     if let Some(start) = row.start {
         let _ = write!(attributes, " start=\"{}\"", number(start));
     }
+    if let Some(k) = table.derivative_state(row) {
+        let _ = write!(attributes, " derivative=\"{}\"", table.state_index(k));
+    }
     attributes
 }
 
-fn scalar_variable(index: usize, row: &Row) -> String {
+fn scalar_variable(table: &Table, index: usize, row: &Row) -> String {
     let initial = match &row.initial {
         Some(initial) => format!(" initial=\"{initial}\""),
         None => String::new(),
@@ -76,7 +79,7 @@ fn scalar_variable(index: usize, row: &Row) -> String {
         row.causality,
         row.variability,
         row.value_type,
-        type_attributes(row),
+        type_attributes(table, row),
     )
 }
 
@@ -103,32 +106,79 @@ fn unit_definitions(table: &Table) -> String {
     xml
 }
 
+/// The `dependencies` attribute value for the knowns named `knowns`: their
+/// ScalarVariable indices, ascending.
+fn dependency_list(table: &Table, knowns: &[String]) -> String {
+    let mut indices: Vec<usize> = knowns.iter().map(|name| table.index_of(name)).collect();
+    indices.sort_unstable();
+    indices
+        .iter()
+        .map(|i| i.to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
 /// `ModelStructure` (FMI 2.0 section 2.2.8). Indices are 1-based positions
 /// in `ModelVariables`.
 ///
-/// * `Outputs`: `dependencies=""`. A co-simulation FMU exposes no states, so
-///   the knowns an output could depend on directly are the inputs; every
-///   output is a function of the internal state alone (accelerations from the
-///   contact forces, positions and angles), so no input has direct
-///   feedthrough. The test `outputs_do_not_depend_directly_on_inputs` checks it.
-/// * `InitialUnknowns`: every output (they are `initial="calculated"`), with
-///   no `dependencies` attribute, meaning "depends on all knowns": at
-///   initialization they depend on the parameters through the model build.
-fn model_structure(table: &Table) -> String {
-    let output_indices: Vec<usize> = table
-        .rows
-        .iter()
-        .enumerate()
-        .filter(|(_, r)| r.causality == "output")
-        .map(|(i, _)| i + 1)
-        .collect();
+/// Co-Simulation only: `Outputs` with `dependencies=""` (the knowns of an
+/// output are the inputs, and no input has direct feedthrough) and
+/// `InitialUnknowns` with the calculated outputs.
+///
+/// With Model Exchange ([`crate::ModelExchange`]): the knowns are the inputs
+/// and the continuous states, and the model names them.
+/// * `Outputs`: each output with the knowns it depends on;
+/// * `Derivatives`: every derivative variable, in state order, with its knowns;
+/// * `InitialUnknowns`: the outputs, states and derivatives that are
+///   `initial="calculated"` (or approx), in index order.
+///
+/// `InitialUnknowns` carry no `dependencies` attribute, meaning "depends on
+/// all knowns": at initialization they depend on the parameters.
+fn model_structure(table: &Table, settings: &Settings) -> String {
+    let me = settings.model_exchange;
+    let knowns_of = |name: &str| -> String {
+        match me {
+            Some(me) => {
+                let knowns = (me.dependencies)(name)
+                    .unwrap_or_else(|| panic!("the model names no dependencies for {name}"));
+                dependency_list(table, &knowns)
+            }
+            None => String::new(),
+        }
+    };
     let mut xml = String::from("  <ModelStructure>\n    <Outputs>\n");
-    for i in &output_indices {
-        let _ = writeln!(xml, "      <Unknown index=\"{i}\" dependencies=\"\"/>");
+    for (i, row) in table.rows.iter().enumerate() {
+        if row.causality == "output" {
+            let _ = writeln!(
+                xml,
+                "      <Unknown index=\"{}\" dependencies=\"{}\"/>",
+                i + 1,
+                knowns_of(&row.name)
+            );
+        }
     }
-    xml.push_str("    </Outputs>\n    <InitialUnknowns>\n");
+    xml.push_str("    </Outputs>\n");
+    if me.is_some() {
+        xml.push_str("    <Derivatives>\n");
+        for k in 0..table.state_count() {
+            let (i, row) = table
+                .rows
+                .iter()
+                .enumerate()
+                .find(|(_, r)| table.derivative_state(r) == Some(k))
+                .expect("the table checks that every state has a derivative");
+            let _ = writeln!(
+                xml,
+                "      <Unknown index=\"{}\" dependencies=\"{}\"/>",
+                i + 1,
+                knowns_of(&row.name)
+            );
+        }
+        xml.push_str("    </Derivatives>\n");
+    }
+    xml.push_str("    <InitialUnknowns>\n");
     let initial_unknowns = table.rows.iter().enumerate().filter(|(_, r)| {
-        r.causality == "output"
+        (r.causality == "output" || r.state.is_some() || r.derivative_of.is_some())
             && matches!(
                 r.initial.as_deref(),
                 None | Some("calculated") | Some("approx")
@@ -152,12 +202,22 @@ fn render(
     let mut xml = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         xml,
-        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{guid}\" description=\"{}\" author=\"{}\" version=\"{crate_version}\" generationTool=\"{tool} (build.rs)\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">",
-        xml_escape(&table.model_name),
+        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{guid}\" description=\"{}\" author=\"{}\" version=\"{crate_version}\" generationTool=\"{tool} (build.rs)\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"{}\">",        xml_escape(&table.model_name),
         xml_escape(&table.description),
         xml_escape(&table.author),
+        settings.model_exchange.map_or(0, |me| me.event_indicators),
     );
-    // Capabilities (FMI 2.0 section 4.3.1). Memory comes from Rust's
+    // Model Exchange capabilities (FMI 2.0 section 3.3.1): no discrete
+    // states, so fmi2CompletedIntegratorStep never asks for an event.
+    if let Some(me) = settings.model_exchange {
+        let _ = writeln!(
+            xml,
+            "  <ModelExchange modelIdentifier=\"{}\" needsExecutionTool=\"false\" completedIntegratorStepNotNeeded=\"true\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"{}\"/>",
+            xml_escape(&table.model_identifier),
+            me.provides_directional_derivative,
+        );
+    }
+    // Co-Simulation capabilities (FMI 2.0 section 4.3.1). Memory comes from Rust's
     // allocator, so the master's allocateMemory is never called.
     let _ = writeln!(
         xml,
@@ -184,10 +244,10 @@ fn render(
     );
     xml.push_str("  <ModelVariables>\n");
     for (i, row) in table.rows.iter().enumerate() {
-        xml.push_str(&scalar_variable(i + 1, row));
+        xml.push_str(&scalar_variable(table, i + 1, row));
     }
     xml.push_str("  </ModelVariables>\n");
-    xml.push_str(&model_structure(table));
+    xml.push_str(&model_structure(table, settings));
     xml.push_str("</fmiModelDescription>\n");
     xml
 }
