@@ -110,6 +110,7 @@ fn walk(name: &str, settle: f64, end: f64) -> Walk {
                 IndicatorKind::TrailingEdge
             }
             (EdgeCrossing::ContactSwitch, _) => IndicatorKind::Contact,
+            (EdgeCrossing::SlipKnot, _) => panic!("{name}: these cases run without slip"),
         };
         assert_eq!(indicator, expected, "{name}: landing at t = {t_landing}");
         match indicator {
