@@ -6,7 +6,7 @@ use crate::model::State;
 
 use super::dense_output::{DenseOutput, Stages};
 use super::error_scale::ErrorScale;
-use super::step_planner::{self, AdaptiveMethod, Landing, PlannedStep};
+use super::step_planner::{self, AdaptiveMethod, Landing, PlannedStep, StepperCore};
 use super::system::OdeSystem;
 
 /// User-facing solver settings.
@@ -122,83 +122,77 @@ pub struct SolverMemory {
 /// The integrator and its workspace. Holds no heap memory; one per instance.
 #[derive(Debug, Clone)]
 pub struct DormandPrince {
-    settings: SolverSettings,
-    /// Step size to try next.
-    step: f64,
+    core: StepperCore,
     /// Error norm of the last accepted step (PI controller memory).
     previous_error: f64,
-    /// f(t, y) at the current point, valid when `first_stage_valid`.
-    first_stage: State,
-    first_stage_valid: bool,
     /// The continuous extension of the last accepted step.
     dense: DenseOutput,
-    stats: SolverStats,
 }
 
 impl DormandPrince {
     pub fn new(settings: SolverSettings) -> Self {
         DormandPrince {
-            settings,
-            step: INITIAL_STEP,
+            core: StepperCore::new(settings, INITIAL_STEP),
             previous_error: 1e-4,
-            first_stage: State::zeros(),
-            first_stage_valid: false,
             dense: DenseOutput::none(),
-            stats: SolverStats::default(),
         }
     }
 
     /// The solver as it was when `memory` was taken.
     pub fn from_memory(memory: SolverMemory) -> Self {
         DormandPrince {
-            settings: memory.settings,
-            step: memory.step,
+            core: StepperCore {
+                settings: memory.settings,
+                step: memory.step,
+                first_stage: memory.first_stage,
+                first_stage_valid: memory.first_stage_valid,
+                stats: memory.stats,
+            },
             previous_error: memory.previous_error,
-            first_stage: memory.first_stage,
-            first_stage_valid: memory.first_stage_valid,
             dense: memory.dense,
-            stats: memory.stats,
         }
     }
 
     /// What the next steps depend on.
     pub fn memory(&self) -> SolverMemory {
         SolverMemory {
-            settings: self.settings,
-            step: self.step,
+            settings: self.core.settings,
+            step: self.core.step,
             previous_error: self.previous_error,
-            first_stage: self.first_stage,
-            first_stage_valid: self.first_stage_valid,
+            first_stage: self.core.first_stage,
+            first_stage_valid: self.core.first_stage_valid,
             dense: self.dense,
-            stats: self.stats,
+            stats: self.core.stats,
         }
     }
 
     /// Forgets the step history and the counters.
     pub fn reset(&mut self) {
-        *self = DormandPrince::new(self.settings);
+        *self = DormandPrince::new(self.core.settings);
     }
 
     pub fn settings(&self) -> SolverSettings {
-        self.settings
+        self.core.settings
     }
 
     pub fn set_settings(&mut self, settings: SolverSettings) {
-        self.settings = settings;
+        self.core.settings = settings;
     }
 
     pub fn stats(&self) -> SolverStats {
-        self.stats
+        self.core.stats
     }
 
     /// The step size the controller will try next.
     pub fn next_step(&self) -> f64 {
-        self.step
+        self.core.step
     }
 
     /// f(t, y) at the current point when the last step left it (FSAL).
     pub fn current_derivative(&self) -> Option<&State> {
-        self.first_stage_valid.then_some(&self.first_stage)
+        self.core
+            .first_stage_valid
+            .then_some(&self.core.first_stage)
     }
 
     /// The continuous extension of the last accepted step.
@@ -209,7 +203,7 @@ impl DormandPrince {
     /// Tells the solver that the system or the state changed outside it
     /// (new inputs or parameters), so f(t, y) must be evaluated afresh.
     pub fn invalidate(&mut self) {
-        self.first_stage_valid = false;
+        self.core.first_stage_valid = false;
     }
 
     /// Integrates from `*t` to `t_end` (exactly, or to the first step end
@@ -239,7 +233,7 @@ impl DormandPrince {
         scale: &ErrorScale,
         tolerance: f64,
     ) -> (State, State, f64, DenseOutput) {
-        let k1 = self.first_stage;
+        let k1 = self.core.first_stage;
         let mut k2 = State::zeros();
         let mut k3 = State::zeros();
         let mut k4 = State::zeros();
@@ -265,7 +259,7 @@ impl DormandPrince {
         );
         let y_new = y + h * (A71 * k1 + A73 * k3 + A74 * k4 + A75 * k5 + A76 * k6);
         system.derivatives(t + h, &y_new, &mut k7);
-        self.stats.derivative_evaluations += 6;
+        self.core.stats.derivative_evaluations += 6;
         let error_vector = h * (E1 * k1 + E3 * k3 + E4 * k4 + E5 * k5 + E6 * k6 + E7 * k7);
         let error = scale.norm(&error_vector, y, &y_new, tolerance);
         let stages = Stages {
@@ -286,28 +280,8 @@ impl<S: OdeSystem> AdaptiveMethod<S> for DormandPrince {
     /// step's continuous extension.
     type Pending = (State, DenseOutput);
 
-    fn settings(&self) -> SolverSettings {
-        self.settings
-    }
-
-    fn stats_mut(&mut self) -> &mut SolverStats {
-        &mut self.stats
-    }
-
-    fn step(&self) -> f64 {
-        self.step
-    }
-
-    fn set_step(&mut self, h: f64) {
-        self.step = h;
-    }
-
-    fn prepare(&mut self, system: &S, t: f64, y: &State) {
-        if !self.first_stage_valid {
-            system.derivatives(t, y, &mut self.first_stage);
-            self.stats.derivative_evaluations += 1;
-            self.first_stage_valid = true;
-        }
+    fn core(&mut self) -> &mut StepperCore {
+        &mut self.core
     }
 
     fn attempt(
@@ -318,14 +292,14 @@ impl<S: OdeSystem> AdaptiveMethod<S> for DormandPrince {
         step: &PlannedStep,
         scale: &ErrorScale,
     ) -> (State, f64, (State, DenseOutput)) {
-        let tolerance = self.settings.tolerance;
+        let tolerance = self.core.settings.tolerance;
         let (y_new, k7, error, dense) =
             self.dormand_prince_step(system, t, y, step.h, scale, tolerance);
         (y_new, error, (k7, dense))
     }
 
     fn accept(&mut self, _: &S, _: f64, _: &State, (last_stage, dense): (State, DenseOutput)) {
-        self.first_stage = last_stage;
+        self.core.first_stage = last_stage;
         self.dense = dense;
     }
 

@@ -29,7 +29,7 @@ use super::dense_output::DenseOutput;
 use super::dormand_prince::{SolverError, SolverMemory, SolverSettings, SolverStats};
 use super::error_scale::ErrorScale;
 use super::linear_part::{LinearPart, Operator, StepOperators};
-use super::step_planner::{self, AdaptiveMethod, Landing, PlannedStep, StepEnd};
+use super::step_planner::{self, AdaptiveMethod, Landing, PlannedStep, StepEnd, StepperCore};
 use super::system::OdeSystem;
 
 /// A system split into a constant linear part and the rest.
@@ -67,11 +67,7 @@ const INITIAL_STEP: f64 = 1e-6;
 /// The integrator and its workspace. Holds no heap memory; one per instance.
 #[derive(Debug, Clone)]
 pub struct Exponential {
-    settings: SolverSettings,
-    step: f64,
-    /// f(t, y) at the current point, valid when `first_stage_valid`.
-    first_stage: State,
-    first_stage_valid: bool,
+    core: StepperCore,
     /// φ-operators of the last TARGET_SLOTS steps to a communication point
     /// (slots 0.., in turn: the last piece of an interval repeats whenever
     /// the controller's steps before it do), of the last step to a defect
@@ -81,7 +77,6 @@ pub struct Exponential {
     operators: [StepOperators; FIRST_LADDER_SLOT + LADDER_SLOTS],
     /// The target slot to replace next.
     next_target_slot: usize,
-    stats: SolverStats,
 }
 
 impl Exponential {
@@ -90,62 +85,63 @@ impl Exponential {
     /// The controller has no memory beyond the step size.
     pub fn memory(&self) -> SolverMemory {
         SolverMemory {
-            settings: self.settings,
-            step: self.step,
+            settings: self.core.settings,
+            step: self.core.step,
             previous_error: 0.0,
-            first_stage: self.first_stage,
-            first_stage_valid: self.first_stage_valid,
+            first_stage: self.core.first_stage,
+            first_stage_valid: self.core.first_stage_valid,
             dense: DenseOutput::none(),
-            stats: self.stats,
+            stats: self.core.stats,
         }
     }
 
     /// The integrator continuing from `memory`, with an empty cache.
     pub fn from_memory(memory: SolverMemory) -> Self {
         Exponential {
-            step: memory.step,
-            first_stage: memory.first_stage,
-            first_stage_valid: memory.first_stage_valid,
-            stats: memory.stats,
+            core: StepperCore {
+                settings: memory.settings,
+                step: memory.step,
+                first_stage: memory.first_stage,
+                first_stage_valid: memory.first_stage_valid,
+                stats: memory.stats,
+            },
             ..Exponential::new(memory.settings)
         }
     }
 
     pub fn new(settings: SolverSettings) -> Self {
         Exponential {
-            settings,
-            step: INITIAL_STEP,
-            first_stage: State::zeros(),
-            first_stage_valid: false,
+            core: StepperCore::new(settings, INITIAL_STEP),
             operators: std::array::from_fn(|_| StepOperators::empty()),
             next_target_slot: 0,
-            stats: SolverStats::default(),
         }
     }
 
     /// Forgets the step history and the counters.
     pub fn reset(&mut self) {
-        *self = Exponential::new(self.settings);
+        *self = Exponential::new(self.core.settings);
     }
 
     pub fn set_settings(&mut self, settings: SolverSettings) {
-        self.settings = settings;
+        self.core.settings = settings;
     }
 
     pub fn stats(&self) -> SolverStats {
-        self.stats
+        self.core.stats
     }
 
     /// f(t, y) at the current point when the last step left it.
     pub fn current_derivative(&self) -> Option<&State> {
-        self.first_stage_valid.then_some(&self.first_stage)
+        self.core
+            .first_stage_valid
+            .then_some(&self.core.first_stage)
     }
 
     /// The inputs or the state changed outside the solver, so f(t, y) must
     /// be evaluated afresh. L depends on the parameters only: the cached
     /// operators stay.
     pub fn invalidate(&mut self) {
-        self.first_stage_valid = false;
+        self.core.first_stage_valid = false;
     }
 
     /// The parameters changed: L, and so every cached operator, may too.
@@ -203,7 +199,7 @@ impl Exponential {
             system.derivatives(t, y, &mut f);
             f - linear.apply(y)
         };
-        let n_u = self.first_stage - linear.apply(y);
+        let n_u = self.core.first_stage - linear.apply(y);
         let a = linear.combine(ops, &[(HalfExponential, y), (HalfPhi1, &n_u)]);
         let n_a = nonlinear(t + h / 2.0, &a);
         let b = linear.combine(ops, &[(HalfExponential, y), (HalfPhi1, &n_a)]);
@@ -213,7 +209,7 @@ impl Exponential {
             &[(HalfExponential, &a), (HalfPhi1, &(2.0 * n_b - n_u))],
         );
         let n_c = nonlinear(t + h, &c);
-        self.stats.derivative_evaluations += 3;
+        self.core.stats.derivative_evaluations += 3;
         let y_new = linear.combine(
             ops,
             &[
@@ -231,28 +227,8 @@ impl Exponential {
 impl<S: SplitSystem> AdaptiveMethod<S> for Exponential {
     type Pending = ();
 
-    fn settings(&self) -> SolverSettings {
-        self.settings
-    }
-
-    fn stats_mut(&mut self) -> &mut SolverStats {
-        &mut self.stats
-    }
-
-    fn step(&self) -> f64 {
-        self.step
-    }
-
-    fn set_step(&mut self, h: f64) {
-        self.step = h;
-    }
-
-    fn prepare(&mut self, system: &S, t: f64, y: &State) {
-        if !self.first_stage_valid {
-            system.derivatives(t, y, &mut self.first_stage);
-            self.stats.derivative_evaluations += 1;
-            self.first_stage_valid = true;
-        }
+    fn core(&mut self) -> &mut StepperCore {
+        &mut self.core
     }
 
     fn attempt(
@@ -273,15 +249,15 @@ impl<S: SplitSystem> AdaptiveMethod<S> for Exponential {
             }
         };
         let (y_new, difference) = self.etdrk4_step(system, t, y, h, slot);
-        let error = scale.norm(&difference, y, &y_new, self.settings.tolerance);
+        let error = scale.norm(&difference, y, &y_new, self.core.settings.tolerance);
         (y_new, error, ())
     }
 
     /// The scheme is not FSAL: f at the new point is one more evaluation,
     /// which the next step and the outputs share.
     fn accept(&mut self, system: &S, t: f64, y: &State, _: ()) {
-        system.derivatives(t, y, &mut self.first_stage);
-        self.stats.derivative_evaluations += 1;
+        system.derivatives(t, y, &mut self.core.first_stage);
+        self.core.stats.derivative_evaluations += 1;
     }
 
     fn growth(&mut self, error: f64) -> f64 {
@@ -424,7 +400,7 @@ mod tests {
             tolerance: 1e10,
             max_step: 0.0,
         });
-        solver.step = h;
+        solver.core.step = h;
         let (mut t, mut y) = (0.0, y0);
         solver.advance(&system, &mut t, &mut y, h).unwrap();
         assert_eq!(solver.stats().accepted_steps, 1);

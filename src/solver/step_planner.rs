@@ -49,20 +49,48 @@ impl PlannedStep {
     }
 }
 
+/// What both methods keep from step to step in the same way.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepperCore {
+    pub settings: SolverSettings,
+    /// The step size the controller will try next [s].
+    pub step: f64,
+    /// f(t, y) at the current point, meaningful when `first_stage_valid`.
+    pub first_stage: State,
+    pub first_stage_valid: bool,
+    pub stats: SolverStats,
+}
+
+impl StepperCore {
+    /// Nothing known yet: the first step will be `initial_step`.
+    pub fn new(settings: SolverSettings, initial_step: f64) -> Self {
+        StepperCore {
+            settings,
+            step: initial_step,
+            first_stage: State::zeros(),
+            first_stage_valid: false,
+            stats: SolverStats::default(),
+        }
+    }
+
+    /// Makes f(t, y) available to the next attempt, evaluating it if the
+    /// last step did not leave it behind.
+    fn prepare<S: OdeSystem>(&mut self, system: &S, t: f64, y: &State) {
+        if !self.first_stage_valid {
+            system.derivatives(t, y, &mut self.first_stage);
+            self.stats.derivative_evaluations += 1;
+            self.first_stage_valid = true;
+        }
+    }
+}
+
 /// What an adaptive one-step method gives the shared loop.
 pub trait AdaptiveMethod<S: OdeSystem> {
     /// What an attempt computes beyond the candidate and keeps only if the
     /// step is accepted (f at the candidate for an FSAL method).
     type Pending;
 
-    fn settings(&self) -> SolverSettings;
-    fn stats_mut(&mut self) -> &mut SolverStats;
-    /// The step size the controller will try next.
-    fn step(&self) -> f64;
-    fn set_step(&mut self, h: f64);
-    /// Makes f(t, y) available to the next attempt, evaluating it if the
-    /// last step did not leave it behind.
-    fn prepare(&mut self, system: &S, t: f64, y: &State);
+    fn core(&mut self) -> &mut StepperCore;
     /// Tries `step` from (t, y): the candidate, its error norm (accepted
     /// when ≤ 1; infinite when not a number) and what to keep on acceptance.
     fn attempt(
@@ -105,11 +133,11 @@ pub fn advance<S: OdeSystem, M: AdaptiveMethod<S>>(
     landing: Landing,
 ) -> Result<(), SolverError> {
     let scale = *method.error_scale(system);
-    let max_step = largest_step(method.settings());
+    let max_step = largest_step(method.core().settings);
     let mut rejected_last = false;
     while *t < t_end {
-        method.prepare(system, *t, y);
-        let wanted = method.step().min(max_step);
+        method.core().prepare(system, *t, y);
+        let wanted = method.core().step.min(max_step);
         let planned = match landing {
             Landing::Exact => plan(system, *t, y, t_end, wanted),
             Landing::Past => plan(system, *t, y, f64::INFINITY, wanted),
@@ -132,28 +160,28 @@ pub fn advance<S: OdeSystem, M: AdaptiveMethod<S>>(
             };
             *y = y_new;
             method.accept(system, *t, y, pending);
-            count(method.stats_mut(), planned.end);
+            count(&mut method.core().stats, planned.end);
             let mut factor = method.growth(error);
             if rejected_last {
                 factor = factor.min(1.0);
             }
             let proposed = method.quantize(h * factor);
             let next = if planned.cut_short() {
-                method.step().max(proposed)
+                method.core().step.max(proposed)
             } else {
                 proposed
             };
-            method.set_step(next);
+            method.core().step = next;
             rejected_last = false;
         } else {
-            method.stats_mut().rejected_steps += 1;
+            method.core().stats.rejected_steps += 1;
             let factor = if error.is_finite() {
                 method.shrink(error).max(MIN_FACTOR)
             } else {
                 MIN_FACTOR
             };
             let next = method.quantize(h * factor);
-            method.set_step(next);
+            method.core().step = next;
             rejected_last = true;
             if next < min_step {
                 return Err(if error.is_finite() {
