@@ -31,7 +31,7 @@ impl Simulation {
         }
         if time != self.time {
             self.time = time;
-            self.solver.invalidate();
+            self.restart_solver_here();
             self.refresh_outputs();
         }
         Ok(())
@@ -62,7 +62,7 @@ impl Simulation {
         }
         self.rebuild()?;
         self.state = State::from_column_slice(x);
-        self.solver.invalidate();
+        self.restart_solver_here();
         self.refresh_outputs();
         Ok(())
     }
