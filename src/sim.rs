@@ -99,6 +99,9 @@ pub struct Simulation {
     solver_time: f64,
     solver_state: State,
     ahead: bool,
+    /// Steps always end on the communication points (see
+    /// [`Simulation::land_on_communication_points`]).
+    exact_landing: bool,
     outputs: Outputs,
     /// Noise added to the acceleration outputs (not to the states).
     noise: MeasurementNoise,
@@ -173,6 +176,7 @@ impl Simulation {
             solver_time: 0.0,
             solver_state: crate::model::initial_state(),
             ahead: false,
+            exact_landing: false,
             outputs: Outputs::default(),
             noise: MeasurementNoise { rms: 0.0, seed: 0 },
             parameters_changed: true,
@@ -240,7 +244,7 @@ impl Simulation {
         }
         self.inputs.reference_time = self.time;
         self.system.inputs = self.inputs;
-        let landing = if ramped || !self.solver.has_dense_output() {
+        let landing = if ramped || self.exact_landing || !self.solver.has_dense_output() {
             Landing::Exact
         } else {
             Landing::Past
@@ -281,6 +285,18 @@ impl Simulation {
             });
         }
         Ok(())
+    }
+
+    /// Makes every integrator step end on the communication points (as
+    /// under input ramps), or lets steps pass them (the default). For
+    /// callers that need the integrator's own step ends, such as tests
+    /// that walk its landings; not a variable of the FMU, and not saved in
+    /// snapshots (a restored simulation lets steps pass).
+    pub fn land_on_communication_points(&mut self, on: bool) {
+        if on && self.ahead {
+            self.restart_solver_here();
+        }
+        self.exact_landing = on;
     }
 
     /// Restarts the integrator from the reported point, dropping a step

@@ -47,6 +47,8 @@ struct Walk {
 /// Walks the landings of `name` from `settle` to `end` seconds.
 fn walk(name: &str, settle: f64, end: f64) -> Walk {
     let mut sim: Simulation = scenario(name).instantiate().unwrap();
+    // The walk reads the state where the integrator's own steps end.
+    sim.land_on_communication_points(true);
     let speed = sim.get_real(var::SHAFT_SPEED).unwrap();
     let force = [
         sim.get_real(var::LOAD_FX).unwrap(),

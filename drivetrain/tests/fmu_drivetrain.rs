@@ -191,7 +191,10 @@ fn the_library_needs_glibc_only_and_exports_the_fmi_functions() {
         .lines()
         .filter_map(|l| l.split_whitespace().nth(2))
         .collect();
-    assert_eq!(exported.len(), 34, "{exported:?}");
+    // The shared FMI layer exports the whole FMI 2.0 API, Model Exchange
+    // functions included (44); a Co-Simulation-only model refuses
+    // fmi2ModelExchange when instantiated.
+    assert_eq!(exported.len(), 44, "{exported:?}");
     assert!(
         exported.iter().all(|s| s.starts_with("fmi2")),
         "{exported:?}"
@@ -201,6 +204,7 @@ fn the_library_needs_glibc_only_and_exports_the_fmi_functions() {
         "fmi2DoStep",
         "fmi2SerializeFMUstate",
         "fmi2GetString",
+        "fmi2GetDerivatives",
     ] {
         assert!(exported.contains(&name), "{name}");
     }
