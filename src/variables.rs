@@ -5,26 +5,7 @@
 //! [`VARIABLES`] come from that file; this module adds the types and the
 //! look-ups that every front end (CLI, FMI boundary, docs) shares.
 
-pub use fmi2_export::variables::{Causality, ValueReference, ValueType, Variability, Variable};
-
-/// The generated part: constants and the table.
-mod generated {
-    // The table stores bounds such as π as the literal the JSON holds.
-    #![allow(clippy::approx_constant)]
-    use super::{Causality, ValueReference, ValueType, Variability, Variable};
-    include!(concat!(env!("OUT_DIR"), "/variables.rs"));
-}
-pub use generated::*;
-
-/// The variable with this value reference, if any.
-pub fn by_value_reference(vr: ValueReference) -> Option<&'static Variable> {
-    fmi2_export::variables::by_value_reference(VARIABLES, vr)
-}
-
-/// The variable with this name, if any.
-pub fn by_name(name: &str) -> Option<&'static Variable> {
-    VARIABLES.iter().find(|v| v.name == name)
-}
+fmi2_export::variable_table!();
 
 /// The variable of state k (`model::state`).
 pub fn of_state(k: usize) -> &'static Variable {

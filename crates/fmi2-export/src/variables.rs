@@ -97,3 +97,39 @@ pub fn by_value_reference(
 ) -> Option<&'static Variable> {
     table.iter().find(|v| v.value_reference == vr)
 }
+
+/// The variable called `name` in `table`, if any.
+pub fn by_name(table: &'static [Variable], name: &str) -> Option<&'static Variable> {
+    table.iter().find(|v| v.name == name)
+}
+
+/// Brings in the variable table that the model's build script generated
+/// with `fmu-build` (`$OUT_DIR/variables.rs`: the value-reference constants
+/// and `VARIABLES`), the variable types, and the look-ups
+/// `by_value_reference` and `by_name` over that table. Every FMU crate of
+/// the workspace calls it once, in its `variables` module.
+#[macro_export]
+macro_rules! variable_table {
+    () => {
+        pub use $crate::variables::{Causality, ValueReference, ValueType, Variability, Variable};
+
+        /// The generated part: constants and the table.
+        mod generated {
+            // The table stores bounds such as π as the literal the JSON holds.
+            #![allow(clippy::approx_constant)]
+            use super::{Causality, ValueReference, ValueType, Variability, Variable};
+            include!(concat!(env!("OUT_DIR"), "/variables.rs"));
+        }
+        pub use generated::*;
+
+        /// The variable with this value reference, if any.
+        pub fn by_value_reference(vr: ValueReference) -> Option<&'static Variable> {
+            $crate::variables::by_value_reference(VARIABLES, vr)
+        }
+
+        /// The variable with this name, if any.
+        pub fn by_name(name: &str) -> Option<&'static Variable> {
+            $crate::variables::by_name(VARIABLES, name)
+        }
+    };
+}
