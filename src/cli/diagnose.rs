@@ -16,6 +16,8 @@ use std::path::{Path, PathBuf};
 use serde_json::{json, Value};
 
 use super::frequencies::{frequencies_json, scenario_frequencies};
+use crate::diagnosis::analysis::LabelledLine;
+use crate::diagnosis::decision::Decision;
 use crate::diagnosis::decision::{
     FamilyLines, MIN_BAND_KURTOSIS, MIN_EXCESS_DB, SIDEBAND_THRESHOLD,
 };
@@ -250,24 +252,39 @@ pub fn summary(analysis: &Analysis, signal: &str) -> String {
         );
     }
     let _ = writeln!(text, "lines (strongest first):");
-    for l in analysis.lines.iter().take(20) {
+    write_lines_and_decision(&mut text, &analysis.lines, &analysis.decision, |f| {
+        format!("{f:10.3} Hz")
+    });
+    text
+}
+
+/// The end of both reports (frequency and order): the 20 strongest lines,
+/// each at `position` of its frequency (or order), then the decision.
+pub(super) fn write_lines_and_decision(
+    text: &mut String,
+    lines: &[LabelledLine],
+    decision: &Decision,
+    position: impl Fn(f64) -> String,
+) {
+    use std::fmt::Write;
+    for l in lines.iter().take(20) {
         let label = l
             .combination
             .map(|c| c.label())
             .unwrap_or_else(|| "unexplained".into());
         let _ = writeln!(
             text,
-            "  {:10.3} Hz  {:.3e}  {label}",
-            l.peak.frequency_hz, l.peak.amplitude
+            "  {}  {:.3e}  {label}",
+            position(l.peak.frequency_hz),
+            l.peak.amplitude
         );
     }
     let _ = write!(
         text,
         "defect: {}   load: {}",
-        analysis.decision.defect.name(),
-        analysis.decision.load.map_or("-", |l| l.name())
+        decision.defect.name(),
+        decision.load.map_or("-", |l| l.name())
     );
-    text
 }
 
 fn parse_band(text: &str) -> Result<(f64, f64), String> {

@@ -6,7 +6,7 @@ use std::path::Path;
 
 use serde_json::{json, Value};
 
-use super::diagnose::simulate_baseline;
+use super::diagnose::{simulate_baseline, write_lines_and_decision};
 use super::frequencies::scenario_geometry;
 use crate::diagnosis::analysis::LabelledLine;
 use crate::diagnosis::decision::{MIN_BAND_KURTOSIS, MIN_EXCESS_DB, SIDEBAND_THRESHOLD};
@@ -193,23 +193,9 @@ pub fn orders_summary(a: &OrderAnalysis, signal: &str) -> String {
         );
     }
     let _ = writeln!(text, "lines (strongest first; f_s = 1 order):");
-    for l in a.lines.iter().take(20) {
-        let label = l
-            .combination
-            .map(|c| c.label())
-            .unwrap_or_else(|| "unexplained".into());
-        let _ = writeln!(
-            text,
-            "  {:9.4} orders  {:.3e}  {label}",
-            l.peak.frequency_hz, l.peak.amplitude
-        );
-    }
-    let _ = write!(
-        text,
-        "defect: {}   load: {}",
-        a.decision.defect.name(),
-        a.decision.load.map_or("-", |l| l.name())
-    );
+    write_lines_and_decision(&mut text, &a.lines, &a.decision, |order| {
+        format!("{order:9.4} orders")
+    });
     text
 }
 
