@@ -41,6 +41,11 @@ struct Block {
     /// f(hL_b) = Σ_m f(hλ_m) P_m, so forming an operator is a sum of
     /// real-part products instead of two complex matrix products.
     projectors: [(Square, Square); MAX_BLOCK],
+    /// How often eigenvalue m counts in Σ_m f(hλ_m) P_m: L is real, so a
+    /// complex eigenvalue's conjugate has the conjugate projector and the
+    /// pair sums to 2 Re(f(hλ) P). The one with Im λ > 0 counts twice, its
+    /// partner not at all (half the φ-functions), a real one once.
+    multiplicity: [f64; MAX_BLOCK],
 }
 
 impl Block {
@@ -81,7 +86,25 @@ impl Block {
             matrix: square,
             eigenvalues: [zero; MAX_BLOCK],
             projectors: [(square, square); MAX_BLOCK],
+            multiplicity: [0.0; MAX_BLOCK],
         };
+        for k in 0..n {
+            let lambda = lambdas[k];
+            let has_partner = (0..n).any(|j| {
+                j != k && (lambdas[j] - lambda.conj()).norm() <= 1e-12 * lambda.norm()
+            });
+            block.multiplicity[k] = match (has_partner, lambda.im) {
+                (true, im) if im > 0.0 => 2.0,
+                (true, _) => 0.0,
+                (false, _) => 1.0,
+            };
+        }
+        // A real matrix's eigenvalues pair up: every weight-0 one must have
+        // a weight-2 partner, or the sum would lose a term.
+        let weight: f64 = block.multiplicity[..n].iter().sum();
+        if weight != n as f64 {
+            return None;
+        }
         for i in 0..n {
             block.indices[i] = indices[i];
             block.eigenvalues[i] = lambdas[i];
@@ -265,12 +288,9 @@ impl LinearPart {
     pub fn apply(&self, y: &State) -> State {
         let mut out = State::zeros();
         for b in self.linear_blocks() {
-            for i in 0..b.size {
-                let mut sum = 0.0;
-                for j in 0..b.size {
-                    sum += b.matrix[i][j] * y[b.indices[j]];
-                }
-                out[b.indices[i]] = sum;
+            match b.size {
+                2 => matrix_product::<2>(b, &b.matrix, y, &mut out),
+                _ => matrix_product::<MAX_BLOCK>(b, &b.matrix, y, &mut out),
             }
         }
         out
@@ -284,7 +304,14 @@ impl LinearPart {
             for matrix in slot.iter_mut() {
                 *matrix = [[0.0; MAX_BLOCK]; MAX_BLOCK];
             }
-            for (lambda, (p_re, p_im)) in b.eigenvalues[..b.size].iter().zip(&b.projectors) {
+            let modes = b.eigenvalues[..b.size]
+                .iter()
+                .zip(&b.projectors)
+                .zip(b.multiplicity);
+            for ((lambda, (p_re, p_im)), multiplicity) in modes {
+                if multiplicity == 0.0 {
+                    continue;
+                }
                 let half = phi(*lambda * (h / 2.0));
                 let [e, p1, p2, p3] = phi(*lambda * h);
                 // Scalar functions of this eigenvalue, in Operator order.
@@ -298,6 +325,7 @@ impl LinearPart {
                     (p3 * 2.0 - p2) * (2.0 * h),
                 ];
                 for (matrix, f) in slot.iter_mut().zip(scalars) {
+                    let f = f * multiplicity;
                     for i in 0..b.size {
                         for j in 0..b.size {
                             matrix[i][j] += f.re * p_re[i][j] - f.im * p_im[i][j];
@@ -318,22 +346,54 @@ impl LinearPart {
             out.axpy(ops.scalars[op as usize], v, 1.0);
         }
         for (b, slot) in self.linear_blocks().zip(&ops.matrices) {
-            // Full 4×4 products (padding is zero) unroll and vectorise.
-            let mut block = [0.0; MAX_BLOCK];
-            for &(op, v) in terms {
-                let m = &slot[op as usize];
-                let x = b.indices.map(|k| v[k]);
-                for (value, row) in block.iter_mut().zip(m) {
-                    for (a, xj) in row.iter().zip(&x) {
-                        *value += a * xj;
-                    }
-                }
-            }
-            for (i, value) in block.iter().enumerate().take(b.size) {
-                out[b.indices[i]] = *value;
+            // Fixed-size products unroll and vectorise; the pedestal-x
+            // blocks are 2×2, the pedestal-y/resonator blocks 4×4.
+            match b.size {
+                2 => block_product::<2>(b, slot, terms, &mut out),
+                _ => block_product::<MAX_BLOCK>(b, slot, terms, &mut out),
             }
         }
         out
+    }
+}
+
+/// Σ_k M_k v_k on the states of block `b` (its first N rows and columns),
+/// written into `out`.
+#[inline(always)]
+fn block_product<const N: usize>(
+    b: &Block,
+    slot: &[Square; OPERATOR_COUNT],
+    terms: &[(Operator, &State)],
+    out: &mut State,
+) {
+    let mut block = [0.0; N];
+    for &(op, v) in terms {
+        accumulate::<N>(b, &slot[op as usize], v, &mut block);
+    }
+    for (i, value) in block.iter().enumerate() {
+        out[b.indices[i]] = *value;
+    }
+}
+
+/// M v on the states of block `b`, written into `out`.
+#[inline(always)]
+fn matrix_product<const N: usize>(b: &Block, m: &Square, v: &State, out: &mut State) {
+    let mut block = [0.0; N];
+    accumulate::<N>(b, m, v, &mut block);
+    for (i, value) in block.iter().enumerate() {
+        out[b.indices[i]] = *value;
+    }
+}
+
+/// block += M v over the first N rows and columns, v gathered from the
+/// block's states.
+#[inline(always)]
+fn accumulate<const N: usize>(b: &Block, m: &Square, v: &State, block: &mut [f64; N]) {
+    let x: [f64; N] = std::array::from_fn(|j| v[b.indices[j]]);
+    for (value, row) in block.iter_mut().zip(m) {
+        for (a, xj) in row.iter().zip(&x) {
+            *value += a * xj;
+        }
     }
 }
 
