@@ -143,7 +143,12 @@ pub fn measure(fmu: &Fmu, case: &Case) -> Row {
             (record, wall, None)
         }
         None => {
-            let record = fmu.run(&case.scenario, &case.extra, case.step);
+            // The fastest of three runs, the least disturbed by the rest of
+            // the machine (their records are identical).
+            let record = (0..3)
+                .map(|_| fmu.run(&case.scenario, &case.extra, case.step))
+                .min_by(|a, b| a.wall_s.total_cmp(&b.wall_s))
+                .expect("three runs");
             let (native, stats) = reference::native(&case.scenario, &case.extra, case.step);
             assert!(
                 native == record.columns,

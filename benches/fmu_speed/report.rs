@@ -27,7 +27,8 @@ pub fn markdown(rows: &[Row], scaling: &[CostRow], memory: &Memory) -> String {
     let _ = writeln!(
         s,
         "Written by `cargo bench --bench fmu_speed` (after `cargo run --release -p fmu-pack`) on {} cores, \
-         one used. The FMU is driven through its C API by the `fmi` crate's importer; errors are the worst \
+         one used. The FMU is driven through its C API by the `fmi` crate's importer; real-time factors are \
+         the fastest of three runs (the machine is shared; single runs varied by ±20 %); errors are the worst \
          relative rms error over the resonator (resp. pedestal) accelerations against the same scenario at \
          Dormand–Prince with solver.tolerance = {REFERENCE_TOLERANCE:e}, raw / after an 8–20 kHz band-pass (– where the sampling \
          rate cannot carry the band), the first 0.05 s left out.\n",

@@ -19,6 +19,57 @@ pub fn floor(x: f64) -> f64 {
     }
 }
 
+/// Below this |x| the reduction of [`sin_cos`] is exact (|k| < 2^20, so
+/// k times each 33-bit part of π/2 is exact).
+const REDUCTION_LIMIT: f64 = 1.6e6;
+/// π/2 = PIO2_1 + PIO2_2 + PIO2_3 (Cody & Waite's three-part reduction,
+/// Cody & Waite, "Software Manual for the Elementary Functions", 1980):
+/// the first two hold 33 significant bits each.
+const PIO2_1: f64 = 1.5707963267341256;
+const PIO2_2: f64 = 6.077100506303966e-11;
+const PIO2_3: f64 = 2.0222662487959506e-21;
+
+/// (sin x, cos x) to within about an ulp, without a library call.
+///
+/// The right-hand side needs one pair per cage angle and one for the
+/// unbalance per evaluation; the library's `sin_cos` costs about 150
+/// instructions each there, this about 50. x is reduced to r in
+/// [−π/4, π/4] by the nearest multiple k of π/2, and sin r, cos r are their
+/// Taylor series to r^17 and r^18 (the first omitted terms are below 1e-19
+/// for |r| ≤ π/4). Beyond |x| = 1.6e6 rad the library is used.
+#[inline]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    if !(x.abs() < REDUCTION_LIMIT) {
+        return x.sin_cos();
+    }
+    let k = floor(x * std::f64::consts::FRAC_2_PI + 0.5);
+    let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
+    let r2 = r * r;
+    // 1/n! with alternating signs, Horner in r².
+    let sin_tail = -1.0 / 6.0
+        + r2 * (1.0 / 120.0
+            + r2 * (-1.0 / 5040.0
+                + r2 * (1.0 / 362880.0
+                    + r2 * (-1.0 / 39916800.0
+                        + r2 * (1.0 / 6227020800.0
+                            + r2 * (-1.0 / 1307674368000.0 + r2 * (1.0 / 355687428096000.0)))))));
+    let cos_tail = 1.0 / 24.0
+        + r2 * (-1.0 / 720.0
+            + r2 * (1.0 / 40320.0
+                + r2 * (-1.0 / 3628800.0
+                    + r2 * (1.0 / 479001600.0
+                        + r2 * (-1.0 / 87178291200.0
+                            + r2 * (1.0 / 20922789888000.0 + r2 * (-1.0 / 6402373705728000.0)))))));
+    let sin_r = r + r * r2 * sin_tail;
+    let cos_r = (1.0 - 0.5 * r2) + r2 * r2 * cos_tail;
+    match (k as i64) & 3 {
+        0 => (sin_r, cos_r),
+        1 => (cos_r, -sin_r),
+        2 => (-sin_r, -cos_r),
+        _ => (-cos_r, sin_r),
+    }
+}
+
 /// x mod 2π in [0, 2π).
 #[inline]
 pub fn wrap_to_turn(x: f64) -> f64 {
@@ -35,6 +86,7 @@ pub fn wrap_to_turn(x: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::PI;
 
     #[test]
     fn floor_matches_the_library() {
@@ -55,6 +107,41 @@ mod tests {
             let (a, b) = (floor(x), x.floor());
             assert!(a == b || (a.is_nan() && b.is_nan()), "{x}: {a} vs {b}");
         }
+    }
+
+    #[test]
+    fn sin_cos_matches_the_library_to_an_ulp() {
+        // A deterministic spread over every quadrant and the angles a long
+        // run reaches, plus the reduction's edges.
+        let mut worst: f64 = 0.0;
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut xs = vec![
+            0.0,
+            -0.0,
+            1e-300,
+            PI / 4.0,
+            PI / 2.0,
+            PI,
+            3.0 * PI / 4.0,
+            1.599e6,
+        ];
+        for _ in 0..200_000 {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            let unit = (seed >> 11) as f64 / (1u64 << 53) as f64;
+            let scale = [1.0, 10.0, 1e3, 1e5, 1.5e6][(seed % 5) as usize];
+            xs.push((2.0 * unit - 1.0) * scale);
+        }
+        for x in xs {
+            let (s, c) = sin_cos(x);
+            let (s0, c0) = x.sin_cos();
+            worst = worst.max((s - s0).abs()).max((c - c0).abs());
+        }
+        assert!(worst <= 2.3e-16, "{worst:e}");
+        // Past the exact reduction, and for what is not a number.
+        assert_eq!(sin_cos(1e7), 1e7f64.sin_cos());
+        assert!(sin_cos(f64::NAN).0.is_nan() && sin_cos(f64::INFINITY).1.is_nan());
     }
 
     #[test]

@@ -71,9 +71,25 @@ impl BallSet {
     /// go four at a time through independent lanes (padding balls weigh 0),
     /// so the sums vectorize without reordering any addition at run time.
     #[inline]
+    pub fn restoring_forces(
+        &self,
+        geometry: &BearingGeometry,
+        cages: [(f64, f64); 2],
+        relative: [[f64; 2]; 2],
+    ) -> [[f64; 2]; 2] {
+        // Without slip both cages are one: each ball's direction is
+        // rotated once for both bearings (the same numbers either way).
+        if cages[0] == cages[1] {
+            self.restoring_forces_with::<true>(geometry, cages, relative)
+        } else {
+            self.restoring_forces_with::<false>(geometry, cages, relative)
+        }
+    }
+
+    #[inline(always)]
     // `lane` indexes the accumulators and, offset by `base`, four tables.
     #[allow(clippy::needless_range_loop)]
-    pub fn restoring_forces(
+    fn restoring_forces_with<const ONE_CAGE: bool>(
         &self,
         geometry: &BearingGeometry,
         cages: [(f64, f64); 2],
@@ -82,13 +98,22 @@ impl BallSet {
         const LANES: usize = 4;
         let mut sums = [[[0.0; LANES]; 2]; 2];
         let padded = self.count.div_ceil(LANES) * LANES;
+        let rotate = |(c1, s1): (f64, f64), j: usize| {
+            (
+                c1 * self.offset_cos[j] - s1 * self.offset_sin[j],
+                s1 * self.offset_cos[j] + c1 * self.offset_sin[j],
+            )
+        };
         for base in (0..padded).step_by(LANES) {
             for lane in 0..LANES {
                 let j = base + lane;
+                let shared = rotate(cages[0], j);
                 for (bearing, r) in relative.iter().enumerate() {
-                    let (c1, s1) = cages[bearing];
-                    let c = c1 * self.offset_cos[j] - s1 * self.offset_sin[j];
-                    let s = s1 * self.offset_cos[j] + c1 * self.offset_sin[j];
+                    let (c, s) = if ONE_CAGE {
+                        shared
+                    } else {
+                        rotate(cages[bearing], j)
+                    };
                     let deformation = (r[0] * c + r[1] * s - geometry.clearance_m).max(0.0);
                     let q = self.weight[j]
                         * geometry.contact_stiffness

@@ -2,7 +2,7 @@
 
 use std::f64::consts::TAU;
 
-use super::angle::wrap_to_turn;
+use super::angle::{sin_cos, wrap_to_turn};
 use super::ball_set::{with_defects, BallSet, DefectWindow};
 use super::contact::{hertz_force, BallLoads};
 use super::defect_edges::{
@@ -192,11 +192,11 @@ impl Model {
     fn cage_directions(&self, y: &State) -> [(f64, f64); 2] {
         if self.slip.is_active() {
             [0, 1].map(|i| {
-                let (s, c) = self.cage(y, i).angle.sin_cos();
+                let (s, c) = sin_cos(self.cage(y, i).angle);
                 (c, s)
             })
         } else {
-            let (s, c) = y[CAGE_ANGLE].sin_cos();
+            let (s, c) = sin_cos(y[CAGE_ANGLE]);
             [(c, s); 2]
         }
     }
@@ -280,7 +280,7 @@ impl Model {
             y[ROTOR_Y] - y[PEDESTAL_Y[bearing]],
         ];
         let cage = self.cage(y, bearing).angle;
-        let (s, c) = cage.sin_cos();
+        let (s, c) = sin_cos(cage);
         let windows = self.defect_windows(y)[bearing];
         let mut loads = BallLoads {
             force_n: [0.0; MAX_BALLS],
@@ -308,7 +308,7 @@ impl Model {
         let alpha = inputs.speed_rate;
         let unbalance = self.unbalance;
         let (sin_phi, cos_phi) = if unbalance != 0.0 {
-            y[SHAFT_ANGLE].sin_cos()
+            sin_cos(y[SHAFT_ANGLE])
         } else {
             (0.0, 0.0)
         };
@@ -495,7 +495,7 @@ impl Model {
         let geometry = &self.params.bearing;
         let i = d.bearing;
         let relative = [y[ROTOR_X] - y[PEDESTAL_X[i]], y[ROTOR_Y] - y[PEDESTAL_Y[i]]];
-        let (s, c) = cage_angle.sin_cos();
+        let (s, c) = sin_cos(cage_angle);
         let mut best: Option<f64> = None;
         for (j, u) in inside {
             let u = u - shift;

@@ -28,7 +28,7 @@
 //!   jumps when the next one enters: piecewise continuous, as section 3.1
 //!   allows.
 
-use super::angle::floor;
+use super::angle::{floor, sin_cos};
 use super::equations::{ActiveDefect, Model, Race};
 use super::state::*;
 
@@ -102,7 +102,7 @@ impl Model {
         let deformation = |j: usize| {
             let i = d.bearing;
             let relative = [y[ROTOR_X] - y[PEDESTAL_X[i]], y[ROTOR_Y] - y[PEDESTAL_Y[i]]];
-            let (s, c) = cage.angle.sin_cos();
+            let (s, c) = sin_cos(cage.angle);
             let (cj, sj) = self.balls.direction((c, s), j);
             relative[0] * cj + relative[1] * sj
                 - self.params.bearing.clearance_m

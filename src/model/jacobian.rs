@@ -19,7 +19,7 @@
 
 use nalgebra::SMatrix;
 
-use super::angle::wrap_to_turn;
+use super::angle::{sin_cos, wrap_to_turn};
 use super::equations::{Inputs, Model, Race};
 use super::state::*;
 
@@ -72,7 +72,7 @@ impl Model {
         let rotor = &p.rotor;
         let speed = inputs.speed_at(t);
         let alpha = inputs.speed_rate;
-        let (sin_phi, cos_phi) = y[SHAFT_ANGLE].sin_cos();
+        let (sin_phi, cos_phi) = sin_cos(y[SHAFT_ANGLE]);
         let u = self.unbalance;
         let by_phi = [
             u * (-speed * speed * sin_phi + alpha * cos_phi),
@@ -126,7 +126,7 @@ impl Model {
         // With slip the balls sit at the slipped cage angle, whose rate
         // against θ_c is `cage.slope`.
         let cage = self.cage(y, i);
-        let (s, c) = cage.angle.sin_cos();
+        let (s, c) = sin_cos(cage.angle);
         let windows = self.defect_windows(y)[i];
         let mut out = ForceDerivatives {
             by_relative: [[0.0; 2]; 2],

@@ -90,9 +90,8 @@ impl Block {
         };
         for k in 0..n {
             let lambda = lambdas[k];
-            let has_partner = (0..n).any(|j| {
-                j != k && (lambdas[j] - lambda.conj()).norm() <= 1e-12 * lambda.norm()
-            });
+            let has_partner = (0..n)
+                .any(|j| j != k && (lambdas[j] - lambda.conj()).norm() <= 1e-12 * lambda.norm());
             block.multiplicity[k] = match (has_partner, lambda.im) {
                 (true, im) if im > 0.0 => 2.0,
                 (true, _) => 0.0,
