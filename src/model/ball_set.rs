@@ -142,13 +142,25 @@ impl BallSet {
             0
         };
         DefectWindow {
-            first_ball: (self.count - q) % self.count,
+            first_ball: below(self.count - q, self.count),
             count: inside,
             first_angle: r,
             spacing_rad: self.spacing_rad,
             ball_count: self.count,
             defect: *defect,
         }
+    }
+}
+
+/// i mod n for i < 2n: ball indices wrap at most once, and an integer
+/// division costs tens of cycles on the right-hand side's path.
+#[inline]
+fn below(i: usize, n: usize) -> usize {
+    debug_assert!(i < 2 * n);
+    if i >= n {
+        i - n
+    } else {
+        i
     }
 }
 
@@ -180,14 +192,14 @@ impl DefectWindow {
 
     /// The balls over the defect.
     pub fn balls(&self) -> impl Iterator<Item = usize> + '_ {
-        (0..self.count).map(|i| (self.first_ball + i) % self.ball_count)
+        (0..self.count).map(|i| below(self.first_ball + i, self.ball_count))
     }
 
     /// The balls over the defect with their angles past its leading edge.
     pub fn balls_with_angles(&self) -> impl Iterator<Item = (usize, f64)> + '_ {
         (0..self.count).map(|i| {
             (
-                (self.first_ball + i) % self.ball_count,
+                below(self.first_ball + i, self.ball_count),
                 self.first_angle + i as f64 * self.spacing_rad,
             )
         })
@@ -196,14 +208,14 @@ impl DefectWindow {
     /// Whether ball j is over the defect.
     #[inline]
     pub fn contains(&self, j: usize) -> bool {
-        (j + self.ball_count - self.first_ball) % self.ball_count < self.count
+        below(j + self.ball_count - self.first_ball, self.ball_count) < self.count
     }
 
     /// The extra clearance the half-sine defect gives ball j (Eq. 2):
     /// h sin(π u / φ_d) for u, its angle past the leading edge, in [0, φ_d).
     #[inline]
     pub fn clearance(&self, j: usize) -> f64 {
-        let i = (j + self.ball_count - self.first_ball) % self.ball_count;
+        let i = below(j + self.ball_count - self.first_ball, self.ball_count);
         if i >= self.count {
             return 0.0;
         }
