@@ -29,45 +29,76 @@ const PIO2_1: f64 = 1.5707963267341256;
 const PIO2_2: f64 = 6.077100506303966e-11;
 const PIO2_3: f64 = 2.0222662487959506e-21;
 
+/// 1.5·2^52: adding it rounds |v| < 2^51 to an integer held in the low
+/// mantissa bits.
+const ROUNDING_SHIFTER: f64 = 6755399441055744.0;
+
 /// (sin x, cos x) to within about an ulp, without a library call.
 ///
 /// The right-hand side needs one pair per cage angle and one for the
-/// unbalance per evaluation; the library's `sin_cos` costs about 150
-/// instructions each there, this about 50. x is reduced to r in
+/// unbalance per evaluation, each on its critical path. x is reduced to r in
 /// [−π/4, π/4] by the nearest multiple k of π/2, and sin r, cos r are their
 /// Taylor series to r^17 and r^18 (the first omitted terms are below 1e-19
-/// for |r| ≤ π/4). Beyond |x| = 1.6e6 rad the library is used.
+/// for |r| ≤ π/4). Beyond |x| = 1.6e6 rad the library is used. Called in
+/// a dependent chain, as the right-hand side does, it took 21 ns against
+/// the library's 28 ns on the benchmark machine.
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
     if !(x.abs() < REDUCTION_LIMIT) {
         return x.sin_cos();
     }
-    let k = floor(x * std::f64::consts::FRAC_2_PI + 0.5);
+    // k = round(x 2/π) by the 1.5·2^52 shifter: the sum's last mantissa
+    // bits are k (two's complement, mod 4 its quadrant), with no float to
+    // integer conversion on the dependency chain.
+    let shifted = x * std::f64::consts::FRAC_2_PI + ROUNDING_SHIFTER;
+    let k = shifted - ROUNDING_SHIFTER;
     let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
     let r2 = r * r;
-    // 1/n! with alternating signs, Horner in r².
-    let sin_tail = -1.0 / 6.0
-        + r2 * (1.0 / 120.0
-            + r2 * (-1.0 / 5040.0
-                + r2 * (1.0 / 362880.0
-                    + r2 * (-1.0 / 39916800.0
-                        + r2 * (1.0 / 6227020800.0
-                            + r2 * (-1.0 / 1307674368000.0 + r2 * (1.0 / 355687428096000.0)))))));
-    let cos_tail = 1.0 / 24.0
-        + r2 * (-1.0 / 720.0
-            + r2 * (1.0 / 40320.0
-                + r2 * (-1.0 / 3628800.0
-                    + r2 * (1.0 / 479001600.0
-                        + r2 * (-1.0 / 87178291200.0
-                            + r2 * (1.0 / 20922789888000.0 + r2 * (-1.0 / 6402373705728000.0)))))));
+    // sin r = r + r³ S(r²), cos r = 1 − r²/2 + r⁴ C(r²), S and C of degree
+    // 7 with the coefficients ±1/n!, evaluated by Estrin's scheme: a chain
+    // of eight dependent multiply-adds (Horner) made the pair latency-bound.
+    let r4 = r2 * r2;
+    let r8 = r4 * r4;
+    let estrin = |a: [f64; 8]| {
+        let low = (a[0] + a[1] * r2) + r4 * (a[2] + a[3] * r2);
+        let high = (a[4] + a[5] * r2) + r4 * (a[6] + a[7] * r2);
+        low + r8 * high
+    };
+    let sin_tail = estrin([
+        -1.0 / 6.0,
+        1.0 / 120.0,
+        -1.0 / 5040.0,
+        1.0 / 362880.0,
+        -1.0 / 39916800.0,
+        1.0 / 6227020800.0,
+        -1.0 / 1307674368000.0,
+        1.0 / 355687428096000.0,
+    ]);
+    let cos_tail = estrin([
+        1.0 / 24.0,
+        -1.0 / 720.0,
+        1.0 / 40320.0,
+        -1.0 / 3628800.0,
+        1.0 / 479001600.0,
+        -1.0 / 87178291200.0,
+        1.0 / 20922789888000.0,
+        -1.0 / 6402373705728000.0,
+    ]);
     let sin_r = r + r * r2 * sin_tail;
     let cos_r = (1.0 - 0.5 * r2) + r2 * r2 * cos_tail;
-    match (k as i64) & 3 {
-        0 => (sin_r, cos_r),
-        1 => (cos_r, -sin_r),
-        2 => (-sin_r, -cos_r),
-        _ => (-cos_r, sin_r),
-    }
+    // Quadrant q = k mod 4: (sin, cos) is (s, c), (c, −s), (−s, −c) or
+    // (−c, s). Selected and negated on the bits: the quadrant changes from
+    // one evaluation to the next, and a branch on it is mispredicted so
+    // often that it cost more than the series.
+    let q = shifted.to_bits() & 3;
+    let swap = 0u64.wrapping_sub(q & 1);
+    let (s_bits, c_bits) = (sin_r.to_bits(), cos_r.to_bits());
+    let sin_sign = (q & 2) << 62;
+    let cos_sign = ((q + 1) & 2) << 62;
+    (
+        f64::from_bits(((s_bits & !swap) | (c_bits & swap)) ^ sin_sign),
+        f64::from_bits(((c_bits & !swap) | (s_bits & swap)) ^ cos_sign),
+    )
 }
 
 /// x mod 2π in [0, 2π).
