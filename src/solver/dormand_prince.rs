@@ -125,8 +125,12 @@ pub struct DormandPrince {
     core: StepperCore,
     /// Error norm of the last accepted step (PI controller memory).
     previous_error: f64,
-    /// The continuous extension of the last accepted step.
-    dense: DenseOutput,
+    /// The continuous extension of the last accepted step
+    /// (`dense[accepted]`) and of the attempt in progress (the other one):
+    /// an attempt builds its extension in place, and accepting it flips
+    /// the index instead of copying five states.
+    dense: [DenseOutput; 2],
+    accepted: usize,
 }
 
 impl DormandPrince {
@@ -134,7 +138,8 @@ impl DormandPrince {
         DormandPrince {
             core: StepperCore::new(settings, INITIAL_STEP),
             previous_error: 1e-4,
-            dense: DenseOutput::none(),
+            dense: [DenseOutput::none(); 2],
+            accepted: 0,
         }
     }
 
@@ -149,7 +154,8 @@ impl DormandPrince {
                 stats: memory.stats,
             },
             previous_error: memory.previous_error,
-            dense: memory.dense,
+            dense: [memory.dense, DenseOutput::none()],
+            accepted: 0,
         }
     }
 
@@ -161,7 +167,7 @@ impl DormandPrince {
             previous_error: self.previous_error,
             first_stage: self.core.first_stage,
             first_stage_valid: self.core.first_stage_valid,
-            dense: self.dense,
+            dense: self.dense[self.accepted],
             stats: self.core.stats,
         }
     }
@@ -197,7 +203,7 @@ impl DormandPrince {
 
     /// The continuous extension of the last accepted step.
     pub fn dense_output(&self) -> &DenseOutput {
-        &self.dense
+        &self.dense[self.accepted]
     }
 
     /// Tells the solver that the system or the state changed outside it
@@ -221,8 +227,8 @@ impl DormandPrince {
     }
 
     /// One Dormand–Prince step of size h from (t, y): the 5th-order solution,
-    /// f at its end (the next step's first stage, FSAL), the error norm and
-    /// the step's continuous extension.
+    /// f at its end (the next step's first stage, FSAL) and the error norm;
+    /// the step's continuous extension goes to the attempt's slot.
     #[inline]
     fn dormand_prince_step<S: OdeSystem>(
         &mut self,
@@ -232,7 +238,7 @@ impl DormandPrince {
         h: f64,
         scale: &ErrorScale,
         tolerance: f64,
-    ) -> (State, State, f64, DenseOutput) {
+    ) -> (State, State, f64) {
         let k1 = self.core.first_stage;
         let mut k2 = State::zeros();
         let mut k3 = State::zeros();
@@ -270,15 +276,15 @@ impl DormandPrince {
             k6: &k6,
             k7: &k7,
         };
-        let dense = DenseOutput::dormand_prince(t, h, y, &y_new, stages);
-        (y_new, k7, error, dense)
+        self.dense[1 - self.accepted] = DenseOutput::dormand_prince(t, h, y, &y_new, stages);
+        (y_new, k7, error)
     }
 }
 
 impl<S: OdeSystem> AdaptiveMethod<S> for DormandPrince {
     /// f at the candidate (the next step's first stage, FSAL) and the
     /// step's continuous extension.
-    type Pending = (State, DenseOutput);
+    type Pending = State;
 
     fn core(&mut self) -> &mut StepperCore {
         &mut self.core
@@ -291,16 +297,15 @@ impl<S: OdeSystem> AdaptiveMethod<S> for DormandPrince {
         y: &State,
         step: &PlannedStep,
         scale: &ErrorScale,
-    ) -> (State, f64, (State, DenseOutput)) {
+    ) -> (State, f64, State) {
         let tolerance = self.core.settings.tolerance;
-        let (y_new, k7, error, dense) =
-            self.dormand_prince_step(system, t, y, step.h, scale, tolerance);
-        (y_new, error, (k7, dense))
+        let (y_new, k7, error) = self.dormand_prince_step(system, t, y, step.h, scale, tolerance);
+        (y_new, error, k7)
     }
 
-    fn accept(&mut self, _: &S, _: f64, _: &State, (last_stage, dense): (State, DenseOutput)) {
+    fn accept(&mut self, _: &S, _: f64, _: &State, last_stage: State) {
         self.core.first_stage = last_stage;
-        self.dense = dense;
+        self.accepted = 1 - self.accepted;
     }
 
     fn growth(&mut self, error: f64) -> f64 {
