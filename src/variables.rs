@@ -69,4 +69,19 @@ mod tests {
             "resonator1.ay"
         );
     }
+
+    #[test]
+    fn the_value_reference_index_finds_what_a_scan_finds() {
+        assert!(!VALUE_REFERENCE_INDEX.is_empty());
+        let largest = VARIABLES.iter().map(|v| v.value_reference).max().unwrap();
+        for vr in 0..=largest + 2 {
+            let scanned = VARIABLES.iter().find(|v| v.value_reference == vr);
+            assert_eq!(
+                by_value_reference(vr).map(|v| v.name),
+                scanned.map(|v| v.name),
+                "value reference {vr}"
+            );
+        }
+        assert!(by_value_reference(u32::MAX).is_none());
+    }
 }

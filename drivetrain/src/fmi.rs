@@ -28,6 +28,7 @@ fn invalid(message: String) -> SnapshotError {
 impl Fmi2Model for Drivetrain {
     const GUID: &'static str = GUID;
     const VARIABLES: &'static [Variable] = var::VARIABLES;
+    const VALUE_REFERENCE_INDEX: &'static [u16] = var::VALUE_REFERENCE_INDEX;
     const STATE_MAGIC: &'static [u8; 8] = b"DTFMU2ST";
     const STATE_VERSION: u32 = STATE_VERSION;
 

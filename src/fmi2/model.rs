@@ -19,6 +19,7 @@ fn message(e: SimError) -> String {
 impl Fmi2Model for Simulation {
     const GUID: &'static str = GUID;
     const VARIABLES: &'static [Variable] = var::VARIABLES;
+    const VALUE_REFERENCE_INDEX: &'static [u16] = var::VALUE_REFERENCE_INDEX;
     const STATE_MAGIC: &'static [u8; 8] = b"BRFMU2ST";
     const STATE_VERSION: u32 = FORMAT_VERSION;
     // Inputs are ramped linearly over a step (canInterpolateInputs).

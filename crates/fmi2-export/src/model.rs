@@ -29,6 +29,9 @@ pub trait Fmi2Model: Clone + Sized + 'static {
     const GUID: &'static str;
     /// The variable table, generated from the model's `variables.json`.
     const VARIABLES: &'static [Variable];
+    /// The position in `VARIABLES` of each value reference (u16::MAX for
+    /// none), as `fmu-build` generates it; empty (the default) to search.
+    const VALUE_REFERENCE_INDEX: &'static [u16] = &[];
     /// The magic of this model's serialized FMU states.
     const STATE_MAGIC: &'static [u8; 8];
     /// The layout version of [`Fmi2Model::write_state`]'s fields.

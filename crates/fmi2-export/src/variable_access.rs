@@ -5,13 +5,14 @@
 use crate::model::Fmi2Model;
 use crate::state_machine::FmiState;
 use crate::variables::{
-    by_value_reference, Causality, ValueReference, ValueType, Variability, Variable,
+    by_value_reference_indexed, Causality, ValueReference, ValueType, Variability, Variable,
 };
 
 /// The variable of `vr` in the model's table, or the message naming the
 /// unknown reference.
 pub fn lookup<M: Fmi2Model>(vr: ValueReference) -> Result<&'static Variable, String> {
-    by_value_reference(M::VARIABLES, vr).ok_or_else(|| format!("unknown value reference {vr}"))
+    by_value_reference_indexed(M::VARIABLES, M::VALUE_REFERENCE_INDEX, vr)
+        .ok_or_else(|| format!("unknown value reference {vr}"))
 }
 
 /// The variable of `vr` if it has the type of the call.

@@ -98,6 +98,22 @@ pub fn by_value_reference(
     table.iter().find(|v| v.value_reference == vr)
 }
 
+/// The variable of `vr` in `table` through `index`, the position of each
+/// value reference in the table (u16::MAX for none) that `fmu-build`
+/// generates as `VALUE_REFERENCE_INDEX`; by a scan when it is empty.
+#[inline]
+pub fn by_value_reference_indexed(
+    table: &'static [Variable],
+    index: &[u16],
+    vr: ValueReference,
+) -> Option<&'static Variable> {
+    if index.is_empty() {
+        return by_value_reference(table, vr);
+    }
+    let position = *index.get(vr as usize)?;
+    table.get(position as usize)
+}
+
 /// The variable called `name` in `table`, if any.
 pub fn by_name(table: &'static [Variable], name: &str) -> Option<&'static Variable> {
     table.iter().find(|v| v.name == name)
@@ -124,7 +140,7 @@ macro_rules! variable_table {
 
         /// The variable with this value reference, if any.
         pub fn by_value_reference(vr: ValueReference) -> Option<&'static Variable> {
-            $crate::variables::by_value_reference(VARIABLES, vr)
+            $crate::variables::by_value_reference_indexed(VARIABLES, VALUE_REFERENCE_INDEX, vr)
         }
 
         /// The variable with this name, if any.
