@@ -44,7 +44,8 @@ const ROUNDING_SHIFTER: f64 = 6755399441055744.0;
 /// the library's 28 ns on the benchmark machine.
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    if !(x.abs() < REDUCTION_LIMIT) {
+    // NaN and ±∞ go to the library too.
+    if x.is_nan() || x.abs() >= REDUCTION_LIMIT {
         return x.sin_cos();
     }
     // k = round(x 2/π) by the 1.5·2^52 shifter: the sum's last mantissa
