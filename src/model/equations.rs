@@ -476,14 +476,19 @@ impl Model {
         horizon: f64,
     ) -> Option<f64> {
         let forward = motion.rate > 0.0 || (motion.rate == 0.0 && motion.acceleration > 0.0);
-        // A step that ended on a leading edge may leave the ball a rounding
-        // error short of it, outside the defect: look at the balls as if a
-        // little further on, so that the switch just past the edge is not
-        // stepped over, and measure from their true angles.
+        // A step that ended on the edge a ball enters by (the leading edge
+        // going forward, the trailing edge going backward, as balls pass an
+        // inner-race defect) may leave the ball a rounding error short of
+        // it, outside the defect: look at the balls as if a little further
+        // on, so that the switch just past the edge is not stepped over,
+        // and measure from their true angles.
         let spacing = self.balls.spacing_rad();
         let past_lattice = motion.angle - spacing * super::angle::floor(motion.angle / spacing);
+        let past_trailing = past_lattice - d.defect.width_rad;
         let shift = if forward && spacing - past_lattice < eps {
             eps
+        } else if !forward && (0.0..eps).contains(&past_trailing) {
+            -eps
         } else {
             0.0
         };

@@ -310,7 +310,9 @@ impl<S: OdeSystem> AdaptiveMethod<S> for DormandPrince {
 
     fn growth(&mut self, error: f64) -> f64 {
         let error = error.max(1e-10);
-        let factor = SAFETY * error.powf(-ALPHA) * self.previous_error.powf(BETA);
+        // e^(−α ln err + β ln prev): two logarithms and one exponential
+        // cost about half of two general powers, on every step.
+        let factor = SAFETY * (BETA * self.previous_error.ln() - ALPHA * error.ln()).exp();
         self.previous_error = error;
         factor.clamp(MIN_FACTOR, MAX_FACTOR)
     }
