@@ -143,12 +143,12 @@ pub fn measure(fmu: &Fmu, case: &Case) -> Row {
             (record, wall, None)
         }
         None => {
-            // The fastest of three runs, the least disturbed by the rest of
+            // The fastest of five runs, the least disturbed by the rest of
             // the machine (their records are identical).
-            let record = (0..3)
+            let record = (0..5)
                 .map(|_| fmu.run(&case.scenario, &case.extra, case.step))
                 .min_by(|a, b| a.wall_s.total_cmp(&b.wall_s))
-                .expect("three runs");
+                .expect("five runs");
             let (native, stats) = reference::native(&case.scenario, &case.extra, case.step);
             assert!(
                 native == record.columns,

@@ -104,28 +104,27 @@ impl Fmu {
 pub struct Memory {
     /// `size_of::<Simulation>()`, the whole simulation state.
     pub simulation_bytes: usize,
-    /// Resident-set growth per live FMU instance, over 1000 instances.
-    pub resident_bytes_per_instance: f64,
+    /// Heap bytes in use per live FMU instance (malloc's own count, which
+    /// includes the FMU's allocations), over 1000 instances.
+    pub heap_bytes_per_instance: f64,
 }
 
-fn resident_bytes() -> f64 {
-    let statm = std::fs::read_to_string("/proc/self/statm").unwrap_or_default();
-    let pages: f64 = statm
-        .split_whitespace()
-        .nth(1)
-        .and_then(|x| x.parse().ok())
-        .unwrap_or(0.0);
-    pages * 4096.0
+/// Bytes malloc has handed out and not taken back, process-wide.
+fn heap_in_use() -> f64 {
+    // SAFETY: mallinfo2 only reads the allocator's counters.
+    unsafe { libc::mallinfo2() }.uordblks as f64
 }
 
 pub fn memory_per_instance(fmu: &Fmu) -> Memory {
     let scenario = Scenario::parse(r#"{"stop_time": 1, "output_interval": 1e-3}"#).unwrap();
-    let before = resident_bytes();
+    // The resident set would miss memory malloc reuses from earlier runs;
+    // malloc's count of bytes in use does not.
+    let before = heap_in_use();
     let instances: Vec<InstanceCS> = (0..1000).map(|_| fmu.instantiate(&scenario, &[])).collect();
-    let after = resident_bytes();
+    let after = heap_in_use();
     drop(instances);
     Memory {
         simulation_bytes: std::mem::size_of::<bearing_rotor::Simulation>(),
-        resident_bytes_per_instance: (after - before) / 1000.0,
+        heap_bytes_per_instance: (after - before) / 1000.0,
     }
 }

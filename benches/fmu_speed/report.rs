@@ -28,7 +28,8 @@ pub fn markdown(rows: &[Row], scaling: &[CostRow], memory: &Memory) -> String {
         s,
         "Written by `cargo bench --bench fmu_speed` (after `cargo run --release -p fmu-pack`) on {} cores, \
          one used. The FMU is driven through its C API by the `fmi` crate's importer; real-time factors are \
-         the fastest of three runs (the machine is shared; single runs varied by ±20 %); errors are the worst \
+         the fastest of five runs (the machine is shared; single runs varied by ±20 %, whole runs of the \
+         benchmark by up to ±30 %); errors are the worst \
          relative rms error over the resonator (resp. pedestal) accelerations against the same scenario at \
          Dormand–Prince with solver.tolerance = {REFERENCE_TOLERANCE:e}, raw / after an 8–20 kHz band-pass (– where the sampling \
          rate cannot carry the band), the first 0.05 s left out.\n",
@@ -68,9 +69,10 @@ pub fn markdown(rows: &[Row], scaling: &[CostRow], memory: &Memory) -> String {
     let _ = writeln!(s, "\n## Memory\n");
     let _ = writeln!(
         s,
-        "One simulation instance is {} bytes (`size_of::<Simulation>()`); 1000 live FMU instances grow the \
-         resident set by {:.0} bytes each. `fmi2DoStep` allocates nothing (`tests/no_allocation.rs`).",
-        memory.simulation_bytes, memory.resident_bytes_per_instance
+        "One simulation instance is {} bytes (`size_of::<Simulation>()`); 1000 live FMU instances hold \
+         {:.0} heap bytes each (malloc's count of bytes in use: the instance, its logger and the \
+         importer's wrapper). `fmi2DoStep` allocates nothing (`tests/no_allocation.rs`).",
+        memory.simulation_bytes, memory.heap_bytes_per_instance
     );
     s
 }
