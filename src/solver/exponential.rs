@@ -51,9 +51,9 @@ const MIN_FACTOR: f64 = 0.2;
 /// Growth per accepted step. The estimate is not smooth in h: through the
 /// resonator's phase over the step (hω_r ≈ 6–20 here) it dips far below
 /// its trend at some sizes, and growing by the h³ law from such a dip
-/// overshoots. At 4 (as first built) a quarter of the attempts on the
-/// weight-dominant case at 1 kHz were rejected; at 1.25 one in seven, for
-/// the same accepted steps and 6 % fewer instructions.
+/// overshoots. At 4 (as first built) 19 % of the attempts on the
+/// weight-dominant case at 1 kHz were rejected; at 1.25 14 %, for the same
+/// accepted steps and 6 % fewer instructions.
 const MAX_FACTOR: f64 = 1.25;
 const EXPONENT: f64 = 1.0 / 3.0;
 /// |Δh| ρ(L) under which two step sizes share their operators.
