@@ -31,7 +31,8 @@ impl SolverMethod {
 }
 
 /// One of the integrators, with the same calls.
-// Dormand–Prince (224 bytes) stays inline as it was before this enum.
+// Dormand–Prince (about 1.7 kB with its two extension slots) stays inline
+// as it was before this enum.
 #[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
 pub enum Integrator {
