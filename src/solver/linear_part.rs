@@ -356,8 +356,8 @@ impl LinearPart {
     }
 }
 
-/// Σ_k M_k v_k on the states of block `b` (its first N rows and columns),
-/// written into `out`.
+/// Σ_k M_k v_k on the states of block `b` (its first N rows and columns,
+/// N ≥ its size; the padding is zero), written into `out`.
 #[inline(always)]
 fn block_product<const N: usize>(
     b: &Block,
@@ -369,7 +369,7 @@ fn block_product<const N: usize>(
     for &(op, v) in terms {
         accumulate::<N>(b, &slot[op as usize], v, &mut block);
     }
-    for (i, value) in block.iter().enumerate() {
+    for (i, value) in block.iter().enumerate().take(b.size) {
         out[b.indices[i]] = *value;
     }
 }
@@ -379,7 +379,7 @@ fn block_product<const N: usize>(
 fn matrix_product<const N: usize>(b: &Block, m: &Square, v: &State, out: &mut State) {
     let mut block = [0.0; N];
     accumulate::<N>(b, m, v, &mut block);
-    for (i, value) in block.iter().enumerate() {
+    for (i, value) in block.iter().enumerate().take(b.size) {
         out[b.indices[i]] = *value;
     }
 }
@@ -401,6 +401,7 @@ mod tests {
     use super::*;
     use crate::model::state::{CAGE_ANGLE, ROTOR_X};
     use crate::model::Inputs;
+    use nalgebra::DMatrix;
 
     #[test]
     fn the_remainder_does_not_depend_on_the_supports() {
@@ -445,6 +446,34 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn blocks_smaller_than_four_touch_only_their_states() {
+        // A 1×1 block on state 5 (λ = −2) and a 3×3 one on states 1, 2, 9:
+        // the padded products must not write the padding's index 0.
+        let three =
+            DMatrix::from_row_slice(3, 3, &[-1.0, 0.5, 0.0, 0.0, -3.0, 0.2, 0.1, 0.0, -5.0]);
+        let linear = LinearPart::from_blocks(&[
+            (&[5], DMatrix::from_element(1, 1, -2.0)),
+            (&[1, 2, 9], three.clone()),
+        ]);
+        assert_eq!(linear.rejected_blocks(), 0);
+        let y = State::from_fn(|i, _| 1.0 + i as f64);
+        let ly = linear.apply(&y);
+        assert_eq!(ly[0], 0.0);
+        assert_eq!(ly[5], -2.0 * y[5]);
+        let x = three * nalgebra::DVector::from_vec(vec![y[1], y[2], y[9]]);
+        for (k, i) in [1, 2, 9].into_iter().enumerate() {
+            assert!((ly[i] - x[k]).abs() < 1e-12, "state {i}");
+        }
+        let h = 0.1;
+        let mut ops = StepOperators::empty();
+        linear.operators(h, &mut ops);
+        let e = linear.combine(&ops, &[(Operator::Exponential, &y)]);
+        // Outside L, e^{h·0} = 1.
+        assert_eq!(e[0], y[0]);
+        assert!((e[5] - (-2.0 * h).exp() * y[5]).abs() < 1e-12);
     }
 
     #[test]
