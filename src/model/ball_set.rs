@@ -152,15 +152,17 @@ impl BallSet {
     }
 }
 
-/// i mod n for i < 2n: ball indices wrap at most once, and an integer
-/// division costs tens of cycles on the right-hand side's path.
+/// i mod n. Ball indices wrap at most once, where a subtraction does: an
+/// integer division costs tens of cycles on the right-hand side's path.
+/// (The empty window has n = 1, so larger i reach the division.)
 #[inline]
 fn below(i: usize, n: usize) -> usize {
-    debug_assert!(i < 2 * n);
-    if i >= n {
+    if i < n {
+        i
+    } else if i < 2 * n {
         i - n
     } else {
-        i
+        i % n
     }
 }
 
