@@ -107,6 +107,8 @@ pub struct Simulation {
     noise: MeasurementNoise,
     /// Parameters changed since `system` was built.
     parameters_changed: bool,
+    /// The noise settings changed since the outputs were computed.
+    noise_changed: bool,
 }
 
 impl Default for Simulation {
@@ -180,6 +182,7 @@ impl Simulation {
             outputs: Outputs::default(),
             noise: MeasurementNoise { rms: 0.0, seed: 0 },
             parameters_changed: true,
+            noise_changed: false,
         };
         for v in var::VARIABLES {
             if let Some(start) = v.start {
@@ -414,9 +417,18 @@ impl Simulation {
     /// and recomputes the outputs: a master that sets a tunable parameter
     /// between steps learns at once whether the model is still valid, and
     /// reads outputs of the new model before stepping.
+    ///
+    /// With nothing changed the outputs stay as the last step left them:
+    /// inside a step they come from its continuous extension, and a fresh
+    /// evaluation would differ from them in the last digits although the
+    /// state did not change (an input set since then restarts the
+    /// integrator, but the outputs do not depend on the inputs).
     pub fn apply_parameters(&mut self) -> Result<(), SimError> {
+        let outputs_stale = self.parameters_changed || self.noise_changed;
         self.rebuild()?;
-        self.refresh_outputs();
+        if outputs_stale {
+            self.refresh_outputs();
+        }
         Ok(())
     }
 
@@ -476,12 +488,21 @@ impl Simulation {
 
     fn refresh_outputs(&mut self) {
         let model = &self.system.model;
-        self.outputs = match self.solver.current_derivative() {
+        self.outputs = match (self.solver.current_derivative(), self.solver.dense_output()) {
             // After a step that ended here the solver holds f(t, y) (FSAL).
-            Some(dy) if !self.ahead => model.outputs_from_derivative(&self.state, dy),
+            (Some(dy), _) if !self.ahead => model.outputs_from_derivative(&self.state, dy),
+            // Inside a step that passed this point, the derivative of its
+            // continuous extension stands in for f(t, y): it saves a model
+            // evaluation per point (about 15 % of the work at 50–100 kHz
+            // output) for a pedestal band error that stays within that of
+            // the resonator (docs/BENCHMARKS.md).
+            (_, Some(dense)) if self.ahead => {
+                model.outputs_from_derivative(&self.state, &dense.derivative_at(self.time))
+            }
             _ => model.outputs(self.time, &self.state, &self.inputs),
         };
         self.noise.apply(&mut self.outputs, self.time);
+        self.noise_changed = false;
     }
 
     /// Rebuilds the model after parameter changes, checking them together.
@@ -531,9 +552,11 @@ impl Simulation {
         if v.value_reference == var::NOISE_ACCELERATION {
             // Measurement only: the model and the solver are untouched.
             self.noise.rms = value;
+            self.noise_changed = true;
             return Ok(());
         } else if v.value_reference == var::NOISE_SEED {
             self.noise.seed = value as u64;
+            self.noise_changed = true;
             return Ok(());
         } else if v.value_reference == var::BEARING_BALL_COUNT {
             self.parameters.bearing.ball_count = value as usize;

@@ -76,6 +76,21 @@ impl DenseOutput {
         let [r0, r1, r2, r3, r4] = &self.coefficients;
         r0 + theta * (r1 + rest * (r2 + theta * (r3 + rest * r4)))
     }
+
+    /// The time derivative of [`DenseOutput::at`] at `t`: exact at both
+    /// ends of the step (f(t0, y0) and f(t1, y1)), third-order inside.
+    pub fn derivative_at(&self, t: f64) -> State {
+        let theta = (t - self.start) / self.step;
+        let rest = 1.0 - theta;
+        let [_, r1, r2, r3, r4] = &self.coefficients;
+        // p = θq, q = r1 + (1 − θ)s, s = r2 + θu, u = r3 + (1 − θ)r4.
+        let u = r3 + rest * r4;
+        let s = r2 + theta * u;
+        let ds = u - theta * r4;
+        let q = r1 + rest * s;
+        let dq = rest * ds - s;
+        (q + theta * dq) / self.step
+    }
 }
 
 #[cfg(test)]
@@ -104,6 +119,18 @@ mod tests {
     /// The largest error of the extension of one step of size h from t = 0
     /// over nine interior points.
     fn interior_error(h: f64) -> f64 {
+        let dense = one_step(h);
+        (1..10)
+            .map(|k| {
+                let s = k as f64 * h / 10.0;
+                let y = dense.at(s);
+                (y[0] - s.sin()).abs().max((y[8] - s.cos()).abs())
+            })
+            .fold(0.0, f64::max)
+    }
+
+    /// The extension of one step of size h from t = 0 on the oscillator.
+    fn one_step(h: f64) -> DenseOutput {
         let system = Oscillator(ErrorScale::mixed(State::from_element(1.0)));
         let mut memory = DormandPrince::new(SolverSettings {
             tolerance: 1.0,
@@ -119,14 +146,7 @@ mod tests {
             .advance(&system, &mut t, &mut y, 0.1 * h, Landing::Past)
             .unwrap();
         assert_eq!(t, h);
-        let dense = solver.dense_output();
-        (1..10)
-            .map(|k| {
-                let s = k as f64 * h / 10.0;
-                let y = dense.at(s);
-                (y[0] - s.sin()).abs().max((y[8] - s.cos()).abs())
-            })
-            .fold(0.0, f64::max)
+        *solver.dense_output()
     }
 
     #[test]
@@ -137,6 +157,44 @@ mod tests {
         let ratio = coarse / fine;
         assert!(coarse < 1e-5, "error {coarse:e} at h = 0.2");
         assert!(ratio > 24.0 && ratio < 40.0, "error ratio {ratio}");
+    }
+
+    /// The largest error of the extension's derivative over nine interior
+    /// points of one step of size h, and its largest mismatch at the two
+    /// ends against f(t, y) there.
+    fn derivative_errors(h: f64) -> (f64, f64) {
+        let dense = one_step(h);
+        let interior = (1..10)
+            .map(|k| {
+                let s = k as f64 * h / 10.0;
+                let dy = dense.derivative_at(s);
+                (dy[0] - s.cos()).abs().max((dy[8] + s.sin()).abs())
+            })
+            .fold(0.0, f64::max);
+        let ends = [dense.start, dense.end()]
+            .into_iter()
+            .map(|t| {
+                let (y, dy) = (dense.at(t), dense.derivative_at(t));
+                (dy[0] - y[8]).abs().max((dy[8] + y[0]).abs())
+            })
+            .fold(0.0, f64::max);
+        (interior, ends)
+    }
+
+    #[test]
+    fn the_derivative_is_third_order_inside_and_exact_at_the_ends() {
+        let ((coarse, coarse_ends), (fine, fine_ends)) =
+            (derivative_errors(0.2), derivative_errors(0.1));
+        // Error O(h^4) of a derivative of a fourth-order interpolant:
+        // halving h divides it by about 16.
+        let ratio = coarse / fine;
+        assert!(coarse < 1e-4, "error {coarse:e} at h = 0.2");
+        assert!(ratio > 12.0 && ratio < 20.0, "error ratio {ratio}");
+        // At the ends it is f(t, y) of the step's own end points (k1, k7).
+        assert!(
+            coarse_ends < 1e-15 && fine_ends < 1e-15,
+            "{coarse_ends:e} {fine_ends:e}"
+        );
     }
 
     #[test]
