@@ -743,6 +743,51 @@ mod tests {
         assert!(steps < 2500, "{steps} steps for 2500 points");
     }
 
+    /// Inside a step the pedestal accelerations and the bearing forces come
+    /// from the derivative of the continuous extension; they must agree with
+    /// a fresh evaluation of the model at the reported state.
+    #[test]
+    fn outputs_inside_a_step_agree_with_a_fresh_evaluation() {
+        let mut sim = weight_outer();
+        for _ in 0..2500 {
+            sim.do_step(2e-5).unwrap();
+        }
+        let signals = |o: &Outputs| {
+            let [[p1x, p1y], [p2x, p2y]] = o.pedestal_acceleration;
+            let [[f1x, f1y], [f2x, f2y]] = o.bearing_force;
+            [p1x, p1y, p2x, p2y, f1x, f1y, f2x, f2y]
+        };
+        let (mut squared_error, mut squared_signal) = ([0.0; 8], [0.0; 8]);
+        let mut inside = 0;
+        for _ in 0..2500 {
+            sim.do_step(2e-5).unwrap();
+            if !sim.ahead {
+                continue;
+            }
+            inside += 1;
+            let fresh = sim.system.model.outputs(sim.time, &sim.state, &sim.inputs);
+            for (k, (a, b)) in signals(&sim.outputs)
+                .into_iter()
+                .zip(signals(&fresh))
+                .enumerate()
+            {
+                squared_error[k] += (a - b) * (a - b);
+                squared_signal[k] += b * b;
+            }
+        }
+        assert!(inside > 1000, "{inside} of 2500 points inside a step");
+        // Measured: at most 2e-6 (pedestal 1, x); the band signal is about a
+        // thousandth of the raw one, so this is the 0.2 % scale of the band
+        // errors in docs/BENCHMARKS.md.
+        for k in 0..8 {
+            let relative = (squared_error[k] / squared_signal[k]).sqrt();
+            assert!(
+                relative < 1e-5,
+                "signal {k}: relative rms difference {relative:e}"
+            );
+        }
+    }
+
     #[test]
     fn a_changed_input_restarts_the_integrator_at_the_reported_point() {
         let mut sim = weight_outer();

@@ -132,7 +132,9 @@ pub fn advance<S: OdeSystem, M: AdaptiveMethod<S>>(
     t_end: f64,
     landing: Landing,
 ) -> Result<(), SolverError> {
-    let scale = *method.error_scale(system);
+    // A reference: the scale is two states, and this runs once per
+    // communication point.
+    let scale = method.error_scale(system);
     let max_step = largest_step(method.core().settings);
     let mut rejected_last = false;
     while *t < t_end {
@@ -151,7 +153,7 @@ pub fn advance<S: OdeSystem, M: AdaptiveMethod<S>>(
         }
 
         let h = planned.h;
-        let (y_new, error, pending) = method.attempt(system, *t, y, &planned, &scale);
+        let (y_new, error, pending) = method.attempt(system, *t, y, &planned, scale);
         if error <= 1.0 {
             *t = if planned.end == StepEnd::Target {
                 t_end
