@@ -494,8 +494,8 @@ impl Simulation {
             // Inside a step that passed this point, the derivative of its
             // continuous extension stands in for f(t, y): it saves a model
             // evaluation per point (about 15 % of the work at 50–100 kHz
-            // output) for a pedestal band error that stays within that of
-            // the resonator (docs/BENCHMARKS.md).
+            // output); against the converged run the pedestals' 8–20 kHz
+            // error is 0.26–0.39 % instead of 0.08–0.09 % (docs/BENCHMARKS.md).
             (_, Some(dense)) if self.ahead => {
                 model.outputs_from_derivative(&self.state, &dense.derivative_at(self.time))
             }
