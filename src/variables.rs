@@ -75,7 +75,7 @@ mod tests {
         assert!(!VALUE_REFERENCE_INDEX.is_empty());
         let largest = VARIABLES.iter().map(|v| v.value_reference).max().unwrap();
         for vr in 0..=largest + 2 {
-            let scanned = VARIABLES.iter().find(|v| v.value_reference == vr);
+            let scanned = fmi2_export::variables::by_value_reference(VARIABLES, vr);
             assert_eq!(
                 by_value_reference(vr).map(|v| v.name),
                 scanned.map(|v| v.name),

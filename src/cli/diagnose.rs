@@ -17,9 +17,8 @@ use serde_json::{json, Value};
 
 use super::frequencies::{frequencies_json, scenario_frequencies};
 use crate::diagnosis::analysis::LabelledLine;
-use crate::diagnosis::decision::Decision;
 use crate::diagnosis::decision::{
-    FamilyLines, MIN_BAND_KURTOSIS, MIN_EXCESS_DB, SIDEBAND_THRESHOLD,
+    Decision, FamilyLines, MIN_BAND_KURTOSIS, MIN_EXCESS_DB, SIDEBAND_THRESHOLD,
 };
 use crate::diagnosis::{analyse, Analysis, BandChoice, Record, Settings};
 use crate::result_csv;

@@ -369,9 +369,7 @@ fn block_product<const N: usize>(
     for &(op, v) in terms {
         accumulate::<N>(b, &slot[op as usize], v, &mut block);
     }
-    for (i, value) in block.iter().enumerate().take(b.size) {
-        out[b.indices[i]] = *value;
-    }
+    scatter(b, &block, out);
 }
 
 /// M v on the states of block `b`, written into `out`.
@@ -379,6 +377,13 @@ fn block_product<const N: usize>(
 fn matrix_product<const N: usize>(b: &Block, m: &Square, v: &State, out: &mut State) {
     let mut block = [0.0; N];
     accumulate::<N>(b, m, v, &mut block);
+    scatter(b, &block, out);
+}
+
+/// Writes the block's own states of `out` from `block` (the padding past
+/// its size is left alone: a smaller block must not write state 0).
+#[inline(always)]
+fn scatter<const N: usize>(b: &Block, block: &[f64; N], out: &mut State) {
     for (i, value) in block.iter().enumerate().take(b.size) {
         out[b.indices[i]] = *value;
     }
