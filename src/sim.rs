@@ -523,7 +523,11 @@ impl Simulation {
         Ok(())
     }
 
-    fn set_value(&mut self, v: &'static Variable, value: f64) -> Result<(), SimError> {
+    /// Sets `v`, a variable of the table, to `value` (an Integer variable
+    /// takes an integral number): what `set_real`, `set_integer` and
+    /// `set_by_name` do once they have the variable. Outputs, states and
+    /// values outside the variable's range are refused.
+    pub fn set_value(&mut self, v: &'static Variable, value: f64) -> Result<(), SimError> {
         if v.causality == Causality::Output {
             return Err(SimError::NotSettable { name: v.name });
         }
@@ -573,7 +577,10 @@ impl Simulation {
         Ok(())
     }
 
-    fn value(&self, v: &'static Variable) -> f64 {
+    /// The value of `v`, a variable of the table, as a number: what
+    /// `get_real`, `get_integer` and `get_by_name` return once they have
+    /// the variable.
+    pub fn value(&self, v: &'static Variable) -> f64 {
         let vr = v.value_reference;
         if let Some(k) = v.state {
             return self.state[k];

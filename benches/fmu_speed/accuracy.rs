@@ -18,6 +18,31 @@ pub fn relative_rms(a: &[f64], b: &[f64], skip: usize) -> f64 {
     (difference / norm).sqrt()
 }
 
+/// Per signal: the rms of its reference after the 8–20 kHz band-pass of
+/// [`worst_errors`] and the relative rms error of the record there; None
+/// where the sampling rate cannot carry the band. It shows which signal
+/// the worst band error comes from, and how large that signal's band is.
+pub fn band_by_signal(
+    record: &[Vec<f64>],
+    reference: &[Vec<f64>],
+    sample_rate: f64,
+    skip: usize,
+) -> Option<Vec<(f64, f64)>> {
+    let filter = BandPass::butterworth(4, 8_000.0, 20_000.0, sample_rate).ok()?;
+    Some(
+        record
+            .iter()
+            .zip(reference)
+            .map(|(a, b)| {
+                let band = filter.filtfilt(b);
+                let tail = &band[skip..];
+                let rms = (tail.iter().map(|y| y * y).sum::<f64>() / tail.len() as f64).sqrt();
+                (rms, relative_rms(&filter.filtfilt(a), &band, skip))
+            })
+            .collect(),
+    )
+}
+
 /// The worst relative rms error over the signals `which`, raw and after an
 /// 8–20 kHz 4th-order Butterworth band-pass applied forward and backward
 /// (None where the sampling rate cannot carry the band).

@@ -2,7 +2,7 @@
 
 use bearing_rotor::scenario::Scenario;
 
-use crate::accuracy::worst_errors;
+use crate::accuracy::{band_by_signal, worst_errors};
 use crate::master::Fmu;
 use crate::reference;
 
@@ -130,6 +130,9 @@ pub struct Row {
     pub resonator_error: (f64, Option<f64>),
     pub pedestal_error: (f64, Option<f64>),
     pub passages: Option<(u64, u64)>,
+    /// Per signal of `master::SIGNALS`: the reference's band rms [m/s²]
+    /// and the band error (None without the band).
+    pub band_by_signal: Option<Vec<(f64, f64)>>,
 }
 
 pub fn measure(fmu: &Fmu, case: &Case) -> Row {
@@ -176,6 +179,7 @@ pub fn measure(fmu: &Fmu, case: &Case) -> Row {
         resonator_error: worst_errors(&record, &reference, &RESONATORS, sample_rate, skip),
         pedestal_error: worst_errors(&record, &reference, &PEDESTALS, sample_rate, skip),
         passages,
+        band_by_signal: band_by_signal(&record, &reference, sample_rate, skip),
     }
 }
 

@@ -53,6 +53,25 @@ pub fn markdown(rows: &[Row], scaling: &[CostRow], memory: &Memory) -> String {
             passages
         );
     }
+    let _ = writeln!(s, "\n## The band error signal by signal\n");
+    let _ = writeln!(
+        s,
+        "The 8–20 kHz rms of each signal in the reference run and the relative rms error of the run \
+         above in that band (the table's band errors are the worst of these). Bearing 1 carries the \
+         defect; bearing 2 is healthy, and its band holds only what reaches it through the rotor.\n"
+    );
+    let names: Vec<&str> = crate::master::SIGNALS.iter().map(|(n, _)| *n).collect();
+    let _ = writeln!(s, "| case | {} |", names.join(" | "));
+    let _ = writeln!(s, "|---|{}", "---:|".repeat(names.len()));
+    for r in rows {
+        if let Some(signals) = &r.band_by_signal {
+            let cells: Vec<String> = signals
+                .iter()
+                .map(|(rms, error)| format!("{rms:.2e} m/s²: {}", percent(*error)))
+                .collect();
+            let _ = writeln!(s, "| {} | {} |", r.label, cells.join(" | "));
+        }
+    }
     let _ = writeln!(s, "\n## How the cost grows\n");
     let _ = writeln!(
         s,

@@ -7,7 +7,7 @@ use fmi2_export::snapshot::{Reader, SnapshotError, Writer};
 use fmi2_export::Fmi2Model;
 
 use crate::generated::GUID;
-use crate::variables::{self as var, Causality, ValueReference, ValueType, Variable};
+use crate::variables::{self as var, Causality, ValueType, Variable};
 use crate::Drivetrain;
 
 /// The layout version of the serialized state: the parameters in table
@@ -48,20 +48,22 @@ impl Fmi2Model for Drivetrain {
         Drivetrain::do_step(self, step_size)
     }
 
-    fn get_real(&self, vr: ValueReference) -> Result<f64, String> {
-        Drivetrain::get_real(self, vr)
+    // The drivetrain's accessors match on the value reference without a
+    // table lookup on success.
+    fn get_real(&self, v: &'static Variable) -> Result<f64, String> {
+        Drivetrain::get_real(self, v.value_reference)
     }
 
-    fn set_real(&mut self, vr: ValueReference, value: f64) -> Result<(), String> {
-        Drivetrain::set_real(self, vr, value)
+    fn set_real(&mut self, v: &'static Variable, value: f64) -> Result<(), String> {
+        Drivetrain::set_real(self, v.value_reference, value)
     }
 
-    fn get_integer(&self, vr: ValueReference) -> Result<i32, String> {
-        Drivetrain::get_integer(self, vr)
+    fn get_integer(&self, v: &'static Variable) -> Result<i32, String> {
+        Drivetrain::get_integer(self, v.value_reference)
     }
 
-    fn set_integer(&mut self, vr: ValueReference, value: i32) -> Result<(), String> {
-        Drivetrain::set_integer(self, vr, value)
+    fn set_integer(&mut self, v: &'static Variable, value: i32) -> Result<(), String> {
+        Drivetrain::set_integer(self, v.value_reference, value)
     }
 
     fn write_state(&self, w: &mut Writer) {

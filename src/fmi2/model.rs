@@ -61,20 +61,22 @@ impl Fmi2Model for Simulation {
         Some(format!("t = {}: {:?}", self.time(), self.solver_stats()))
     }
 
-    fn get_real(&self, vr: ValueReference) -> Result<f64, String> {
-        Simulation::get_real(self, vr).map_err(message)
+    // The layer has looked the variable up and checked its type: read and
+    // write it directly instead of looking it up again by value reference.
+    fn get_real(&self, v: &'static Variable) -> Result<f64, String> {
+        Ok(self.value(v))
     }
 
-    fn set_real(&mut self, vr: ValueReference, value: f64) -> Result<(), String> {
-        Simulation::set_real(self, vr, value).map_err(message)
+    fn set_real(&mut self, v: &'static Variable, value: f64) -> Result<(), String> {
+        self.set_value(v, value).map_err(message)
     }
 
-    fn get_integer(&self, vr: ValueReference) -> Result<i32, String> {
-        Simulation::get_integer(self, vr).map_err(message)
+    fn get_integer(&self, v: &'static Variable) -> Result<i32, String> {
+        Ok(self.value(v) as i32)
     }
 
-    fn set_integer(&mut self, vr: ValueReference, value: i32) -> Result<(), String> {
-        Simulation::set_integer(self, vr, value).map_err(message)
+    fn set_integer(&mut self, v: &'static Variable, value: i32) -> Result<(), String> {
+        self.set_value(v, f64::from(value)).map_err(message)
     }
 
     /// First derivatives of `shaft.speed`, `load.Fx` and `load.Fy` (the

@@ -169,8 +169,8 @@ impl<M: Fmi2Model> Instance<M> {
             self.strings.clear();
         }
         for (&vr, slot) in vrs.iter().zip(values.iter_mut()) {
-            lookup_typed::<M>(vr, K::TYPE)?;
-            let value = K::read(&self.model, vr)?;
+            let v = lookup_typed::<M>(vr, K::TYPE)?;
+            let value = K::read(&self.model, v)?;
             *slot = K::to_c(value, &mut self.strings)?;
         }
         Ok(fmi2OK)
@@ -189,7 +189,7 @@ impl<M: Fmi2Model> Instance<M> {
         for (&vr, value) in vrs.iter().zip(values) {
             let v = lookup_typed::<M>(vr, K::TYPE)?;
             check_settable(v, self.state)?;
-            K::write(&mut self.model, vr, value?)?;
+            K::write(&mut self.model, v, value?)?;
             parameters_changed |= v.causality == Causality::Parameter;
         }
         match self.state {

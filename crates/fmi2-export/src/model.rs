@@ -2,8 +2,9 @@
 //! code implements. Everything FMI-generic (state machine, which variable
 //! may be set when, logging, FMU-state handles and framing, C pointers) is
 //! done by the layer before a method is called, so a model only ever sees
-//! value references of its own table with the right type, in a state where
-//! the call is allowed.
+//! variables of its own table with the right type, in a state where the
+//! call is allowed. The getters and setters receive the table entry the
+//! layer looked up, so that a value is looked up once per call.
 //!
 //! Model Exchange (continuous states, derivatives, event indicators,
 //! directional derivatives) is a set of provided methods that refuse the
@@ -17,8 +18,11 @@ use crate::variables::{ValueReference, Variable};
 const NO_MODEL_EXCHANGE: &str = "this FMU provides Co-Simulation only";
 
 /// The message for a type of variable the model does not have.
-fn no_variable(vr: ValueReference, kind: &str) -> String {
-    format!("value reference {vr} has no {kind} variable")
+fn no_variable(v: &Variable, kind: &str) -> String {
+    format!(
+        "{} (value reference {}) is not a variable of type {kind} in this model",
+        v.name, v.value_reference
+    )
 }
 
 /// A co-simulation model behind an FMI 2.0 instance. Errors are messages
@@ -77,32 +81,36 @@ pub trait Fmi2Model: Clone + Sized + 'static {
         None
     }
 
-    fn get_real(&self, vr: ValueReference) -> Result<f64, String>;
+    /// The value of `v`, a Real variable of [`Fmi2Model::VARIABLES`] (the
+    /// layer looked it up and checked its type).
+    fn get_real(&self, v: &'static Variable) -> Result<f64, String>;
 
-    fn set_real(&mut self, vr: ValueReference, value: f64) -> Result<(), String>;
+    /// Sets `v`, a Real variable of the table that may be set in the
+    /// present state (checked by the layer); the model checks the value.
+    fn set_real(&mut self, v: &'static Variable, value: f64) -> Result<(), String>;
 
-    fn get_integer(&self, vr: ValueReference) -> Result<i32, String> {
-        Err(no_variable(vr, "Integer"))
+    fn get_integer(&self, v: &'static Variable) -> Result<i32, String> {
+        Err(no_variable(v, "Integer"))
     }
 
-    fn set_integer(&mut self, vr: ValueReference, _value: i32) -> Result<(), String> {
-        Err(no_variable(vr, "Integer"))
+    fn set_integer(&mut self, v: &'static Variable, _value: i32) -> Result<(), String> {
+        Err(no_variable(v, "Integer"))
     }
 
-    fn get_boolean(&self, vr: ValueReference) -> Result<bool, String> {
-        Err(no_variable(vr, "Boolean"))
+    fn get_boolean(&self, v: &'static Variable) -> Result<bool, String> {
+        Err(no_variable(v, "Boolean"))
     }
 
-    fn set_boolean(&mut self, vr: ValueReference, _value: bool) -> Result<(), String> {
-        Err(no_variable(vr, "Boolean"))
+    fn set_boolean(&mut self, v: &'static Variable, _value: bool) -> Result<(), String> {
+        Err(no_variable(v, "Boolean"))
     }
 
-    fn get_string(&self, vr: ValueReference) -> Result<String, String> {
-        Err(no_variable(vr, "String"))
+    fn get_string(&self, v: &'static Variable) -> Result<String, String> {
+        Err(no_variable(v, "String"))
     }
 
-    fn set_string(&mut self, vr: ValueReference, _value: &str) -> Result<(), String> {
-        Err(no_variable(vr, "String"))
+    fn set_string(&mut self, v: &'static Variable, _value: &str) -> Result<(), String> {
+        Err(no_variable(v, "String"))
     }
 
     /// `fmi2SetRealInputDerivatives` after the layer checked every entry

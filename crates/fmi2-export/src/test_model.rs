@@ -121,29 +121,29 @@ impl Fmi2Model for Counter {
         self.time += step_size;
         Ok(())
     }
-    fn get_real(&self, vr: ValueReference) -> Result<f64, String> {
-        Ok(match vr {
+    fn get_real(&self, v: &'static Variable) -> Result<f64, String> {
+        Ok(match v.value_reference {
             RATE => self.rate,
             GAIN => self.gain,
             U => self.u,
             _ => self.y,
         })
     }
-    fn set_real(&mut self, vr: ValueReference, value: f64) -> Result<(), String> {
+    fn set_real(&mut self, v: &'static Variable, value: f64) -> Result<(), String> {
         if !value.is_finite() {
-            return Err(format!("value reference {vr} must be finite, got {value}"));
+            return Err(format!("{} must be finite, got {value}", v.name));
         }
-        match vr {
+        match v.value_reference {
             RATE => self.rate = value,
             GAIN => self.gain = value,
             _ => self.u = value,
         }
         Ok(())
     }
-    fn get_integer(&self, _: ValueReference) -> Result<i32, String> {
+    fn get_integer(&self, _: &'static Variable) -> Result<i32, String> {
         Ok(self.n)
     }
-    fn set_integer(&mut self, _: ValueReference, value: i32) -> Result<(), String> {
+    fn set_integer(&mut self, _: &'static Variable, value: i32) -> Result<(), String> {
         self.n = value;
         Ok(())
     }

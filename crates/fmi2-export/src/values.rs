@@ -9,7 +9,7 @@ use std::os::raw::c_char;
 use crate::c_args::optional_string;
 use crate::model::Fmi2Model;
 use crate::types::{fmi2Boolean, fmi2False, fmi2Integer, fmi2Real, fmi2String, fmi2True};
-use crate::variables::{ValueReference, ValueType};
+use crate::variables::{ValueType, Variable};
 
 /// One FMI value type.
 pub trait ValueKind {
@@ -22,10 +22,10 @@ pub trait ValueKind {
     const GET: &'static str;
     const SET: &'static str;
 
-    fn read<M: Fmi2Model>(model: &M, vr: ValueReference) -> Result<Self::Value, String>;
+    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<Self::Value, String>;
     fn write<M: Fmi2Model>(
         model: &mut M,
-        vr: ValueReference,
+        v: &'static Variable,
         value: Self::Value,
     ) -> Result<(), String>;
 
@@ -52,11 +52,11 @@ impl ValueKind for Real {
     const GET: &'static str = "fmi2GetReal";
     const SET: &'static str = "fmi2SetReal";
 
-    fn read<M: Fmi2Model>(model: &M, vr: ValueReference) -> Result<f64, String> {
-        model.get_real(vr)
+    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<f64, String> {
+        model.get_real(v)
     }
-    fn write<M: Fmi2Model>(model: &mut M, vr: ValueReference, value: f64) -> Result<(), String> {
-        model.set_real(vr, value)
+    fn write<M: Fmi2Model>(model: &mut M, v: &'static Variable, value: f64) -> Result<(), String> {
+        model.set_real(v, value)
     }
     fn to_c(value: f64, _: &mut Vec<CString>) -> Result<fmi2Real, String> {
         Ok(value)
@@ -73,11 +73,11 @@ impl ValueKind for Integer {
     const GET: &'static str = "fmi2GetInteger";
     const SET: &'static str = "fmi2SetInteger";
 
-    fn read<M: Fmi2Model>(model: &M, vr: ValueReference) -> Result<i32, String> {
-        model.get_integer(vr)
+    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<i32, String> {
+        model.get_integer(v)
     }
-    fn write<M: Fmi2Model>(model: &mut M, vr: ValueReference, value: i32) -> Result<(), String> {
-        model.set_integer(vr, value)
+    fn write<M: Fmi2Model>(model: &mut M, v: &'static Variable, value: i32) -> Result<(), String> {
+        model.set_integer(v, value)
     }
     fn to_c(value: i32, _: &mut Vec<CString>) -> Result<fmi2Integer, String> {
         Ok(value)
@@ -94,11 +94,11 @@ impl ValueKind for Boolean {
     const GET: &'static str = "fmi2GetBoolean";
     const SET: &'static str = "fmi2SetBoolean";
 
-    fn read<M: Fmi2Model>(model: &M, vr: ValueReference) -> Result<bool, String> {
-        model.get_boolean(vr)
+    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<bool, String> {
+        model.get_boolean(v)
     }
-    fn write<M: Fmi2Model>(model: &mut M, vr: ValueReference, value: bool) -> Result<(), String> {
-        model.set_boolean(vr, value)
+    fn write<M: Fmi2Model>(model: &mut M, v: &'static Variable, value: bool) -> Result<(), String> {
+        model.set_boolean(v, value)
     }
     fn to_c(value: bool, _: &mut Vec<CString>) -> Result<fmi2Boolean, String> {
         Ok(if value { fmi2True } else { fmi2False })
@@ -116,11 +116,15 @@ impl ValueKind for Str {
     const GET: &'static str = "fmi2GetString";
     const SET: &'static str = "fmi2SetString";
 
-    fn read<M: Fmi2Model>(model: &M, vr: ValueReference) -> Result<String, String> {
-        model.get_string(vr)
+    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<String, String> {
+        model.get_string(v)
     }
-    fn write<M: Fmi2Model>(model: &mut M, vr: ValueReference, value: String) -> Result<(), String> {
-        model.set_string(vr, &value)
+    fn write<M: Fmi2Model>(
+        model: &mut M,
+        v: &'static Variable,
+        value: String,
+    ) -> Result<(), String> {
+        model.set_string(v, &value)
     }
     fn to_c(value: String, strings: &mut Vec<CString>) -> Result<fmi2String, String> {
         let c = CString::new(value).map_err(|_| "a string value holds a NUL byte".to_string())?;
