@@ -48,8 +48,9 @@ impl Fmi2Model for Drivetrain {
         Drivetrain::do_step(self, step_size)
     }
 
-    // The drivetrain's accessors match on the value reference without a
-    // table lookup on success.
+    // The drivetrain's getters match on the value reference without a table
+    // lookup; its setters look the variable up again for its range, off the
+    // step path.
     fn get_real(&self, v: &'static Variable) -> Result<f64, String> {
         Drivetrain::get_real(self, v.value_reference)
     }
