@@ -12,8 +12,8 @@ pub use noise::MeasurementNoise;
 
 use crate::model::parameters::Parameters;
 use crate::model::{
-    BallLoads, BearingGeometry, Defect, Inputs, Model, Outputs, RaceDefects, Rotor, Slip, State,
-    Support,
+    BallLoads, BearingGeometry, Defect, Inputs, Model, Outputs, Overload, RaceDefects, Rotor, Slip,
+    State, Support,
 };
 use crate::solver::{
     Integrator, Landing, RotorBearingSystem, SolverMethod, SolverSettings, SolverStats,
@@ -109,7 +109,20 @@ pub struct Simulation {
     parameters_changed: bool,
     /// The noise settings changed since the outputs were computed.
     noise_changed: bool,
+    /// When the bearings are next checked against the model's range
+    /// ([`crate::model::validity`]), the first overload found since the
+    /// start, and whether it still has to be reported. Not saved in FMU
+    /// states: a restored instance checks afresh.
+    next_validity_check: f64,
+    first_overload: Option<Overload>,
+    overload_unreported: bool,
 }
+
+/// How often the bearings are checked against the model's range [s of
+/// simulated time]: a check computes every ball's load (about half a
+/// microsecond), so checking every step would cost 1–5 % at 50 kHz, and
+/// an overload from the inputs lasts longer than this.
+const VALIDITY_CHECK_INTERVAL_S: f64 = 0.01;
 
 impl Default for Simulation {
     fn default() -> Self {
@@ -183,6 +196,9 @@ impl Simulation {
             noise: MeasurementNoise { rms: 0.0, seed: 0 },
             parameters_changed: true,
             noise_changed: false,
+            next_validity_check: 0.0,
+            first_overload: None,
+            overload_unreported: false,
         };
         for v in var::VARIABLES {
             if let Some(start) = v.start {
@@ -221,6 +237,9 @@ impl Simulation {
         self.solver.reset();
         self.restart_solver_here();
         self.refresh_outputs();
+        self.next_validity_check = start_time;
+        self.first_overload = None;
+        self.overload_unreported = false;
         Ok(())
     }
 
@@ -266,9 +285,14 @@ impl Simulation {
                 self.state = self.solver_state;
                 self.ahead = false;
                 self.refresh_outputs();
+                // An overloaded bearing is the likely cause: say so.
+                let reason = match self.system.model.overload(self.time, &self.state) {
+                    Some(overload) => format!("{e}; {overload}"),
+                    None => e.to_string(),
+                };
                 return Err(SimError::NumericalFailure {
                     time: self.time,
-                    reason: e.to_string(),
+                    reason,
                 });
             }
         }
@@ -287,7 +311,39 @@ impl Simulation {
                 reason: "the state or the outputs became non-finite".to_string(),
             });
         }
+        self.check_validity();
         Ok(())
+    }
+
+    /// Checks the bearings against the model's range every
+    /// [`VALIDITY_CHECK_INTERVAL_S`] until the first overload.
+    fn check_validity(&mut self) {
+        if self.first_overload.is_some() || self.time < self.next_validity_check {
+            return;
+        }
+        self.next_validity_check = self.time + VALIDITY_CHECK_INTERVAL_S;
+        if let Some(overload) = self.system.model.overload(self.time, &self.state) {
+            self.first_overload = Some(overload);
+            self.overload_unreported = true;
+        }
+    }
+
+    /// The first time since the start that a bearing was found past the
+    /// model's range (a ball deformed by more than 1 % of its diameter, see
+    /// [`crate::model::validity`]); the bearings are checked every 10 ms of
+    /// simulated time.
+    pub fn first_overload(&self) -> Option<Overload> {
+        self.first_overload
+    }
+
+    /// [`Simulation::first_overload`] once, at the first call after it was
+    /// found: what the FMU reports with fmi2Warning.
+    pub fn take_overload(&mut self) -> Option<Overload> {
+        if !self.overload_unreported {
+            return None;
+        }
+        self.overload_unreported = false;
+        self.first_overload
     }
 
     /// Makes every integrator step end on the communication points (as
@@ -793,6 +849,34 @@ mod tests {
                 "signal {k}: relative rms difference {relative:e}"
             );
         }
+    }
+
+    #[test]
+    fn an_overloaded_bearing_is_found_within_the_check_interval_and_reported_once() {
+        let mut sim = weight_outer();
+        for _ in 0..50 {
+            sim.do_step(1e-3).unwrap();
+        }
+        assert_eq!(sim.first_overload(), None);
+        assert_eq!(sim.take_overload(), None);
+        sim.set_by_name("load.Fy", -1e7).unwrap();
+        let mut reported = Vec::new();
+        for _ in 0..30 {
+            sim.do_step(1e-3).unwrap();
+            reported.extend(sim.take_overload());
+        }
+        let [overload] = reported[..] else {
+            panic!("reported once, not {reported:?}");
+        };
+        assert!(
+            overload.time > 0.05 && overload.time <= 0.05 + VALIDITY_CHECK_INTERVAL_S + 1e-3 + 1e-9,
+            "{overload:?}"
+        );
+        assert_eq!(overload.bearing, 0);
+        assert!(overload.deformation_m > overload.limit_m);
+        assert_eq!(sim.first_overload(), Some(overload));
+        sim.initialize(0.0).unwrap();
+        assert_eq!(sim.first_overload(), None);
     }
 
     #[test]

@@ -101,6 +101,27 @@ fn bad_scenarios_are_refused_naming_the_field() {
 }
 
 #[test]
+fn a_bearing_past_the_models_range_is_a_warning_on_stderr_and_the_run_completes() {
+    let dir = temp_dir("overload");
+    let scenario = dir.join("overload.json");
+    std::fs::write(
+        &scenario,
+        r#"{"parameters": {"load.Fy": -1e7}, "stop_time": 0.03, "output_interval": 1e-3}"#,
+    )
+    .unwrap();
+    let csv = dir.join("overload.csv");
+    let out = simulate(&scenario, &csv);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert_eq!(stderr.matches("warning: ").count(), 1, "{stderr}");
+    assert!(
+        stderr.contains("a ball of bearing 1 is deformed by") && stderr.contains("load.Fy"),
+        "{stderr}"
+    );
+    assert_eq!(std::fs::read_to_string(&csv).unwrap().lines().count(), 32);
+}
+
+#[test]
 fn csv_round_trips_to_the_library_run() {
     let dir = temp_dir("good");
     let scenario_path = dir.join("short.json");

@@ -8,6 +8,7 @@ use std::ffi::CString;
 use bearing_rotor::variables as var;
 use fmi::fmi2::binding as c;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::fmi2::Fmi2Res;
 use fmi::traits::FmiImport;
 use fmu_support::{logged, messages_of};
 
@@ -313,6 +314,38 @@ fn a_numerical_failure_is_an_error_and_the_outputs_stay_finite() {
     fmu.set_real(&[var::LOAD_FY], &[-1e300]).unwrap();
     assert!(fmu.do_step(0.0, 1e-3, true).is_err());
     assert!(logged(name, &["fmi2DoStep", "integration failed at t = "]));
+    let vrs: Vec<u32> = var::outputs().map(|v| v.value_reference).collect();
+    let mut values = vec![f64::NAN; vrs.len()];
+    fmu.get_real(&vrs, &mut values).unwrap();
+    assert!(values.iter().all(|x| x.is_finite()), "{values:?}");
+}
+
+#[test]
+fn a_bearing_past_the_models_range_is_one_warning_logged_with_logging_off() {
+    let name = "overload";
+    let mut fmu = new_instance(name, false);
+    initialize(&mut fmu);
+    let ok = |result: Result<Fmi2Res, _>| matches!(result, Ok(Fmi2Res::OK));
+    assert!(ok(fmu.do_step(0.0, 1e-3, true)));
+    // −1e7 N deforms the lowest balls by millimetres: no bearing's load.
+    fmu.set_real(&[var::LOAD_FY], &[-1e7]).unwrap();
+    let mut warnings = 0;
+    for k in 1..=30 {
+        match fmu.do_step(k as f64 * 1e-3, 1e-3, true) {
+            Ok(Fmi2Res::Warning) => warnings += 1,
+            other => assert!(ok(other), "step {k}"),
+        }
+    }
+    assert_eq!(warnings, 1, "reported once");
+    assert!(logged(
+        name,
+        &[
+            "fmi2DoStep: at t = ",
+            "a ball of bearing 1 is deformed by",
+            "more than 1 % of the ball diameter (7.200e-5 m)",
+            "load.Fy"
+        ]
+    ));
     let vrs: Vec<u32> = var::outputs().map(|v| v.value_reference).collect();
     let mut values = vec![f64::NAN; vrs.len()];
     fmu.get_real(&vrs, &mut values).unwrap();

@@ -56,8 +56,15 @@ pub fn write_csv(
     writeln!(out, "{header}").map_err(|e| e.to_string())?;
     let mut io_error = None;
     let mut line = String::new();
+    let mut overload_told = false;
     let result = scenario.run(
         |t, sim| {
+            if !overload_told {
+                if let Some(overload) = sim.first_overload() {
+                    eprintln!("warning: {overload}");
+                    overload_told = true;
+                }
+            }
             if io_error.is_some() {
                 return;
             }

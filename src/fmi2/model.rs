@@ -61,6 +61,11 @@ impl Fmi2Model for Simulation {
         Some(format!("t = {}: {:?}", self.time(), self.solver_stats()))
     }
 
+    /// A bearing past the model's range (`crate::model::validity`).
+    fn take_warning(&mut self) -> Option<String> {
+        self.take_overload().map(|overload| overload.to_string())
+    }
+
     // The layer has looked the variable up and checked its type: read and
     // write it directly instead of looking it up again by value reference.
     fn get_real(&self, v: &'static Variable) -> Result<f64, String> {

@@ -14,6 +14,7 @@ pub mod slip;
 pub mod state;
 pub mod state_layout;
 pub mod structure;
+pub mod validity;
 
 pub use contact::BallLoads;
 pub use defect_edges::EdgeCrossing;
@@ -26,3 +27,4 @@ pub use parameters::{
     MAX_BALLS,
 };
 pub use state::{initial_state, State, STATE_COUNT};
+pub use validity::Overload;

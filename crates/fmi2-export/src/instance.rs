@@ -10,7 +10,7 @@ use crate::log_category::LogCategory;
 use crate::logger::Logger;
 use crate::model::Fmi2Model;
 use crate::state_machine::FmiState;
-use crate::types::{fmi2Discard, fmi2Error, fmi2OK, fmi2Status};
+use crate::types::{fmi2Discard, fmi2Error, fmi2OK, fmi2Status, fmi2Warning};
 use crate::values::ValueKind;
 use crate::variable_access::{check_settable, lookup_typed};
 use crate::variables::{Causality, ValueReference, ValueType};
@@ -277,6 +277,14 @@ impl<M: Fmi2Model> Instance<M> {
             if let Some(report) = self.model.step_report() {
                 self.logger.log(fmi2OK, LogCategory::Solver, &report);
             }
+        }
+        if let Some(warning) = self.model.take_warning() {
+            self.logger.log(
+                fmi2Warning,
+                LogCategory::StatusWarning,
+                &format!("fmi2DoStep: {warning}"),
+            );
+            return Ok(fmi2Warning);
         }
         Ok(fmi2OK)
     }

@@ -41,7 +41,9 @@ impl LogCategory {
     /// The description in the XML.
     pub const fn description(self) -> &'static str {
         match self {
-            LogCategory::StatusWarning => "Calls that return fmi2Warning, and why",
+            LogCategory::StatusWarning => {
+                "Calls that return fmi2Warning, and why (on from fmi2Instantiate even when loggingOn is false)"
+            }
             LogCategory::StatusDiscard => "Calls that return fmi2Discard, and why",
             LogCategory::StatusError => {
                 "Calls that return fmi2Error, and why (on from fmi2Instantiate even when loggingOn is false)"
@@ -55,11 +57,14 @@ impl LogCategory {
     }
 
     /// Whether the category is on right after `fmi2Instantiate`: errors
-    /// always (a master must learn why a call failed), the rest when the
-    /// master asked for logging.
+    /// and warnings always (a master must learn why a call failed, and
+    /// when a step succeeded with results it should not trust), the rest
+    /// when the master asked for logging.
     pub const fn on_at_instantiation(self, logging_on: bool) -> bool {
         match self {
-            LogCategory::StatusError | LogCategory::StatusFatal => true,
+            LogCategory::StatusWarning | LogCategory::StatusError | LogCategory::StatusFatal => {
+                true
+            }
             _ => logging_on,
         }
     }

@@ -81,6 +81,15 @@ pub trait Fmi2Model: Clone + Sized + 'static {
         None
     }
 
+    /// Something the steps since the last call found that the master must
+    /// know although the step succeeded (the model left the range where it
+    /// describes the system, say): `fmi2DoStep` then returns fmi2Warning
+    /// and logs it in category `logStatusWarning`. Each finding is returned
+    /// once.
+    fn take_warning(&mut self) -> Option<String> {
+        None
+    }
+
     /// The value of `v`, a Real variable of [`Fmi2Model::VARIABLES`] (the
     /// layer looked it up and checked its type).
     fn get_real(&self, v: &'static Variable) -> Result<f64, String>;
