@@ -119,9 +119,11 @@ pub struct Simulation {
 }
 
 /// How often the bearings are checked against the model's range [s of
-/// simulated time]: a check computes every ball's load (about half a
-/// microsecond), so checking every step would cost 1–5 % at 50 kHz, and
-/// an overload from the inputs lasts longer than this.
+/// simulated time]. A check computes every ball's load: 200–240 ns
+/// (measured on the weight-dominant case), which at every 50 kHz sample
+/// would add about a fifth to the run time; every 10 ms it adds 0.05 %
+/// there and 0.3 % to ETDRK4 at 1 kHz. An overload the inputs cause lasts
+/// longer than this.
 const VALIDITY_CHECK_INTERVAL_S: f64 = 0.01;
 
 impl Default for Simulation {
