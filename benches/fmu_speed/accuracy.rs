@@ -18,58 +18,55 @@ pub fn relative_rms(a: &[f64], b: &[f64], skip: usize) -> f64 {
     (difference / norm).sqrt()
 }
 
-/// Per signal: the rms of its reference after the 8–20 kHz band-pass of
-/// [`worst_errors`] and the relative rms error of the record there; None
-/// where the sampling rate cannot carry the band. It shows which signal
-/// the worst band error comes from, and how large that signal's band is.
-pub fn band_by_signal(
-    record: &[Vec<f64>],
-    reference: &[Vec<f64>],
-    sample_rate: f64,
-    skip: usize,
-) -> Option<Vec<(f64, f64)>> {
-    let filter = BandPass::butterworth(4, 8_000.0, 20_000.0, sample_rate).ok()?;
-    Some(
-        record
-            .iter()
-            .zip(reference)
-            .map(|(a, b)| {
-                let band = filter.filtfilt(b);
-                let tail = &band[skip..];
-                let rms = (tail.iter().map(|y| y * y).sum::<f64>() / tail.len() as f64).sqrt();
-                (rms, relative_rms(&filter.filtfilt(a), &band, skip))
-            })
-            .collect(),
-    )
+/// The errors of every signal of a record against its reference, each
+/// signal filtered once.
+pub struct SignalErrors {
+    /// Relative rms error per signal.
+    pub raw: Vec<f64>,
+    /// Per signal after an 8–20 kHz 4th-order Butterworth band-pass applied
+    /// forward and backward: the reference's rms there [m/s²] and the
+    /// relative rms error; None where the sampling rate cannot carry the
+    /// band. It shows which signal the worst band error comes from, and how
+    /// large that signal's band is.
+    pub band: Option<Vec<(f64, f64)>>,
 }
 
-/// The worst relative rms error over the signals `which`, raw and after an
-/// 8–20 kHz 4th-order Butterworth band-pass applied forward and backward
-/// (None where the sampling rate cannot carry the band).
-pub fn worst_errors(
+pub fn signal_errors(
     record: &[Vec<f64>],
     reference: &[Vec<f64>],
-    which: &[usize],
     sample_rate: f64,
     skip: usize,
-) -> (f64, Option<f64>) {
-    let raw = which
+) -> SignalErrors {
+    let raw = record
         .iter()
-        .map(|&s| relative_rms(&record[s], &reference[s], skip))
-        .fold(0.0, f64::max);
+        .zip(reference)
+        .map(|(a, b)| relative_rms(a, b, skip))
+        .collect();
     let band = BandPass::butterworth(4, 8_000.0, 20_000.0, sample_rate)
         .ok()
         .map(|filter| {
-            which
+            record
                 .iter()
-                .map(|&s| {
-                    relative_rms(
-                        &filter.filtfilt(&record[s]),
-                        &filter.filtfilt(&reference[s]),
-                        skip,
-                    )
+                .zip(reference)
+                .map(|(a, b)| {
+                    let band = filter.filtfilt(b);
+                    let tail = &band[skip..];
+                    let rms = (tail.iter().map(|y| y * y).sum::<f64>() / tail.len() as f64).sqrt();
+                    (rms, relative_rms(&filter.filtfilt(a), &band, skip))
                 })
-                .fold(0.0, f64::max)
+                .collect()
         });
-    (raw, band)
+    SignalErrors { raw, band }
+}
+
+impl SignalErrors {
+    /// The worst error over the signals `which`: raw, and in the band.
+    pub fn worst(&self, which: &[usize]) -> (f64, Option<f64>) {
+        let raw = which.iter().map(|&s| self.raw[s]).fold(0.0, f64::max);
+        let band = self
+            .band
+            .as_ref()
+            .map(|band| which.iter().map(|&s| band[s].1).fold(0.0, f64::max));
+        (raw, band)
+    }
 }

@@ -2,7 +2,7 @@
 
 use bearing_rotor::scenario::Scenario;
 
-use crate::accuracy::{band_by_signal, worst_errors};
+use crate::accuracy::signal_errors;
 use crate::master::Fmu;
 use crate::reference;
 
@@ -161,9 +161,10 @@ pub fn measure(fmu: &Fmu, case: &Case) -> Row {
         }
     };
     let passages = stats.map(|s| (s.defect_entries, s.defect_exits));
+    let errors = signal_errors(&record, &reference, sample_rate, skip);
     if std::env::var_os("BENCH_DETAIL").is_some() {
         for (index, (name, _)) in crate::master::SIGNALS.iter().enumerate() {
-            let (raw, band) = worst_errors(&record, &reference, &[index], sample_rate, skip);
+            let (raw, band) = errors.worst(&[index]);
             eprintln!(
                 "  {name}: raw {:.4} %, band {:?} %",
                 raw * 100.0,
@@ -176,10 +177,10 @@ pub fn measure(fmu: &Fmu, case: &Case) -> Row {
         real_time_factor: simulated / wall,
         steps_per_s: stats.map(|s| s.accepted_steps as f64 / simulated),
         evaluations_per_s: stats.map(|s| s.derivative_evaluations as f64 / simulated),
-        resonator_error: worst_errors(&record, &reference, &RESONATORS, sample_rate, skip),
-        pedestal_error: worst_errors(&record, &reference, &PEDESTALS, sample_rate, skip),
+        resonator_error: errors.worst(&RESONATORS),
+        pedestal_error: errors.worst(&PEDESTALS),
         passages,
-        band_by_signal: band_by_signal(&record, &reference, sample_rate, skip),
+        band_by_signal: errors.band,
     }
 }
 
