@@ -112,6 +112,9 @@ pub struct Model {
     pub(super) balls: BallSet,
     defects: [ActiveDefect; 4],
     defect_count: usize,
+    /// Whether bearing i has a defect: a healthy bearing's force needs no
+    /// defect windows.
+    defective: [bool; 2],
     /// m_u e_u [kg m].
     pub(super) unbalance: f64,
     /// Random cage slip (inactive by default: pure rolling, the paper).
@@ -144,12 +147,14 @@ impl Model {
                 }
             }
         }
+        let defective = [0, 1].map(|i| defects[..defect_count].iter().any(|d| d.bearing == i));
         Ok(Model {
             params,
             cage_ratio: cage_speed_ratio(&params.bearing),
             balls: BallSet::new(params.bearing.ball_count),
             defects,
             defect_count,
+            defective,
             unbalance: params.rotor.unbalance_mass_kg * params.rotor.unbalance_eccentricity_m,
             slip: CageSlip::new(
                 params.slip.relative_rms,
@@ -232,8 +237,18 @@ impl Model {
     /// The balls over each bearing's defects (outer, inner) at state y.
     #[inline]
     pub(super) fn defect_windows(&self, y: &State) -> [[DefectWindow; 2]; 2] {
-        let mut windows = [[DefectWindow::EMPTY; 2]; 2];
-        for d in self.active_defects() {
+        [0, 1].map(|bearing| self.bearing_defect_windows(y, bearing))
+    }
+
+    /// The balls over one bearing's defects (outer, inner) at state y.
+    #[inline]
+    fn bearing_defect_windows(&self, y: &State, bearing: usize) -> [DefectWindow; 2] {
+        let mut windows = [DefectWindow::EMPTY; 2];
+        for d in self
+            .active_defects()
+            .iter()
+            .filter(|d| d.bearing == bearing)
+        {
             let slot = match d.race {
                 Race::Outer => 0,
                 Race::Inner => 1,
@@ -241,7 +256,7 @@ impl Model {
             let angle = self
                 .relative_motion(d, self.cage(y, d.bearing), y, 0.0, 0.0)
                 .angle;
-            windows[d.bearing][slot] = self.balls.window(&d.defect, angle);
+            windows[slot] = self.balls.window(&d.defect, angle);
         }
         windows
     }
@@ -259,17 +274,22 @@ impl Model {
         if self.defect_count == 0 {
             return healthy;
         }
-        let windows = self.defect_windows(y);
-        [0, 1].map(|i| {
-            with_defects(
-                healthy[i],
-                &self.balls,
-                &self.params.bearing,
-                cages[i],
-                relative[i],
-                &windows[i],
-            )
-        })
+        let mut forces = healthy;
+        for (i, force) in forces.iter_mut().enumerate() {
+            // A healthy bearing's windows are empty, and with_defects would
+            // return its healthy force unchanged.
+            if self.defective[i] {
+                *force = with_defects(
+                    healthy[i],
+                    &self.balls,
+                    &self.params.bearing,
+                    cages[i],
+                    relative[i],
+                    &self.bearing_defect_windows(y, i),
+                );
+            }
+        }
+        forces
     }
 
     /// The contact force of every ball of one bearing (0 or 1) and its angle.
