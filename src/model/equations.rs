@@ -560,6 +560,61 @@ impl Model {
 mod tests {
     use super::*;
 
+    /// The bearing forces equal the sum of the ball loads (which go through
+    /// every bearing's windows) with the defect on either bearing or both;
+    /// the forces skip the windows of a bearing without a defect.
+    #[test]
+    fn bearing_forces_sum_the_ball_loads_whichever_bearing_has_the_defect() {
+        for defects in [
+            &["bearing2.outer"][..],
+            &["bearing1.inner", "bearing2.outer"],
+        ] {
+            let mut sim = crate::Simulation::new();
+            for name in defects {
+                sim.set_by_name(&format!("{name}.depth"), 2e-6).unwrap();
+                sim.set_by_name(&format!("{name}.width"), 0.6).unwrap();
+                sim.set_by_name(&format!("{name}.angle"), 4.4).unwrap();
+            }
+            let model = sim.model().unwrap().clone();
+            let mut y = State::zeros();
+            y[ROTOR_Y] = -1.3e-5;
+            y[ROTOR_X] = 1e-6;
+            let mut changed = 0;
+            for k in 0..40 {
+                y[CAGE_ANGLE] = k as f64 * 0.05;
+                let forces = model.bearing_forces(&y);
+                for (bearing, force) in forces.iter().enumerate() {
+                    let loads = model.ball_loads(&y, bearing);
+                    let mut sum = [0.0; 2];
+                    for (q, angle) in loads.forces().iter().zip(loads.angle_rad) {
+                        sum[0] += q * angle.cos();
+                        sum[1] += q * angle.sin();
+                    }
+                    for axis in 0..2 {
+                        assert!(
+                            (force[axis] - sum[axis]).abs() <= 1e-9 * (1.0 + sum[axis].abs()),
+                            "{defects:?}, bearing {bearing}, cage {}: {force:?} vs {sum:?}",
+                            y[CAGE_ANGLE]
+                        );
+                    }
+                }
+                // The defect on bearing 2 takes load off some ball at some angle.
+                let healthy = model.balls.restoring_forces(
+                    &model.params.bearing,
+                    [(y[CAGE_ANGLE].cos(), y[CAGE_ANGLE].sin()); 2],
+                    [[1e-6, -1.3e-5]; 2],
+                );
+                if (forces[1][1] - healthy[1][1]).abs() > 1e-3 {
+                    changed += 1;
+                }
+            }
+            assert!(
+                changed > 0,
+                "{defects:?}: the defect never touched a loaded ball"
+            );
+        }
+    }
+
     #[test]
     fn outputs_reconstruct_the_bearing_forces() {
         let sim = crate::Simulation::new();
