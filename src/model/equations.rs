@@ -598,11 +598,12 @@ mod tests {
                         );
                     }
                 }
-                // The defect on bearing 2 takes load off some ball at some angle.
+                // The defect on bearing 2 takes load off some ball at some
+                // angle (the pedestals are at rest: r is the rotor's position).
                 let healthy = model.balls.restoring_forces(
                     &model.params.bearing,
                     [(y[CAGE_ANGLE].cos(), y[CAGE_ANGLE].sin()); 2],
-                    [[1e-6, -1.3e-5]; 2],
+                    [[y[ROTOR_X], y[ROTOR_Y]]; 2],
                 );
                 if (forces[1][1] - healthy[1][1]).abs() > 1e-3 {
                     changed += 1;
