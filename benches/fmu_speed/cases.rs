@@ -70,6 +70,16 @@ pub fn headline(quick: bool) -> Vec<Case> {
             step: 1e-3,
             rk4_step: None,
         },
+        // What bounds any explicit method: at the loosest tolerance the FMU
+        // accepts, Dormand–Prince's steps are held by the 14.8 kHz
+        // resonator's stability limit, not by accuracy (README, Performance).
+        Case {
+            label: format!("stability bound: Dormand–Prince at its loosest tolerance, 1e-2, weight-dominant, {t} s, 50 kHz output"),
+            scenario: scenario("weight_outer", t),
+            extra: vec![("solver.tolerance", 1e-2)],
+            step: 2e-5,
+            rk4_step: None,
+        },
         Case {
             label: format!(
                 "baseline: fixed-step RK4 at h = 1e-6 s, weight-dominant, {t} s, 50 kHz"
