@@ -33,11 +33,10 @@ callgrind_annotate --inclusive=yes "$work/callgrind.out" >"$work/inclusive.txt"
 callgrind_annotate "$work/callgrind.out" >"$work/self.txt"
 callgrind_annotate --tree=caller "$work/callgrind.out" >"$work/callers.txt"
 
-# Generic arguments dropped, then the function's last two path segments
-# (Type::method), or its bare name when it has no path (libc, libm).
+# A function's name without generic arguments, cut to its last two path
+# segments (Type::method), or its bare name when it has none (libc, libm).
 shorten='s/<[^<>]*>//g; s/<[^<>]*>//g; s/\t.*:([^:]+::[^:]+)$/\t\1/; t; s/\t.*:([^:]+)$/\t\1/'
-# "1,234 (5.6%)  file:function [object]" -> function (its last two path
-# segments, without generic arguments) and the count.
+# "1,234 (5.6%)  file:function [object]" -> "1234<TAB>Type::method".
 short_rows() {
     grep -E '^ *[0-9,]+ \( *[0-9.]+%\)  [^<*]' "$1" |
         sed -E 's/^ *([0-9,]+) \( *[0-9.]+%\)  (.*) \[.*$/\1\t\2/' |
@@ -53,6 +52,10 @@ awk '/^ *[0-9,]+ \( *[0-9.]+%\)  < / { if (match($0, /\(([0-9,]+)x\)/)) { n = su
     sed -E "$shorten" >"$work/calls.tsv"
 
 total=$(awk -F'\t' '$2 == "Simulation::do_step" { print $1; exit }' "$work/inclusive.tsv")
+if [ -z "$total" ]; then
+    echo "profile.sh: callgrind recorded no Simulation::do_step (was the binary built without symbols?)" >&2
+    exit 1
+fi
 stop_time=$(sed -nE 's/.*"stop_time": *([0-9.eE+-]+).*/\1/p' "$scenario")
 if [ -z "$stop_time" ]; then
     echo "profile.sh: cannot read stop_time from $scenario" >&2
