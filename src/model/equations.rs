@@ -180,7 +180,7 @@ impl Model {
     }
 
     /// The cage of `bearing` at state y: θ_c, or θ_c plus its slip.
-    #[inline]
+    #[inline(always)]
     pub(super) fn cage(&self, y: &State, bearing: usize) -> SlippedCage {
         if self.slip.is_active() {
             self.slip.at(bearing, y[CAGE_ANGLE])
