@@ -7,7 +7,7 @@ use crate::master::Fmu;
 use crate::reference;
 
 /// Indices into `master::SIGNALS`.
-const RESONATORS: [usize; 2] = [0, 1];
+pub const RESONATORS: [usize; 2] = [0, 1];
 const PEDESTALS: [usize; 4] = [2, 3, 4, 5];
 /// The first 0.05 s (the rotor settling from concentric) are left out of the error.
 const SETTLING_S: f64 = 0.05;
@@ -70,16 +70,6 @@ pub fn headline(quick: bool) -> Vec<Case> {
             step: 1e-3,
             rk4_step: None,
         },
-        // What bounds any explicit method: at the loosest tolerance the FMU
-        // accepts, Dormand–Prince's steps are held by the 14.8 kHz
-        // resonator's stability limit, not by accuracy (README, Performance).
-        Case {
-            label: format!("stability bound: Dormand–Prince at its loosest tolerance, 1e-2, weight-dominant, {t} s, 50 kHz output"),
-            scenario: scenario("weight_outer", t),
-            extra: vec![("solver.tolerance", 1e-2)],
-            step: 2e-5,
-            rk4_step: None,
-        },
         Case {
             label: format!(
                 "baseline: fixed-step RK4 at h = 1e-6 s, weight-dominant, {t} s, 50 kHz"
@@ -90,6 +80,24 @@ pub fn headline(quick: bool) -> Vec<Case> {
             rk4_step: Some(1e-6),
         },
     ]
+}
+
+/// Dormand–Prince on the weight-dominant 50 kHz case at tolerances from the
+/// default to the loosest the FMU accepts: what accuracy costs, and, at the
+/// loose end, the 14.8 kHz resonator's stability limit, which holds the step
+/// count however loose the tolerance (README, Performance).
+pub fn tolerance_sweep(quick: bool) -> Vec<Case> {
+    let t = if quick { 0.5 } else { 10.0 };
+    [1e-5, 3e-5, 1e-4, 1e-3, 1e-2]
+        .into_iter()
+        .map(|tolerance| Case {
+            label: format!("{tolerance:e}"),
+            scenario: scenario("weight_outer", t),
+            extra: vec![("solver.tolerance", tolerance)],
+            step: 2e-5,
+            rk4_step: None,
+        })
+        .collect()
 }
 
 /// How the cost grows with simulated time, speed and ball count.
@@ -146,9 +154,39 @@ pub struct Row {
 }
 
 pub fn measure(fmu: &Fmu, case: &Case) -> Row {
+    let reference = reference::converged(&case.scenario, &case.extra, case.step);
+    measure_against(fmu, case, &reference)
+}
+
+/// Cases that differ only in their solver settings, against one reference.
+pub fn measure_sweep(fmu: &Fmu, cases: &[Case]) -> Vec<Row> {
+    let Some(first) = cases.first() else {
+        return Vec::new();
+    };
+    let reference = reference::converged(&first.scenario, &first.extra, first.step);
+    cases
+        .iter()
+        .map(|case| {
+            assert!(
+                case.step == first.step
+                    && case.scenario.stop_time == first.scenario.stop_time
+                    && case.scenario.parameters == first.scenario.parameters
+                    && case
+                        .extra
+                        .iter()
+                        .all(|(name, _)| name.starts_with("solver.")),
+                "{}: a sweep's cases may differ only in solver settings",
+                case.label
+            );
+            eprintln!("running tolerance {} ...", case.label);
+            measure_against(fmu, case, &reference)
+        })
+        .collect()
+}
+
+fn measure_against(fmu: &Fmu, case: &Case, reference: &[Vec<f64>]) -> Row {
     let sample_rate = 1.0 / case.step;
     let skip = (SETTLING_S * sample_rate).round() as usize;
-    let reference = reference::converged(&case.scenario, &case.extra, case.step);
     let simulated = case.scenario.stop_time;
     let (record, wall, stats) = match case.rk4_step {
         Some(h) => {
@@ -171,7 +209,7 @@ pub fn measure(fmu: &Fmu, case: &Case) -> Row {
         }
     };
     let passages = stats.map(|s| (s.defect_entries, s.defect_exits));
-    let errors = signal_errors(&record, &reference, sample_rate, skip);
+    let errors = signal_errors(&record, reference, sample_rate, skip);
     if std::env::var_os("BENCH_DETAIL").is_some() {
         for (index, (name, _)) in crate::master::SIGNALS.iter().enumerate() {
             let (raw, band) = errors.worst(&[index]);

@@ -7,7 +7,8 @@
 //! and the relative rms error of the pedestal and resonator accelerations
 //! (raw and 8–20 kHz band-passed) against a converged native run of the same
 //! scenario. A fixed-step RK4 at h = 1e-6 s, what papers use, runs in the
-//! same process as the baseline. The table goes to stdout and to
+//! same process as the baseline; Dormand–Prince's tolerance is swept on the
+//! weight-dominant case. The tables go to stdout and to
 //! `docs/BENCHMARKS.md`. `-- --quick` runs short versions of the cases and
 //! writes nothing; `-- --only TEXT` runs the headline cases whose label
 //! contains TEXT and writes nothing; `BENCH_DETAIL=1` prints the error of
@@ -36,7 +37,7 @@ fn main() {
                 let row = cases::measure(&fmu, &case);
                 println!(
                     "{}",
-                    report::markdown(&[row], &[], &master::memory_per_instance(&fmu))
+                    report::markdown(&[row], &[], &[], &master::memory_per_instance(&fmu))
                 );
             }
         }
@@ -47,13 +48,14 @@ fn main() {
         eprintln!("running {} ...", case.label);
         rows.push(cases::measure(&fmu, &case));
     }
+    let sweep = cases::measure_sweep(&fmu, &cases::tolerance_sweep(quick));
     let mut scaling = Vec::new();
     for case in cases::scaling(quick) {
         eprintln!("running {} ...", case.label);
         scaling.push(cases::measure_cost(&fmu, &case));
     }
     let memory = master::memory_per_instance(&fmu);
-    let text = report::markdown(&rows, &scaling, &memory);
+    let text = report::markdown(&rows, &sweep, &scaling, &memory);
     println!("{text}");
     if !quick {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/BENCHMARKS.md");

@@ -2,7 +2,7 @@
 
 use std::fmt::Write;
 
-use crate::cases::{CostRow, Row};
+use crate::cases::{CostRow, Row, RESONATORS};
 use crate::master::Memory;
 use crate::reference::REFERENCE_TOLERANCE;
 
@@ -21,7 +21,7 @@ fn count(x: Option<f64>) -> String {
     x.map_or("–".to_string(), |v| format!("{v:.0}"))
 }
 
-pub fn markdown(rows: &[Row], scaling: &[CostRow], memory: &Memory) -> String {
+pub fn markdown(rows: &[Row], sweep: &[Row], scaling: &[CostRow], memory: &Memory) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "# Benchmarks\n");
     let _ = writeln!(
@@ -72,6 +72,9 @@ pub fn markdown(rows: &[Row], scaling: &[CostRow], memory: &Memory) -> String {
             let _ = writeln!(s, "| {} | {} |", r.label, cells.join(" | "));
         }
     }
+    if !sweep.is_empty() {
+        tolerance_sweep(&mut s, sweep);
+    }
     let _ = writeln!(s, "\n## How the cost grows\n");
     let _ = writeln!(
         s,
@@ -94,4 +97,37 @@ pub fn markdown(rows: &[Row], scaling: &[CostRow], memory: &Memory) -> String {
         memory.simulation_bytes, memory.heap_bytes_per_instance
     );
     s
+}
+
+fn tolerance_sweep(s: &mut String, sweep: &[Row]) {
+    let _ = writeln!(s, "\n## Cost against accuracy\n");
+    let _ = writeln!(
+        s,
+        "Dormand–Prince (the default integrator) on the weight-dominant outer-race case, 50 kHz output, \
+         from the default tolerance to the loosest the FMU accepts, against one converged reference. \
+         Errors as in the first table; the last two columns are the resonators' band errors alone \
+         (bearing 1 defective, bearing 2 healthy). At the loose end the step count stops falling: the \
+         14.8 kHz resonator's stability limit holds it, however loose the tolerance.\n"
+    );
+    let _ = writeln!(s, "| solver.tolerance | real-time factor | steps / s | RHS evaluations / s | resonator error | pedestal error | resonator1.ay band | resonator2.ay band |");
+    let _ = writeln!(s, "|---:|---:|---:|---:|---:|---:|---:|---:|");
+    for r in sweep {
+        let band = |i: usize| {
+            r.band_by_signal
+                .as_ref()
+                .map_or("–".to_string(), |b| percent(b[RESONATORS[i]].1))
+        };
+        let _ = writeln!(
+            s,
+            "| {} | {:.1} | {} | {} | {} | {} | {} | {} |",
+            r.label,
+            r.real_time_factor,
+            count(r.steps_per_s),
+            count(r.evaluations_per_s),
+            errors(r.resonator_error),
+            errors(r.pedestal_error),
+            band(0),
+            band(1)
+        );
+    }
 }
