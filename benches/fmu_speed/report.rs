@@ -21,6 +21,19 @@ fn count(x: Option<f64>) -> String {
     x.map_or("–".to_string(), |v| format!("{v:.0}"))
 }
 
+/// A row's real-time factor, steps and evaluations per second, and its
+/// resonator and pedestal errors, as table cells.
+fn cost_and_errors(r: &Row) -> String {
+    format!(
+        "{:.1} | {} | {} | {} | {}",
+        r.real_time_factor,
+        count(r.steps_per_s),
+        count(r.evaluations_per_s),
+        errors(r.resonator_error),
+        errors(r.pedestal_error)
+    )
+}
+
 pub fn markdown(rows: &[Row], sweep: &[Row], scaling: &[CostRow], memory: &Memory) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "# Benchmarks\n");
@@ -41,17 +54,7 @@ pub fn markdown(rows: &[Row], sweep: &[Row], scaling: &[CostRow], memory: &Memor
         let passages = r
             .passages
             .map_or("–".to_string(), |(a, b)| format!("{a} / {b}"));
-        let _ = writeln!(
-            s,
-            "| {} | {:.1} | {} | {} | {} | {} | {} |",
-            r.label,
-            r.real_time_factor,
-            count(r.steps_per_s),
-            count(r.evaluations_per_s),
-            errors(r.resonator_error),
-            errors(r.pedestal_error),
-            passages
-        );
+        let _ = writeln!(s, "| {} | {} | {passages} |", r.label, cost_and_errors(r));
     }
     let _ = writeln!(s, "\n## The band error signal by signal\n");
     let _ = writeln!(
@@ -119,13 +122,9 @@ fn tolerance_sweep(s: &mut String, sweep: &[Row]) {
         };
         let _ = writeln!(
             s,
-            "| {} | {:.1} | {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} |",
             r.label,
-            r.real_time_factor,
-            count(r.steps_per_s),
-            count(r.evaluations_per_s),
-            errors(r.resonator_error),
-            errors(r.pedestal_error),
+            cost_and_errors(r),
             band(0),
             band(1)
         );
