@@ -4,7 +4,7 @@ use bearing_rotor::scenario::Scenario;
 
 use crate::accuracy::signal_errors;
 use crate::master::Fmu;
-use crate::reference;
+use crate::reference::{self, References};
 
 /// Indices into `master::SIGNALS`.
 pub const RESONATORS: [usize; 2] = [0, 1];
@@ -153,38 +153,9 @@ pub struct Row {
     pub band_by_signal: Option<Vec<(f64, f64)>>,
 }
 
-pub fn measure(fmu: &Fmu, case: &Case) -> Row {
-    let reference = reference::converged(&case.scenario, &case.extra, case.step);
-    measure_against(fmu, case, &reference)
-}
-
-/// Cases that differ only in their solver settings, against one reference.
-pub fn measure_sweep(fmu: &Fmu, cases: &[Case]) -> Vec<Row> {
-    let Some(first) = cases.first() else {
-        return Vec::new();
-    };
-    let reference = reference::converged(&first.scenario, &first.extra, first.step);
-    cases
-        .iter()
-        .map(|case| {
-            assert!(
-                case.step == first.step
-                    && case.scenario.stop_time == first.scenario.stop_time
-                    && case.scenario.parameters == first.scenario.parameters
-                    && case
-                        .extra
-                        .iter()
-                        .all(|(name, _)| name.starts_with("solver.")),
-                "{}: a sweep's cases may differ only in solver settings",
-                case.label
-            );
-            eprintln!("running tolerance {} ...", case.label);
-            measure_against(fmu, case, &reference)
-        })
-        .collect()
-}
-
-fn measure_against(fmu: &Fmu, case: &Case, reference: &[Vec<f64>]) -> Row {
+/// A case's row, against the converged reference of its scenario.
+pub fn measure(fmu: &Fmu, case: &Case, references: &mut References) -> Row {
+    let reference = references.converged(&case.scenario, &case.extra, case.step);
     let sample_rate = 1.0 / case.step;
     let skip = (SETTLING_S * sample_rate).round() as usize;
     let simulated = case.scenario.stop_time;

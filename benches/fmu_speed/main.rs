@@ -30,11 +30,12 @@ fn main() {
         .position(|a| a == "--only")
         .and_then(|i| args.get(i + 1));
     let fmu = master::Fmu::load();
+    let mut references = reference::References::default();
     if let Some(text) = only {
         for case in cases::headline(quick) {
             if case.label.contains(text.as_str()) {
                 eprintln!("running {} ...", case.label);
-                let row = cases::measure(&fmu, &case);
+                let row = cases::measure(&fmu, &case, &mut references);
                 println!(
                     "{}",
                     report::markdown(&[row], &[], &[], &master::memory_per_instance(&fmu))
@@ -46,9 +47,13 @@ fn main() {
     let mut rows = Vec::new();
     for case in cases::headline(quick) {
         eprintln!("running {} ...", case.label);
-        rows.push(cases::measure(&fmu, &case));
+        rows.push(cases::measure(&fmu, &case, &mut references));
     }
-    let sweep = cases::measure_sweep(&fmu, &cases::tolerance_sweep(quick));
+    let mut sweep = Vec::new();
+    for case in cases::tolerance_sweep(quick) {
+        eprintln!("running tolerance {} ...", case.label);
+        sweep.push(cases::measure(&fmu, &case, &mut references));
+    }
     let mut scaling = Vec::new();
     for case in cases::scaling(quick) {
         eprintln!("running {} ...", case.label);

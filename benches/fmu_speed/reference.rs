@@ -45,13 +45,57 @@ pub fn native(
     (columns, sim.solver_stats())
 }
 
-/// The converged reference of the same scenario.
-pub fn converged(scenario: &Scenario, extra: &[(&str, f64)], step: f64) -> Vec<Vec<f64>> {
-    // Always Dormand–Prince at the reference tolerance, whatever the case uses.
-    let mut settings: Vec<(&str, f64)> = extra
+/// The converged references computed so far. A reference depends on the
+/// scenario, its settings other than the solver's, and the communication
+/// step, so cases that differ only in their solver settings (the 50 kHz
+/// cases of the weight-dominant scenario, the tolerance sweep) share one.
+#[derive(Default)]
+pub struct References {
+    computed: Vec<(ReferenceKey, Vec<Vec<f64>>)>,
+}
+
+#[derive(PartialEq)]
+struct ReferenceKey {
+    scenario: Scenario,
+    settings: Vec<(String, f64)>,
+    step: f64,
+}
+
+impl References {
+    /// The converged reference of the same scenario, computed once.
+    pub fn converged(
+        &mut self,
+        scenario: &Scenario,
+        extra: &[(&str, f64)],
+        step: f64,
+    ) -> &[Vec<f64>] {
+        let key = ReferenceKey {
+            scenario: scenario.clone(),
+            settings: extra
+                .iter()
+                .filter(|(name, _)| !name.starts_with("solver."))
+                .map(|&(name, value)| (name.to_string(), value))
+                .collect(),
+            step,
+        };
+        let index = match self.computed.iter().position(|(k, _)| *k == key) {
+            Some(index) => index,
+            None => {
+                let reference = converged(&key.scenario, &key.settings, step);
+                self.computed.push((key, reference));
+                self.computed.len() - 1
+            }
+        };
+        &self.computed[index].1
+    }
+}
+
+/// The converged reference: always Dormand–Prince at the reference
+/// tolerance, whatever the case uses.
+fn converged(scenario: &Scenario, settings: &[(String, f64)], step: f64) -> Vec<Vec<f64>> {
+    let mut settings: Vec<(&str, f64)> = settings
         .iter()
-        .copied()
-        .filter(|(name, _)| !name.starts_with("solver."))
+        .map(|(name, value)| (name.as_str(), *value))
         .collect();
     settings.push(("solver.method", 0.0));
     settings.push(("solver.tolerance", REFERENCE_TOLERANCE));
