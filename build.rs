@@ -5,7 +5,7 @@
 //! `fmu-pack` takes them from the library instead of running a second
 //! generator.
 
-use fmu_build::{DefaultExperiment, ModelExchange, Settings};
+use fmu_build::{DefaultExperiment, FieldAccess, ModelExchange, Settings};
 
 // The state layout and the structure of Eq. 4, shared with the model.
 #[allow(dead_code)]
@@ -59,7 +59,11 @@ fn main() {
                 provides_directional_derivative: true,
                 dependencies,
             }),
+            // The Simulation's look-ups by value reference (src/sim/settable.rs).
+            fields: Some(FieldAccess {
+                settable: "Settable",
+                outputs: "Outputs",
+            }),
         },
     );
-    fmu_build::link_unwinder_statically();
 }

@@ -1,13 +1,13 @@
 //! Cost of one right-hand-side evaluation and of one solver step, for the
-//! scenarios of NOTES.md (run with `cargo bench --bench right_hand_side`).
+//! scenarios of `docs/MODEL.md` (run with `cargo bench --bench right_hand_side`).
 
 use std::hint::black_box;
 use std::path::Path;
 use std::time::Instant;
 
 use bearing_rotor::model::{Inputs, State};
-use bearing_rotor::scenario::Scenario;
 use bearing_rotor::variables as var;
+use bearing_rotor_scenario::Scenario;
 
 fn main() {
     for name in ["weight_outer", "unbalance_inner", "spindle_outer"] {

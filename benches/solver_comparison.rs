@@ -1,5 +1,5 @@
 //! Dormand–Prince against the exponential integrator (ETDRK4) on the cases
-//! of issue 5: accuracy against a converged Dormand–Prince run (tolerance
+//! of docs/BENCHMARKS.md: accuracy against a converged Dormand–Prince run (tolerance
 //! 1e-9), real-time factor, steps and evaluations per simulated second, and
 //! defect entries/exits against the kinematic count.
 //!
@@ -8,9 +8,9 @@
 
 use std::time::Instant;
 
-use bearing_rotor::scenario::Scenario;
 use bearing_rotor::variables as var;
 use bearing_rotor::Simulation;
+use bearing_rotor_scenario::Scenario;
 
 const SIGNALS: [(&str, var::ValueReference); 5] = [
     ("resonator1.ay", var::RESONATOR1_AY),

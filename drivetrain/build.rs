@@ -18,7 +18,8 @@ fn main() {
             can_interpolate_inputs: false,
             // Co-Simulation only: a closed form of time has nothing to integrate.
             model_exchange: None,
+            // Few variables, most of them computed: looked up by hand.
+            fields: None,
         },
     );
-    fmu_build::link_unwinder_statically();
 }

@@ -72,7 +72,7 @@ fi
     echo
     awk -v t="$total" -v s="$stop_time" 'BEGIN { printf "Instructions in `Simulation::do_step`: %.1f M, %.0f M per simulated second.\n", t / 1e6, t / s / 1e6 }'
     echo
-    echo "What the figures mean for the speed targets: README.md, Performance."
+    echo "What the figures mean for the speed targets: docs/PERFORMANCE.md."
     echo
     echo "| function | inclusive instructions | share of do_step | self instructions | calls | inclusive instructions per call |"
     echo "|---|---:|---:|---:|---:|---:|"

@@ -6,5 +6,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-test-env.sh
 cargo run --release -p fmu-pack
-cargo test --release --workspace
+cargo test --workspace
 .venv/bin/python -m pytest -q tests/python

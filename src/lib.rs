@@ -3,22 +3,22 @@
 //! A rigid rotor on two deep-groove ball bearings with localized raceway
 //! defects: the 8-DOF model of "A theoretical model for fault diagnosis of
 //! localized bearing defects under non-weight-dominant conditions" (Eqs. 1-4),
-//! with the clarifications of `shared/paper/NOTES.md`.
+//! with the modelling decisions of `docs/MODEL.md`.
 //!
 //! The code flows one way:
 //! [`model`] (pure physics) → [`solver`] (time integration) → [`sim`] (the
-//! safe simulation instance) → front ends (the CLI in [`cli`], the FMI 2.0
-//! boundary). The variables are defined once, in
-//! `modelDescription/variables.json`; [`variables`] is generated from it.
+//! safe simulation instance, [`Simulation`]). Everything that drives a
+//! simulation sits on top of this crate: its FMI 2.0 shared library
+//! (`bearing-rotor-fmu`, which exports the [`fmi_model`] implementation),
+//! scenario and result files (`bearing-rotor-scenario`), the envelope
+//! diagnosis (`bearing-rotor-diagnosis`) and the command line
+//! (`bearing-rotor-cli`). The variables are defined once, in
+//! `modelDescription/variables.json`; [`variables`] and [`generated`] come
+//! from it.
 
-pub mod cli;
-pub mod diagnosis;
-pub mod fmi2;
+pub mod fmi_model;
 pub mod generated;
 pub mod model;
-pub mod plot;
-pub mod result_csv;
-pub mod scenario;
 pub mod sim;
 pub mod snapshot;
 pub mod solver;

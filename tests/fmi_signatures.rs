@@ -4,7 +4,12 @@
 
 mod fmu_support;
 
-use bearing_rotor::fmi2 as fmu;
+/// The FMU's exports, expanded here as in the `bearing-rotor-fmu` cdylib
+/// (which a Rust test cannot link).
+mod fmu {
+    pub use fmi2_export::types;
+    fmi2_export::export_fmi2!(bearing_rotor::Simulation);
+}
 use fmi_sys::fmi2 as standard;
 
 /// `fmu::$name` coerces to `standard::${name}TYPE` (an `Option` of the
@@ -72,7 +77,7 @@ same_type! {
 /// layout as the header's, field by field.
 #[test]
 fn event_info_has_the_standard_layout() {
-    use bearing_rotor::fmi2::types::fmi2EventInfo as Ours;
+    use fmu::types::fmi2EventInfo as Ours;
     use standard::fmi2EventInfo as Theirs;
     use std::mem::{offset_of, size_of};
     assert_eq!(size_of::<Ours>(), size_of::<Theirs>());

@@ -1,4 +1,4 @@
-//! Issue 7 B: with slip and noise off, the bearing in the emulated
+//! With slip and noise off, the bearing in the emulated
 //! drivetrain run (a run-up through a gear mesh, `scenarios/runup_outer.json`
 //! with its slip switched off) gives bit for bit the outputs of the
 //! stand-alone FMU fed the same inputs and input derivatives through its C
@@ -6,8 +6,8 @@
 
 mod fmu_support;
 
-use bearing_rotor::scenario::Scenario;
 use bearing_rotor::variables::{self as var, ValueReference};
+use bearing_rotor_scenario::Scenario;
 use fmu_support::raw::{Library, RawFmu, OK};
 
 /// One communication step as the scenario runner made it.

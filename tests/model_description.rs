@@ -4,12 +4,12 @@
 
 use std::str::FromStr;
 
-use bearing_rotor::fmi2::log_category::LogCategory;
 use bearing_rotor::generated::{GUID, MODEL_DESCRIPTION_XML, VARIABLES_MARKDOWN};
 use bearing_rotor::model::state::{STATE_COUNT, STATE_NAMES};
 use bearing_rotor::variables::{self as var, Causality};
 use bearing_rotor::Simulation;
 use fmi::schema::fmi2::Fmi2ModelDescription;
+use fmi2_export::log_category::LogCategory;
 
 fn parsed() -> Fmi2ModelDescription {
     Fmi2ModelDescription::from_str(MODEL_DESCRIPTION_XML).unwrap()
@@ -252,21 +252,5 @@ fn docs_variables_md_is_up_to_date() {
         committed == VARIABLES_MARKDOWN,
         "{} is not the generated table: run `cargo run --release -p fmu-pack -- --write-docs`",
         path.display()
-    );
-}
-
-#[test]
-fn readme_variable_table_is_up_to_date() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md");
-    let readme = std::fs::read_to_string(&path).unwrap();
-    let refreshed = bearing_rotor::generated::readme_with_variable_table(&readme)
-        .expect("README.md has the variables:begin/end markers");
-    assert!(
-        refreshed == readme,
-        "the README's variable table is not the generated one: run `cargo run --release -p fmu-pack -- --write-docs`"
-    );
-    assert!(
-        readme.contains("| `bearing1.outer.depth` |"),
-        "the table lists the variables"
     );
 }

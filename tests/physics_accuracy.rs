@@ -1,4 +1,4 @@
-//! Issue test 5: on the weight-dominant outer-race case, the adaptive solver
+//! On the weight-dominant outer-race case, the adaptive solver
 //! at its default tolerance agrees with (a) the same code at a 100× tighter
 //! tolerance and (b) classical fixed-step RK4 at h = 1e-8 s, to 0.5 %
 //! relative rms, raw and after an 8–20 kHz band-pass.

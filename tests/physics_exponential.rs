@@ -1,7 +1,7 @@
-//! Issue 5: the exponential integrator (solver.method = 1) on the
-//! weight-dominant outer-race case, against Dormand–Prince at a tight
-//! tolerance, at the issue's accuracy thresholds: 0.5 % relative rms at
-//! 50 kHz output (raw and 8–20 kHz), 1 % at 1 kHz communication.
+//! The exponential integrator (solver.method = 1) on the weight-dominant
+//! outer-race case, against Dormand–Prince at a tight tolerance, within
+//! the accuracy it is documented for (docs/BENCHMARKS.md): 0.5 % relative
+//! rms at 50 kHz output (raw and 8–20 kHz), 1 % at 1 kHz communication.
 
 mod common;
 

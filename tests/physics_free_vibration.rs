@@ -1,4 +1,4 @@
-//! Issue test 3: the pedestal-resonator pair vibrates freely at the
+//! The pedestal-resonator pair vibrates freely at the
 //! frequencies and damping ratios of its 2-DOF eigenvalues (Eq. 4, rows 4-5,
 //! with the bearing force absent). The matrix is written here from Eq. 4 in
 //! absolute coordinates, independently of the model's relative resonator
@@ -146,7 +146,7 @@ fn pedestal_mode_matches_eigenvalue() {
 
 #[test]
 fn resonator_mode_matches_eigenvalue() {
-    // ~14.8 kHz (NOTES.md): the resonator against the pedestal.
+    // ~14.8 kHz (docs/MODEL.md#numerical-facts-that-shape-the-solver): the resonator against the pedestal.
     let (lambda, _) = mode_near(2.0 * std::f64::consts::PI * 14_800.0);
     assert!((lambda.im / std::f64::consts::TAU - 14_800.0).abs() < 100.0);
     check_mode(lambda.im, 8);

@@ -1,4 +1,4 @@
-//! Issue tests 1 and 2: the settled response under weight alone equals the
+//! The settled response under weight alone equals the
 //! static solution of the force balance of Eq. 3, solved here by Newton's
 //! method independently of the model code; and with zero clearance the
 //! most loaded ball carries Stribeck's discrete-sum share of the load.
@@ -128,7 +128,7 @@ fn check_static_solution(cage_angle: f64, tolerance: f64) -> f64 {
     assert!(relative(state[PEDESTAL_Y[0]], pedestal_y) < tolerance);
     assert!(relative(state[PEDESTAL_Y[1]], pedestal_y) < tolerance);
     assert!(relative(rotor.y, pedestal_y + d.y) < tolerance);
-    // NOTES.md's checked figure for the pedestal.
+    // The figure of docs/MODEL.md#gravity-on-the-rotor for the pedestal.
     assert!(relative(pedestal_y, -9.81e-7) < 1e-9);
     let loads = sim.ball_loads(0).unwrap();
     let q_max = loads.forces().iter().cloned().fold(0.0, f64::max);
@@ -162,7 +162,7 @@ fn check_static_solution(cage_angle: f64, tolerance: f64) -> f64 {
 fn settled_state_with_two_balls_straddling_the_load_equals_static_force_balance() {
     // Cage turned by π/8: balls at 3π/2 ± π/8 share the weight.
     let rotor_y = check_static_solution(PI / 8.0, 1e-6);
-    // NOTES.md: the settled rotor sits at y_s ≈ −1.28e-5 m.
+    // docs/MODEL.md#gravity-on-the-rotor: the settled rotor sits at y_s ≈ −1.28e-5 m.
     assert!(relative(rotor_y, -1.28e-5) < 0.01, "rotor y {rotor_y}");
 }
 

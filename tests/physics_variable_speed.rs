@@ -1,11 +1,11 @@
-//! Issue test 6: with a varying speed the shaft and cage angles are the
+//! With a varying speed the shaft and cage angles are the
 //! integrals of the kinematics (φ_s = ∫ω_s dt, θ_c = ∫ω_bc dt), never ω t.
 
 mod common;
 
 use bearing_rotor::model::state::{CAGE_ANGLE, SHAFT_ANGLE};
-use bearing_rotor::scenario::Scenario;
 use bearing_rotor::variables as var;
+use bearing_rotor_scenario::Scenario;
 
 const RATIO: f64 = 0.5 * (1.0 - 0.0072 / 0.0449);
 
@@ -70,7 +70,7 @@ fn held_speed_steps_integrate_piecewise() {
 #[test]
 fn unbalance_force_includes_the_angular_acceleration_term() {
     // A free rotor (no gravity, nothing touching yet) at φ_s = 0, ω = 0,
-    // α = 1000 rad/s²: the unbalance force is m_u e_u (0, −α), NOTES.md.
+    // α = 1000 rad/s²: the unbalance force is m_u e_u (0, −α), docs/MODEL.md.
     let mut sim = bearing_rotor::Simulation::new();
     sim.set_by_name("gravity.y", 0.0).unwrap();
     sim.set_by_name("shaft.speed", 0.0).unwrap();

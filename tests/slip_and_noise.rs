@@ -1,4 +1,4 @@
-//! Issue 7 B: random cage slip and measurement noise, the realism the
+//! Random cage slip and measurement noise, the realism the
 //! paper leaves out. Off by default (the paper's case is unchanged); when
 //! on, a seed reproduces a run exactly, an FMU state carries them, and the
 //! solver still ends its steps exactly on every defect edge.

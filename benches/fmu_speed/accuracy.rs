@@ -1,7 +1,7 @@
 //! Relative rms error of a record against the reference, raw and in the
 //! resonance band.
 
-use bearing_rotor::diagnosis::butterworth::BandPass;
+use bearing_rotor_diagnosis::butterworth::BandPass;
 
 /// rms(a − b) / rms(b) over the samples from `skip` on.
 pub fn relative_rms(a: &[f64], b: &[f64], skip: usize) -> f64 {

@@ -1,6 +1,6 @@
 //! The benchmark cases and how each is measured.
 
-use bearing_rotor::scenario::Scenario;
+use bearing_rotor_scenario::Scenario;
 
 use crate::accuracy::signal_errors;
 use crate::master::Fmu;
@@ -31,7 +31,7 @@ fn scenario(name: &str, stop_time: f64) -> Scenario {
     s
 }
 
-/// The headline cases of the speed issue.
+/// The headline cases: the targets of docs/BENCHMARKS.md.
 pub fn headline(quick: bool) -> Vec<Case> {
     let t = if quick { 0.5 } else { 10.0 };
     vec![
@@ -85,7 +85,7 @@ pub fn headline(quick: bool) -> Vec<Case> {
 /// Dormand–Prince on the weight-dominant 50 kHz case at tolerances from the
 /// default to the loosest the FMU accepts: what accuracy costs, and, at the
 /// loose end, the 14.8 kHz resonator's stability limit, which holds the step
-/// count however loose the tolerance (README, Performance).
+/// count however loose the tolerance (docs/PERFORMANCE.md).
 pub fn tolerance_sweep(quick: bool) -> Vec<Case> {
     let t = if quick { 0.5 } else { 10.0 };
     [1e-5, 3e-5, 1e-4, 1e-3, 1e-2]

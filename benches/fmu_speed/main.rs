@@ -1,8 +1,8 @@
 //! Speed at accuracy, through the FMI API: `cargo bench --bench fmu_speed`.
 //!
 //! Loads the packed `target/fmu/BearingRotor.fmu` with the `fmi` crate's
-//! importer (dlopen, as any master does), steps it through the cases of the
-//! speed issue and reports, per case, the real-time factor on one core, the
+//! importer (dlopen, as any master does), steps it through the cases whose
+//! targets docs/BENCHMARKS.md states and reports, per case, the real-time factor on one core, the
 //! integrator's steps and right-hand-side evaluations per simulated second,
 //! and the relative rms error of the pedestal and resonator accelerations
 //! (raw and 8–20 kHz band-passed) against a converged native run of the same

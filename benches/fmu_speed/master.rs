@@ -3,8 +3,8 @@
 
 use std::time::Instant;
 
-use bearing_rotor::scenario::Scenario;
 use bearing_rotor::variables::{self as var, ValueReference, ValueType};
+use bearing_rotor_scenario::Scenario;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiImport;

@@ -4,10 +4,10 @@
 use std::time::Instant;
 
 use bearing_rotor::model::Inputs;
-use bearing_rotor::scenario::Scenario;
 use bearing_rotor::solver::SolverStats;
 use bearing_rotor::variables as var;
 use bearing_rotor::Simulation;
+use bearing_rotor_scenario::Scenario;
 
 use crate::master::SIGNALS;
 use crate::rk4::rk4_sampled;

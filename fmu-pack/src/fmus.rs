@@ -23,8 +23,8 @@ impl FmuSpec {
 }
 
 pub const BEARING_ROTOR: FmuSpec = FmuSpec {
-    package: "bearing-rotor",
-    library: "bearing_rotor",
+    package: "bearing-rotor-fmu",
+    library: "bearing_rotor_fmu",
     model_identifier: bearing_rotor::variables::MODEL_IDENTIFIER,
     guid: bearing_rotor::generated::GUID,
     model_description_xml: bearing_rotor::generated::MODEL_DESCRIPTION_XML,

@@ -2,9 +2,8 @@
 //! cdylibs, packs `target/fmu/BearingRotor.fmu` and
 //! `target/fmu/Drivetrain.fmu`, reopens and checks them, writes the run-up
 //! example's `examples/runup/SystemStructure.ssd` and packs it with both
-//! FMUs into `target/fmu/RunUp.ssp`, and prints the paths. With `--write-docs` it also refreshes `docs/VARIABLES.md`, the
-//! README's variable table and `drivetrain/VARIABLES.md` from the variable
-//! tables.
+//! FMUs into `target/fmu/RunUp.ssp`, and prints the paths. With `--write-docs` it also refreshes `docs/VARIABLES.md` and
+//! `drivetrain/VARIABLES.md` from the variable tables.
 //!
 //! Everything an archive holds besides the library comes from the model
 //! crate's `generated` module, i.e. from its build script (`fmu-build`).
@@ -71,17 +70,6 @@ fn run(write_docs: bool) -> Result<Vec<PathBuf>, String> {
             drivetrain::generated::VARIABLES_MARKDOWN,
         )?;
         write_doc(&root, "docs/VARIABLES.md", generated::VARIABLES_MARKDOWN)?;
-        let readme = root.join("README.md");
-        let text = std::fs::read_to_string(&readme)
-            .map_err(|e| format!("cannot read {}: {e}", readme.display()))?;
-        let refreshed = generated::readme_with_variable_table(&text)
-            .ok_or_else(|| format!("{} has no variables:begin/end markers", readme.display()))?;
-        std::fs::write(&readme, refreshed)
-            .map_err(|e| format!("cannot write {}: {e}", readme.display()))?;
-        eprintln!(
-            "fmu-pack: refreshed the variable table in {}",
-            readme.display()
-        );
     }
     Ok(written)
 }

@@ -13,7 +13,7 @@
 //!   defect (u_j = θ_j − φ_s − φ_i).
 //!
 //! The unbalance force m_u e_u (ω² cos φ_s + α sin φ_s, ω² sin φ_s − α cos φ_s)
-//! (NOTES.md) gives the φ_s and ω_s columns. The dip's slope jumps at the
+//! (`docs/MODEL.md#unbalance-force-under-varying-speed`) gives the φ_s and ω_s columns. The dip's slope jumps at the
 //! defect edges and Q′ is not differentiable at δ = 0: there the one-sided
 //! value of the side the right-hand side evaluates is returned.
 

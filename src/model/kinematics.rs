@@ -60,7 +60,8 @@ mod tests {
 
     #[test]
     fn frequencies_at_20_rad_s_match_notes() {
-        // NOTES.md: f_s = 3.183, f_o = 10.691, f_i = 14.774 Hz at 20 rad/s.
+        // docs/MODEL.md#characteristic-frequencies: f_s = 3.183, f_o = 10.691,
+        // f_i = 14.774 Hz at 20 rad/s.
         let f = FaultFrequencies::new(&table1(), 20.0);
         assert!((f.shaft_hz - 3.183).abs() < 5e-4);
         assert!((f.outer_race_hz - 10.691).abs() < 5e-4);

@@ -13,7 +13,8 @@ pub struct Rotor {
     pub mass_kg: f64,
     /// c_s [N s/m], to ground.
     pub damping: f64,
-    /// Stiffness to ground [N/m]; Table 1 lists 1e6 but Eq. 4 has none (NOTES.md), default 0.
+    /// Stiffness to ground [N/m]; Table 1 lists 1e6 but Eq. 4 has none,
+    /// default 0 (`docs/MODEL.md#rotor-stiffness-to-ground`).
     pub stiffness: f64,
     /// Unbalance mass m_u [kg].
     pub unbalance_mass_kg: f64,

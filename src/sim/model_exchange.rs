@@ -8,7 +8,7 @@
 //! The inputs are held at the values set: a Model Exchange master sets
 //! them at every point where it evaluates the derivatives, and FMI 2.0 has
 //! no input derivatives for Model Exchange, so the α term of the unbalance
-//! force (NOTES.md) is 0 here unless a co-simulation ramp was set.
+//! force (`docs/MODEL.md#unbalance-force-under-varying-speed`) is 0 here unless a co-simulation ramp was set.
 
 use super::{SimError, Simulation};
 use crate::model::structure::{INPUT_FORCE_X, INPUT_FORCE_Y, INPUT_SPEED};
@@ -73,7 +73,7 @@ impl Simulation {
         let mut dx = State::zeros();
         self.system
             .model
-            .derivatives(self.time, &self.state, &self.inputs, &mut dx);
+            .derivatives(self.time, &self.state, &self.values.inputs, &mut dx);
         if let Some(k) = dx.iter().position(|v| !v.is_finite()) {
             return Err(SimError::NumericalFailure {
                 time: self.time,
@@ -92,7 +92,7 @@ impl Simulation {
         let mut dx = State::zeros();
         self.system
             .model
-            .derivatives(self.time, &self.state, &self.inputs, &mut dx);
+            .derivatives(self.time, &self.state, &self.values.inputs, &mut dx);
         dx[k]
     }
 
@@ -121,7 +121,7 @@ impl Simulation {
         Ok(self
             .system
             .model
-            .jacobian(self.time, &self.state, &self.inputs))
+            .jacobian(self.time, &self.state, &self.values.inputs))
     }
 
     /// `fmi2GetDirectionalDerivative`: Σ_k ∂v_unknown/∂v_known,k · seed_k
@@ -199,7 +199,7 @@ impl Simulation {
         dx: &State,
     ) -> f64 {
         use crate::model::state::{PEDESTAL_X, PEDESTAL_Y, RESONATOR_DEFLECTION, VELOCITY};
-        let supports = &self.parameters.supports;
+        let supports = &self.values.parameters.supports;
         let resonator = |i: usize| {
             let s = &supports[i];
             let r = RESONATOR_DEFLECTION[i];

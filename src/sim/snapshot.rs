@@ -75,9 +75,9 @@ impl Simulation {
         for v in settable_variables() {
             w.f64(self.value(v));
         }
-        w.f64(self.inputs.speed_rate);
-        w.f64s(&self.inputs.force_rate);
-        w.f64(self.inputs.reference_time);
+        w.f64(self.values.inputs.speed_rate);
+        w.f64s(&self.values.inputs.force_rate);
+        w.f64(self.values.inputs.reference_time);
         w.f64(self.time);
         w.f64s(self.state.as_slice());
         write_outputs(w, &self.outputs);
@@ -120,11 +120,11 @@ impl Simulation {
             sim.set_value(v, value)
                 .map_err(|e| SnapshotError::InvalidField(e.to_string()))?;
         }
-        sim.inputs.speed_rate = finite(r.f64()?, "the speed rate")?;
-        for rate in &mut sim.inputs.force_rate {
+        sim.values.inputs.speed_rate = finite(r.f64()?, "the speed rate")?;
+        for rate in &mut sim.values.inputs.force_rate {
             *rate = finite(r.f64()?, "a load rate")?;
         }
-        sim.inputs.reference_time = finite(r.f64()?, "the input reference time")?;
+        sim.values.inputs.reference_time = finite(r.f64()?, "the input reference time")?;
         sim.time = finite(r.f64()?, "the time")?;
         sim.state = finite_state(r, "a state")?;
         sim.outputs = read_outputs(r)?;
@@ -177,7 +177,7 @@ impl Simulation {
             ));
         }
         sim.solver = Integrator::from_memory(
-            sim.method,
+            sim.values.method,
             SolverMemory {
                 settings,
                 step,
@@ -197,9 +197,9 @@ impl Simulation {
         );
         if !sim.parameters_changed {
             // The saved simulation had built its model from these values.
-            let model = Model::new(sim.parameters)
+            let model = Model::new(sim.values.parameters)
                 .map_err(|e| SnapshotError::InvalidField(e.to_string()))?;
-            sim.system = RotorBearingSystem::new(model, sim.inputs);
+            sim.system = RotorBearingSystem::new(model, sim.values.inputs);
         }
         Ok(sim)
     }

@@ -8,54 +8,7 @@ use super::dense_output::{DenseOutput, Stages};
 use super::error_scale::ErrorScale;
 use super::step_planner::{self, AdaptiveMethod, Landing, PlannedStep, StepperCore};
 use super::system::OdeSystem;
-
-/// User-facing solver settings.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SolverSettings {
-    /// Relative tolerance on the scaled states.
-    pub tolerance: f64,
-    /// Largest internal step [s]; 0 or infinity for none.
-    pub max_step: f64,
-}
-
-/// Work counters, cumulative since construction or [`DormandPrince::reset`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct SolverStats {
-    pub accepted_steps: u64,
-    pub rejected_steps: u64,
-    pub derivative_evaluations: u64,
-    /// Accepted steps that ended on the edge where a ball enters a defect.
-    pub defect_entries: u64,
-    /// Accepted steps that ended on the edge where a ball leaves a defect.
-    pub defect_exits: u64,
-    /// Accepted steps that ended where a loaded ball over a defect lost or
-    /// regained contact.
-    pub contact_switches: u64,
-}
-
-/// Why an integration could not continue.
-#[derive(Debug, Clone, PartialEq)]
-pub enum SolverError {
-    /// The error control drove the step below what the time resolution allows.
-    StepSizeTooSmall { time: f64, step: f64 },
-    /// The right-hand side produced a non-finite value that no smaller step removes.
-    NonFiniteState { time: f64 },
-}
-
-impl std::fmt::Display for SolverError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            SolverError::StepSizeTooSmall { time, step } => {
-                write!(f, "step size {step:e} s too small at t = {time} s (the solution is not resolvable)")
-            }
-            SolverError::NonFiniteState { time } => {
-                write!(f, "the state became non-finite at t = {time} s")
-            }
-        }
-    }
-}
-
-impl std::error::Error for SolverError {}
+use super::types::{SolverError, SolverMemory, SolverSettings, SolverStats};
 
 // Butcher tableau of Dormand–Prince 5(4).
 const C2: f64 = 1.0 / 5.0;
@@ -100,24 +53,6 @@ const ALPHA: f64 = 0.7 / 5.0;
 const BETA: f64 = 0.4 / 5.0;
 /// First step when nothing is known yet [s]: well below the resonator period.
 const INITIAL_STEP: f64 = 1e-7;
-
-/// Everything a [`DormandPrince`] carries from one step to the next, as
-/// plain fields: what a saved state must hold for the continuation to be
-/// bit for bit the same (see `crate::sim::snapshot`).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SolverMemory {
-    pub settings: SolverSettings,
-    /// Step size to try next [s].
-    pub step: f64,
-    /// Error norm of the last accepted step (PI controller memory).
-    pub previous_error: f64,
-    /// f(t, y) at the current point (FSAL), meaningful when `first_stage_valid`.
-    pub first_stage: State,
-    pub first_stage_valid: bool,
-    /// The continuous extension of the last accepted step.
-    pub dense: DenseOutput,
-    pub stats: SolverStats,
-}
 
 /// The integrator and its workspace. Holds no heap memory; one per instance.
 #[derive(Debug, Clone)]
@@ -319,5 +254,129 @@ impl<S: OdeSystem> AdaptiveMethod<S> for DormandPrince {
 
     fn shrink(&self, error: f64) -> f64 {
         SAFETY * error.powf(-SHRINK_EXPONENT)
+    }
+}
+
+/// The continuous extension of Dormand–Prince's steps (the dense output
+/// of [`DenseOutput`]), on an oscillator with a known solution.
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{EdgeCrossing, State};
+
+    /// x'' = −x in states 0 (x) and 8 (v): x = sin t, v = cos t.
+    struct Oscillator(ErrorScale);
+
+    impl OdeSystem for Oscillator {
+        fn derivatives(&self, _: f64, y: &State, dy: &mut State) {
+            dy.fill(0.0);
+            dy[0] = y[8];
+            dy[8] = -y[0];
+        }
+        fn next_discontinuity(&self, _: f64, _: &State, _: f64) -> Option<(f64, EdgeCrossing)> {
+            None
+        }
+        fn error_scale(&self) -> &ErrorScale {
+            &self.0
+        }
+    }
+
+    /// The largest error of the extension of one step of size h from t = 0
+    /// over nine interior points.
+    fn interior_error(h: f64) -> f64 {
+        let dense = one_step(h);
+        (1..10)
+            .map(|k| {
+                let s = k as f64 * h / 10.0;
+                let y = dense.at(s);
+                (y[0] - s.sin()).abs().max((y[8] - s.cos()).abs())
+            })
+            .fold(0.0, f64::max)
+    }
+
+    /// The extension of one step of size h from t = 0 on the oscillator.
+    fn one_step(h: f64) -> DenseOutput {
+        let system = Oscillator(ErrorScale::mixed(State::from_element(1.0)));
+        let mut memory = DormandPrince::new(SolverSettings {
+            tolerance: 1.0,
+            max_step: h,
+        })
+        .memory();
+        memory.step = h;
+        let mut solver = DormandPrince::from_memory(memory);
+        let (mut t, mut y) = (0.0, State::zeros());
+        y[8] = 1.0;
+        // Past the target: one step of the largest size h.
+        solver
+            .advance(&system, &mut t, &mut y, 0.1 * h, Landing::Past)
+            .unwrap();
+        assert_eq!(t, h);
+        *solver.dense_output()
+    }
+
+    #[test]
+    fn the_extension_is_fourth_order_inside_the_step() {
+        // Local error of a fourth-order interpolant: O(h^5), so halving h
+        // divides it by about 32.
+        let (coarse, fine) = (interior_error(0.2), interior_error(0.1));
+        let ratio = coarse / fine;
+        assert!(coarse < 1e-5, "error {coarse:e} at h = 0.2");
+        assert!(ratio > 24.0 && ratio < 40.0, "error ratio {ratio}");
+    }
+
+    /// The largest error of the extension's derivative over nine interior
+    /// points of one step of size h, and its largest mismatch at the two
+    /// ends against f(t, y) there.
+    fn derivative_errors(h: f64) -> (f64, f64) {
+        let dense = one_step(h);
+        let interior = (1..10)
+            .map(|k| {
+                let s = k as f64 * h / 10.0;
+                let dy = dense.derivative_at(s);
+                (dy[0] - s.cos()).abs().max((dy[8] + s.sin()).abs())
+            })
+            .fold(0.0, f64::max);
+        let ends = [dense.start, dense.end()]
+            .into_iter()
+            .map(|t| {
+                let (y, dy) = (dense.at(t), dense.derivative_at(t));
+                (dy[0] - y[8]).abs().max((dy[8] + y[0]).abs())
+            })
+            .fold(0.0, f64::max);
+        (interior, ends)
+    }
+
+    #[test]
+    fn the_derivative_is_third_order_inside_and_exact_at_the_ends() {
+        let ((coarse, coarse_ends), (fine, fine_ends)) =
+            (derivative_errors(0.2), derivative_errors(0.1));
+        // Error O(h^4) of a derivative of a fourth-order interpolant:
+        // halving h divides it by about 16.
+        let ratio = coarse / fine;
+        assert!(coarse < 1e-4, "error {coarse:e} at h = 0.2");
+        assert!(ratio > 12.0 && ratio < 20.0, "error ratio {ratio}");
+        // At the ends it is f(t, y) of the step's own end points (k1, k7).
+        assert!(
+            coarse_ends < 1e-15 && fine_ends < 1e-15,
+            "{coarse_ends:e} {fine_ends:e}"
+        );
+    }
+
+    #[test]
+    fn the_extension_meets_both_ends_of_the_step() {
+        let system = Oscillator(ErrorScale::mixed(State::from_element(1.0)));
+        let mut solver = DormandPrince::new(SolverSettings {
+            tolerance: 1e-6,
+            max_step: 0.0,
+        });
+        let (mut t, mut y) = (0.0, State::zeros());
+        y[8] = 1.0;
+        solver
+            .advance(&system, &mut t, &mut y, 0.3, Landing::Past)
+            .unwrap();
+        let dense = solver.dense_output();
+        assert!(t >= 0.3 && dense.end() == t);
+        assert_eq!(dense.at(dense.end()), y);
+        assert!(dense.covers(0.3));
     }
 }

@@ -26,23 +26,11 @@
 use crate::model::State;
 
 use super::dense_output::DenseOutput;
-use super::dormand_prince::{SolverError, SolverMemory, SolverSettings, SolverStats};
 use super::error_scale::ErrorScale;
 use super::linear_part::{LinearPart, Operator, StepOperators};
 use super::step_planner::{self, AdaptiveMethod, Landing, PlannedStep, StepEnd, StepperCore};
-use super::system::OdeSystem;
-
-/// A system split into a constant linear part and the rest.
-pub trait SplitSystem: OdeSystem {
-    /// L; N(t, y) = f(t, y) − L y.
-    fn linear_part(&self) -> &LinearPart;
-
-    /// How the exponential integrator measures errors, where it differs
-    /// from [`OdeSystem::error_scale`] because L is integrated exactly.
-    fn split_error_scale(&self) -> &ErrorScale {
-        self.error_scale()
-    }
-}
+use super::system::SplitSystem;
+use super::types::{SolverError, SolverMemory, SolverSettings, SolverStats};
 
 // Step-size control for an error estimate of order h³ (Hairer, Nørsett &
 // Wanner I, II.4 eq. 4.13, with q = 2).
@@ -51,9 +39,8 @@ const MIN_FACTOR: f64 = 0.2;
 /// Growth per accepted step. The estimate is not smooth in h: through the
 /// resonator's phase over the step (hω_r ≈ 6–20 here) it dips far below
 /// its trend at some sizes, and growing by the h³ law from such a dip
-/// overshoots. At 4 (as first built) 19 % of the attempts on the
-/// weight-dominant case at 1 kHz were rejected; at 1.25 14 %, for the same
-/// accepted steps and 6 % fewer instructions.
+/// overshoots, and the step is rejected. A slow growth rejects fewer
+/// attempts for the same accepted steps (docs/EXPONENTIAL.md).
 const MAX_FACTOR: f64 = 1.25;
 const EXPONENT: f64 = 1.0 / 3.0;
 /// |Δh| ρ(L) under which two step sizes share their operators.
@@ -292,6 +279,7 @@ fn on_ladder(h: f64) -> f64 {
 mod tests {
     use super::*;
     use crate::model::EdgeCrossing;
+    use crate::solver::system::OdeSystem;
     use nalgebra::DMatrix;
 
     /// A manufactured problem: states 0 (x) and 8 (v) form the linear block

@@ -3,12 +3,11 @@
 use crate::model::State;
 
 use super::dense_output::DenseOutput;
-use super::dormand_prince::{
-    DormandPrince, SolverError, SolverMemory, SolverSettings, SolverStats,
-};
+use super::dormand_prince::DormandPrince;
 use super::exponential::Exponential;
 use super::step_planner::Landing;
 use super::system::RotorBearingSystem;
+use super::types::{SolverError, SolverMemory, SolverSettings, SolverStats};
 
 /// The values of `solver.method`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -12,12 +12,14 @@ pub mod linear_part;
 pub mod phi_functions;
 pub mod step_planner;
 pub mod system;
+pub mod types;
 
 pub use dense_output::DenseOutput;
-pub use dormand_prince::{DormandPrince, SolverError, SolverMemory, SolverSettings, SolverStats};
+pub use dormand_prince::DormandPrince;
 pub use error_scale::ErrorScale;
-pub use exponential::{Exponential, SplitSystem};
+pub use exponential::Exponential;
 pub use integrator::{Integrator, SolverMethod};
 pub use linear_part::LinearPart;
 pub use step_planner::Landing;
-pub use system::{OdeSystem, RotorBearingSystem};
+pub use system::{OdeSystem, RotorBearingSystem, SplitSystem};
+pub use types::{SolverError, SolverMemory, SolverSettings, SolverStats};

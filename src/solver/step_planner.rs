@@ -8,9 +8,9 @@
 
 use crate::model::{EdgeCrossing, State};
 
-use super::dormand_prince::{SolverError, SolverSettings, SolverStats};
 use super::error_scale::ErrorScale;
 use super::system::OdeSystem;
+use super::types::{SolverError, SolverSettings, SolverStats};
 
 /// Whether the steps must end on the target time.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

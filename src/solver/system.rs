@@ -4,7 +4,6 @@ use crate::model::state::{CAGE_ANGLE, RESONATOR_DEFLECTION, SHAFT_ANGLE, STATE_C
 use crate::model::{EdgeCrossing, Inputs, Model, State};
 
 use super::error_scale::ErrorScale;
-use super::exponential::SplitSystem;
 use super::linear_part::LinearPart;
 
 /// A first-order system dy/dt = f(t, y) with known non-smooth points.
@@ -121,6 +120,18 @@ impl OdeSystem for RotorBearingSystem {
 
     fn error_scale(&self) -> &ErrorScale {
         &self.error_scale
+    }
+}
+
+/// A system split into a constant linear part and the rest.
+pub trait SplitSystem: OdeSystem {
+    /// L; N(t, y) = f(t, y) − L y.
+    fn linear_part(&self) -> &LinearPart;
+
+    /// How the exponential integrator measures errors, where it differs
+    /// from [`OdeSystem::error_scale`] because L is integrated exactly.
+    fn split_error_scale(&self) -> &ErrorScale {
+        self.error_scale()
     }
 }
 

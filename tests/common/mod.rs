@@ -7,9 +7,9 @@ pub mod rk4;
 #[allow(unused_imports)]
 pub use rk4::rk4_sampled;
 
-use bearing_rotor::scenario::Scenario;
 use bearing_rotor::variables::ValueReference;
 use bearing_rotor::Simulation;
+use bearing_rotor_scenario::Scenario;
 
 /// Loads `scenarios/NAME.json`.
 pub fn scenario(name: &str) -> Scenario {

@@ -13,7 +13,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU = ROOT / "target" / "fmu" / "BearingRotor.fmu"
 CLI = ROOT / "target" / "release" / "bearing-rotor"
 
-#: The weight-dominant case of NOTES.md, shortened to 0.5 s.
+#: The weight-dominant case of docs/MODEL.md, shortened to 0.5 s.
 WEIGHT_OUTER_STOP_TIME = 0.5
 OUTPUT_INTERVAL = 2e-5
 

@@ -1,4 +1,4 @@
-"""Model Exchange in fmpy (issue 6): the weight-dominant outer-race case
+"""Model Exchange in fmpy: the weight-dominant outer-race case
 integrated by fmpy's CVode through the FMU's derivatives and event
 indicators agrees with the co-simulation run in the 8-20 kHz band, fmpy's
 default Model Exchange solver runs it too, the `fmpy simulate` command line

@@ -5,10 +5,12 @@
 use std::any::Any;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use crate::instance::{CallResult, Instance};
+use crate::call_result::{CallError, CallResult, Completed};
+use crate::instance::Instance;
+use crate::log_category::LogCategory;
 use crate::model::Fmi2Model;
 use crate::state_machine::Allowed;
-use crate::types::{fmi2Component, fmi2Error, fmi2Status};
+use crate::types::{fmi2Component, fmi2Discard, fmi2Error, fmi2Status, fmi2Warning};
 
 /// The text of a panic payload.
 pub fn panic_message(payload: &(dyn Any + Send)) -> String {
@@ -22,7 +24,8 @@ pub fn panic_message(payload: &(dyn Any + Send)) -> String {
 }
 
 /// Runs `body` on the instance behind `c` if `function` is allowed in its
-/// state. An `Err` or a panic is logged, puts the instance in the error
+/// state, and returns its status. A warning or a discard is logged in its
+/// category; an error or a panic is logged, puts the instance in the error
 /// state and returns fmi2Error; no panic crosses into C.
 ///
 /// # Safety
@@ -50,21 +53,57 @@ pub unsafe fn with_instance<M: Fmi2Model>(
                 crate::instance::Interface::ModelExchange => "3.2.3",
                 crate::instance::Interface::CoSimulation => "4.2.4",
             };
-            return Err(format!(
+            return Err(CallError::Error(format!(
                 "not allowed in state {:?} (FMI 2.0 section {section})",
                 instance.state
-            ));
+            )));
         }
         body(instance)
     }));
     let failure = match outcome {
-        Ok(Ok(status)) => return status,
-        Ok(Err(message)) => message,
+        Ok(Ok(Completed::Ok)) => return crate::types::fmi2OK,
+        Ok(Ok(Completed::Warning(message))) => {
+            report(
+                instance,
+                fmi2Warning,
+                LogCategory::StatusWarning,
+                function,
+                &message,
+            );
+            return fmi2Warning;
+        }
+        Ok(Err(CallError::Discard(message))) => {
+            report(
+                instance,
+                fmi2Discard,
+                LogCategory::StatusDiscard,
+                function,
+                &message,
+            );
+            return fmi2Discard;
+        }
+        Ok(Err(CallError::Error(message))) => message,
         Err(payload) => format!("internal error: {}", panic_message(payload.as_ref())),
     };
     // Reporting must not unwind either.
     let _ = catch_unwind(AssertUnwindSafe(|| instance.fail(function, &failure)));
     fmi2Error
+}
+
+/// Logs `message` of `function` with `status` in `category`, without
+/// unwinding.
+fn report<M: Fmi2Model>(
+    instance: &Instance<M>,
+    status: fmi2Status,
+    category: LogCategory,
+    function: &str,
+    message: &str,
+) {
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        instance
+            .logger
+            .log(status, category, &format!("{function}: {message}"))
+    }));
 }
 
 #[cfg(test)]
@@ -73,7 +112,6 @@ mod tests {
     use crate::logger::Logger;
     use crate::state_machine::{FmiState, ANY_STATE, DO_STEP};
     use crate::test_model::Counter;
-    use crate::types::fmi2OK;
 
     /// An instance behind a raw pointer, as fmi2Instantiate makes it.
     fn raw_instance() -> fmi2Component {
@@ -110,7 +148,7 @@ mod tests {
         let status = unsafe {
             with_instance::<Counter>(c, "fmi2DoStep", DO_STEP, String::new, |_| {
                 ran = true;
-                Ok(fmi2OK)
+                Ok(Completed::Ok)
             })
         };
         assert_eq!(status, fmi2Error);
@@ -127,7 +165,7 @@ mod tests {
                 "fmi2Reset",
                 ANY_STATE,
                 String::new,
-                |_| Ok(fmi2OK),
+                |_| Ok(Completed::Ok),
             )
         };
         assert_eq!(status, fmi2Error);

@@ -5,18 +5,16 @@
 
 use std::ffi::CString;
 
+use crate::call_result::{CallError, CallResult, Completed};
 use crate::fmu_states::{FmuStates, Handle, SavedInstance};
 use crate::log_category::LogCategory;
 use crate::logger::Logger;
 use crate::model::Fmi2Model;
 use crate::state_machine::FmiState;
-use crate::types::{fmi2Discard, fmi2Error, fmi2OK, fmi2Status, fmi2Warning};
+use crate::types::{fmi2Error, fmi2OK};
 use crate::values::ValueKind;
 use crate::variable_access::{check_settable, lookup_typed};
 use crate::variables::{Causality, ValueReference, ValueType};
-
-/// What a call returns when it fails: the message for the log.
-pub type CallResult = Result<fmi2Status, String>;
 
 /// The interface an instance was made for (`fmi2Type` of fmi2Instantiate).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -94,13 +92,14 @@ impl<M: Fmi2Model> Instance<M> {
         stop_time: Option<f64>,
     ) -> CallResult {
         if !start_time.is_finite() {
-            return Err(format!("startTime must be finite, got {start_time}"));
+            return Err(format!("startTime must be finite, got {start_time}").into());
         }
         if let Some(stop) = stop_time {
             if !(stop.is_finite() && stop >= start_time) {
                 return Err(format!(
                     "stopTime must be finite and not before startTime {start_time}, got {stop}"
-                ));
+                )
+                .into());
             }
         }
         if let Some(tolerance) = tolerance {
@@ -110,13 +109,13 @@ impl<M: Fmi2Model> Instance<M> {
         }
         self.start_time = start_time;
         self.stop_time = stop_time;
-        Ok(fmi2OK)
+        Ok(Completed::Ok)
     }
 
     pub fn enter_initialization_mode(&mut self) -> CallResult {
         self.state = FmiState::InitializationMode;
         self.initialization_outdated = true;
-        Ok(fmi2OK)
+        Ok(Completed::Ok)
     }
 
     /// Checks the parameters together and initializes the model at the
@@ -129,12 +128,12 @@ impl<M: Fmi2Model> Instance<M> {
             Interface::CoSimulation => FmiState::StepComplete,
             Interface::ModelExchange => FmiState::EventMode,
         };
-        Ok(fmi2OK)
+        Ok(Completed::Ok)
     }
 
     pub fn terminate(&mut self) -> CallResult {
         self.state = FmiState::Terminated;
-        Ok(fmi2OK)
+        Ok(Completed::Ok)
     }
 
     /// `fmi2Reset`: back to the just-instantiated state with the start
@@ -145,7 +144,7 @@ impl<M: Fmi2Model> Instance<M> {
         self.stop_time = None;
         self.initialization_outdated = true;
         self.state = FmiState::Instantiated;
-        Ok(fmi2OK)
+        Ok(Completed::Ok)
     }
 
     /// In initialization mode the outputs follow the values set so far.
@@ -173,7 +172,7 @@ impl<M: Fmi2Model> Instance<M> {
             let value = K::read(&self.model, v)?;
             *slot = K::to_c(value, &mut self.strings)?;
         }
-        Ok(fmi2OK)
+        Ok(Completed::Ok)
     }
 
     /// `fmi2Set{Real,Integer,Boolean,String}` with the values already
@@ -199,7 +198,7 @@ impl<M: Fmi2Model> Instance<M> {
             }
             _ => {}
         }
-        Ok(fmi2OK)
+        Ok(Completed::Ok)
     }
 
     /// `fmi2SetRealInputDerivatives` (FMI 2.0 section 4.2.1): derivatives
@@ -220,11 +219,12 @@ impl<M: Fmi2Model> Instance<M> {
                 return Err(format!(
                     "{} is not an input: only inputs have derivatives to set",
                     v.name
-                ));
+                )
+                .into());
             }
             check_settable(v, self.state)?;
             if !(1..=M::MAX_INPUT_DERIVATIVE_ORDER).contains(&order) {
-                return Err(match M::MAX_INPUT_DERIVATIVE_ORDER {
+                return Err(CallError::Error(match M::MAX_INPUT_DERIVATIVE_ORDER {
                     0 => format!(
                         "order {order} for {}: this FMU does not interpolate its inputs (canInterpolateInputs=\"false\")",
                         v.name
@@ -237,18 +237,19 @@ impl<M: Fmi2Model> Instance<M> {
                         "order {order} for {}: this FMU accepts derivatives of order 1 to {max}",
                         v.name
                     ),
-                });
+                }));
             }
             if !value.is_finite() {
                 return Err(format!(
                     "the derivative of {} must be a finite number, got {value}",
                     v.name
-                ));
+                )
+                .into());
             }
             derivatives.push((vr, order, value));
         }
         self.model.set_input_derivatives(&derivatives)?;
-        Ok(fmi2OK)
+        Ok(Completed::Ok)
     }
 
     /// `fmi2DoStep`: advances exactly [t, t + h] from the instance time t,
@@ -261,7 +262,7 @@ impl<M: Fmi2Model> Instance<M> {
         {
             return Err(format!(
                 "currentCommunicationPoint {current_communication_point} is not the time of the FMU, {time}"
-            ));
+            ).into());
         }
         if let Some(stop) = self.stop_time {
             // Section 2.1.6: computing past a defined stopTime is an error.
@@ -269,7 +270,8 @@ impl<M: Fmi2Model> Instance<M> {
                 return Err(format!(
                     "the step to {} would pass the stopTime {stop} of fmi2SetupExperiment",
                     time + step_size
-                ));
+                )
+                .into());
             }
         }
         self.model.do_step(step_size)?;
@@ -279,14 +281,9 @@ impl<M: Fmi2Model> Instance<M> {
             }
         }
         if let Some(warning) = self.model.take_warning() {
-            self.logger.log(
-                fmi2Warning,
-                LogCategory::StatusWarning,
-                &format!("fmi2DoStep: {warning}"),
-            );
-            return Ok(fmi2Warning);
+            return Ok(Completed::Warning(warning));
         }
-        Ok(fmi2OK)
+        Ok(Completed::Ok)
     }
 
     fn saved(&self) -> SavedInstance<M> {
@@ -329,16 +326,17 @@ impl<M: Fmi2Model> Instance<M> {
                 saved_interface.unwrap(),
                 saved.fmi_state,
                 self.interface
-            ));
+            )
+            .into());
         }
         self.restore(saved);
-        Ok(fmi2OK)
+        Ok(Completed::Ok)
     }
 
     /// `fmi2FreeFMUstate`.
     pub fn free_fmu_state(&mut self, handle: Handle) -> CallResult {
         self.fmu_states.free(handle)?;
-        Ok(fmi2OK)
+        Ok(Completed::Ok)
     }
 
     /// The bytes of `fmi2SerializeFMUstate` for a state of this instance.
@@ -375,28 +373,29 @@ impl<M: Fmi2Model> Instance<M> {
     /// `fmi2EnterEventMode`.
     pub fn enter_event_mode(&mut self) -> CallResult {
         self.state = FmiState::EventMode;
-        Ok(fmi2OK)
+        Ok(Completed::Ok)
     }
 
     /// `fmi2EnterContinuousTimeMode`.
     pub fn enter_continuous_time_mode(&mut self) -> CallResult {
         self.state = FmiState::ContinuousTimeMode;
-        Ok(fmi2OK)
+        Ok(Completed::Ok)
     }
 
     /// `fmi2SetTime`: time may not run backwards past the start time.
     pub fn set_time(&mut self, time: f64) -> CallResult {
         if !time.is_finite() {
-            return Err(format!("time must be finite, got {time}"));
+            return Err(format!("time must be finite, got {time}").into());
         }
         if time < self.start_time {
             return Err(format!(
                 "time {time} is before the startTime {} of fmi2SetupExperiment",
                 self.start_time
-            ));
+            )
+            .into());
         }
         self.model.set_time(time)?;
-        Ok(fmi2OK)
+        Ok(Completed::Ok)
     }
 
     /// Checks the `nx` or `ni` argument of a call against the model's count.
@@ -411,7 +410,7 @@ impl<M: Fmi2Model> Instance<M> {
     pub fn set_continuous_states(&mut self, x: &[f64]) -> CallResult {
         Self::check_count("nx", x.len(), M::CONTINUOUS_STATES)?;
         self.model.set_continuous_states(x)?;
-        Ok(fmi2OK)
+        Ok(Completed::Ok)
     }
 
     /// `fmi2GetContinuousStates`.
@@ -419,7 +418,7 @@ impl<M: Fmi2Model> Instance<M> {
         Self::check_count("nx", x.len(), M::CONTINUOUS_STATES)?;
         self.bring_outputs_up_to_date()?;
         self.model.get_continuous_states(x)?;
-        Ok(fmi2OK)
+        Ok(Completed::Ok)
     }
 
     /// `fmi2GetDerivatives`.
@@ -427,7 +426,7 @@ impl<M: Fmi2Model> Instance<M> {
         Self::check_count("nx", dx.len(), M::CONTINUOUS_STATES)?;
         self.bring_outputs_up_to_date()?;
         self.model.get_derivatives(dx)?;
-        Ok(fmi2OK)
+        Ok(Completed::Ok)
     }
 
     /// `fmi2GetEventIndicators`.
@@ -435,14 +434,14 @@ impl<M: Fmi2Model> Instance<M> {
         Self::check_count("ni", z.len(), M::EVENT_INDICATORS)?;
         self.bring_outputs_up_to_date()?;
         self.model.get_event_indicators(z)?;
-        Ok(fmi2OK)
+        Ok(Completed::Ok)
     }
 
     /// `fmi2GetNominalsOfContinuousStates`.
     pub fn get_nominals(&mut self, nominals: &mut [f64]) -> CallResult {
         Self::check_count("nx", nominals.len(), M::CONTINUOUS_STATES)?;
         self.model.get_nominals(nominals)?;
-        Ok(fmi2OK)
+        Ok(Completed::Ok)
     }
 
     /// `fmi2GetDirectionalDerivative`.
@@ -456,13 +455,13 @@ impl<M: Fmi2Model> Instance<M> {
         if self.interface == Interface::CoSimulation {
             return Err(
                 "not supported for Co-Simulation: the CoSimulation element declares providesDirectionalDerivative=\"false\""
-                    .to_string(),
+                    .into(),
             );
         }
         self.bring_outputs_up_to_date()?;
         self.model
             .directional_derivative(unknowns, knowns, seed, result)?;
-        Ok(fmi2OK)
+        Ok(Completed::Ok)
     }
 
     /// The instance time (`fmi2LastSuccessfulTime`).
@@ -477,13 +476,8 @@ impl<M: Fmi2Model> Instance<M> {
 
     /// A status query with no answer here (FMI 2.0 section 4.2.3: such
     /// calls return fmi2Discard).
-    pub fn discard(&self, function: &str, message: &str) -> CallResult {
-        self.logger.log(
-            fmi2Discard,
-            LogCategory::StatusDiscard,
-            &format!("{function}: {message}"),
-        );
-        Ok(fmi2Discard)
+    pub fn discard(&self, message: String) -> CallResult {
+        Err(CallError::Discard(message))
     }
 }
 
@@ -523,7 +517,7 @@ mod tests {
         let mut n = [0];
         i.get_values::<Integer>(&[N], &mut n).unwrap();
         assert_eq!(n, [7]);
-        let e = i.do_step(0.25, 0.5).unwrap_err();
+        let e = i.do_step(0.25, 0.5).unwrap_err().to_string();
         assert!(e.contains("0.25") && e.contains("0.5"), "{e}");
     }
 
@@ -532,28 +526,36 @@ mod tests {
         let mut i = instance();
         i.enter_initialization_mode().unwrap();
         i.exit_initialization_mode().unwrap();
-        let e = set_real(&mut i, RATE, 3.0).unwrap_err();
+        let e = set_real(&mut i, RATE, 3.0).unwrap_err().to_string();
         assert!(e.contains("rate is a fixed parameter"), "{e}");
         set_real(&mut i, GAIN, 3.0).unwrap();
-        let e = set_real(&mut i, Y, 3.0).unwrap_err();
+        let e = set_real(&mut i, Y, 3.0).unwrap_err().to_string();
         assert!(e.contains("y is an output"), "{e}");
         let mut flags = [0];
-        let e = i.get_values::<Boolean>(&[U], &mut flags).unwrap_err();
+        let e = i
+            .get_values::<Boolean>(&[U], &mut flags)
+            .unwrap_err()
+            .to_string();
         assert!(
             e.contains("u (value reference 3) is of type Real, not Boolean"),
             "{e}"
         );
         let mut strings = [std::ptr::null()];
-        let e = i.get_values::<Str>(&[77], &mut strings).unwrap_err();
+        let e = i
+            .get_values::<Str>(&[77], &mut strings)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("unknown value reference 77"), "{e}");
         // A model that does not interpolate refuses input derivatives.
         let e = i
             .set_real_input_derivatives(&[U], &[1], &[1.0])
-            .unwrap_err();
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("u") && e.contains("canInterpolateInputs"), "{e}");
         let e = i
             .set_real_input_derivatives(&[GAIN], &[1], &[1.0])
-            .unwrap_err();
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("gain is not an input"), "{e}");
     }
 
@@ -574,7 +576,7 @@ mod tests {
         assert_eq!(i.state, FmiState::StepComplete);
         assert_eq!(i.time(), 1.5);
         assert_eq!(real(&mut i, Y), 0.5);
-        let e = i.do_step(1.5, 2.0).unwrap_err();
+        let e = i.do_step(1.5, 2.0).unwrap_err().to_string();
         assert!(e.contains("stopTime 3"), "{e}");
         i.free_fmu_state(handle).unwrap();
         i.free_fmu_state(copy).unwrap();

@@ -32,6 +32,7 @@
 #![allow(non_snake_case, non_upper_case_globals)]
 
 pub mod c_args;
+pub mod call_result;
 pub mod fmu_states;
 pub mod guard;
 pub mod instance;

@@ -7,12 +7,17 @@
 //!   (to `include!` where the `fmi2_export::variables` types are in scope);
 //! * `modelDescription.xml` and `guid.rs` with its GUID (the FMU checks it in
 //!   `fmi2Instantiate`);
-//! * `index.html` (the FMU's documentation) and `VARIABLES.md`.
+//! * `index.html` (the FMU's documentation) and `VARIABLES.md`;
+//! * with [`FieldAccess`], `fields.rs`: where the model keeps each Real
+//!   parameter, input and output (the rows' `field`), so that the model's
+//!   value-reference look-ups are generated rather than written beside the
+//!   table.
 //!
 //! What differs between FMUs beyond the table (default experiment,
 //! capabilities, the generating crate's name) is a [`Settings`].
 
 mod documentation;
+mod field_access;
 mod guid;
 mod model_description;
 mod rust_constants;
@@ -47,7 +52,19 @@ pub struct ModelExchange {
     pub dependencies: fn(&str) -> Option<Vec<String>>,
 }
 
-/// What the XML says beyond the variable table.
+/// The Rust types whose fields hold a model's Real variables, as the
+/// module that includes `fields.rs` names them. Every Real parameter,
+/// input and output row must then name its `field` (a place below one of
+/// these types), or the build fails.
+#[derive(Debug, Clone, Copy)]
+pub struct FieldAccess {
+    /// Holds the parameters and inputs.
+    pub settable: &'static str,
+    /// Holds the outputs.
+    pub outputs: &'static str,
+}
+
+/// What the generated files say beyond the variable table.
 #[derive(Debug, Clone, Copy)]
 pub struct Settings {
     pub default_experiment: DefaultExperiment,
@@ -55,6 +72,8 @@ pub struct Settings {
     pub can_interpolate_inputs: bool,
     /// Model Exchange, if offered besides Co-Simulation.
     pub model_exchange: Option<ModelExchange>,
+    /// Generate `fields.rs` for these types.
+    pub fields: Option<FieldAccess>,
 }
 
 /// Generates every artefact of the table at `table_path` (relative to the
@@ -83,6 +102,9 @@ pub fn generate(table_path: &str, settings: &Settings) {
         documentation::index_html(&table, &guid, &tool),
     );
     write("VARIABLES.md", documentation::variables_markdown(&table));
+    if let Some(fields) = &settings.fields {
+        write("fields.rs", field_access::fields_rs(&table, fields));
+    }
 }
 
 /// The FMU's shared library must need nothing beyond glibc, but Rust's

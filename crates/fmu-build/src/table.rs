@@ -29,6 +29,10 @@ pub struct Row {
     pub state: Option<usize>,
     /// The name of the state this variable is the derivative of.
     pub derivative_of: Option<String>,
+    /// Where the model keeps the value: a Rust place below the struct that
+    /// holds the model's settable values or its outputs (see
+    /// [`crate::FieldAccess`]), e.g. `parameters.rotor.mass_kg`.
+    pub field: Option<String>,
 }
 
 /// The whole table.
@@ -101,6 +105,7 @@ impl Table {
                         .get("state")
                         .map(|k| k.as_u64().expect("state must be a state-vector index") as usize),
                     derivative_of: optional_text(v, "derivativeOf"),
+                    field: optional_text(v, "field"),
                 };
                 assert!(
                     seen_vr.insert(row.value_reference),

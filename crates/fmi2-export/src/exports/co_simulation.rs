@@ -2,6 +2,7 @@
 //! 4.2.2 and 4.2.3).
 
 use crate::c_args::{input_slice, output_slice};
+use crate::call_result::{CallResult, Completed};
 use crate::guard::with_instance;
 use crate::model::Fmi2Model;
 use crate::state_machine as allowed;
@@ -94,10 +95,10 @@ pub unsafe fn fmi2CancelStep<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
 ///
 /// # Safety
 /// `value` is NULL or writable.
-unsafe fn answer<T>(value: *mut T, answer: T) -> Result<fmi2Status, String> {
+unsafe fn answer<T>(value: *mut T, answer: T) -> CallResult {
     let out = unsafe { output_slice(value, 1, "value") }?;
     out[0] = answer;
-    Ok(fmi2OK)
+    Ok(Completed::Ok)
 }
 
 /// `fmi2GetStatus`: `fmi2DoStepStatus` is fmi2OK, since a step returns
@@ -120,10 +121,7 @@ pub unsafe fn fmi2GetStatus<M: Fmi2Model>(
                 instance.require_co_simulation()?;
                 match s {
                     fmi2DoStepStatus => answer(value, fmi2OK),
-                    _ => instance.discard(
-                        "fmi2GetStatus",
-                        &format!("status kind {s} has no fmi2Status value"),
-                    ),
+                    _ => instance.discard(format!("status kind {s} has no fmi2Status value")),
                 }
             },
         )
@@ -149,10 +147,7 @@ pub unsafe fn fmi2GetRealStatus<M: Fmi2Model>(
                 instance.require_co_simulation()?;
                 match s {
                     fmi2LastSuccessfulTime => answer(value, instance.time()),
-                    _ => instance.discard(
-                        "fmi2GetRealStatus",
-                        &format!("status kind {s} has no Real value"),
-                    ),
+                    _ => instance.discard(format!("status kind {s} has no Real value")),
                 }
             },
         )
@@ -176,10 +171,7 @@ pub unsafe fn fmi2GetIntegerStatus<M: Fmi2Model>(
             || format!("s = {s}"),
             |instance| {
                 instance.require_co_simulation()?;
-                instance.discard(
-                    "fmi2GetIntegerStatus",
-                    &format!("status kind {s} has no Integer value"),
-                )
+                instance.discard(format!("status kind {s} has no Integer value"))
             },
         )
     }
@@ -205,10 +197,7 @@ pub unsafe fn fmi2GetBooleanStatus<M: Fmi2Model>(
                 instance.require_co_simulation()?;
                 match s {
                     fmi2Terminated => answer(value, fmi2False),
-                    _ => instance.discard(
-                        "fmi2GetBooleanStatus",
-                        &format!("status kind {s} has no Boolean value"),
-                    ),
+                    _ => instance.discard(format!("status kind {s} has no Boolean value")),
                 }
             },
         )
@@ -233,10 +222,7 @@ pub unsafe fn fmi2GetStringStatus<M: Fmi2Model>(
             || format!("s = {s}"),
             |instance| {
                 instance.require_co_simulation()?;
-                instance.discard(
-                    "fmi2GetStringStatus",
-                    &format!("status kind {s}: no asynchronous step is pending"),
-                )
+                instance.discard(format!("status kind {s}: no asynchronous step is pending"))
             },
         )
     }

@@ -7,6 +7,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr::null_mut;
 
 use crate::c_args::{input_slice, optional_string};
+use crate::call_result::Completed;
 use crate::guard::{panic_message, with_instance};
 use crate::instance::{Instance, Interface};
 use crate::log_category::LogCategory;
@@ -136,7 +137,7 @@ pub unsafe fn fmi2FreeInstance<M: Fmi2Model>(c: fmi2Component) {
             "fmi2FreeInstance",
             allowed::ANY_STATE,
             String::new,
-            |_| Ok(fmi2OK),
+            |_| Ok(Completed::Ok),
         )
     };
     if status == fmi2OK {
@@ -174,7 +175,7 @@ pub unsafe fn fmi2SetDebugLogging<M: Fmi2Model>(
                 instance
                     .logger
                     .set_debug_logging(loggingOn != fmi2False, &names)?;
-                Ok(fmi2OK)
+                Ok(Completed::Ok)
             },
         )
     }

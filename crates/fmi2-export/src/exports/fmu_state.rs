@@ -6,6 +6,7 @@
 //! and never dereferenced.
 
 use crate::c_args::{input_slice, output_slice};
+use crate::call_result::Completed;
 use crate::fmu_states::Handle;
 use crate::guard::with_instance;
 use crate::model::Fmi2Model;
@@ -50,7 +51,7 @@ pub unsafe fn fmi2GetFMUstate<M: Fmi2Model>(
                 let existing = read_handle(FMUstate)?;
                 let handle = instance.get_fmu_state(existing)?;
                 write_handle(FMUstate, handle)?;
-                Ok(fmi2OK)
+                Ok(Completed::Ok)
             },
         )
     }
@@ -95,7 +96,7 @@ pub unsafe fn fmi2FreeFMUstate<M: Fmi2Model>(
                 let handle = read_handle(FMUstate)?;
                 instance.free_fmu_state(handle)?;
                 write_handle(FMUstate, 0)?;
-                Ok(fmi2OK)
+                Ok(Completed::Ok)
             },
         )
     }
@@ -119,7 +120,7 @@ pub unsafe fn fmi2SerializedFMUstateSize<M: Fmi2Model>(
             |instance| {
                 let bytes = instance.serialize_fmu_state(FMUstate as Handle)?;
                 output_slice(size, 1, "size")?[0] = bytes.len();
-                Ok(fmi2OK)
+                Ok(Completed::Ok)
             },
         )
     }
@@ -149,11 +150,11 @@ pub unsafe fn fmi2SerializeFMUstate<M: Fmi2Model>(
                     return Err(format!(
                         "size is {size}, but the serialized state has {} bytes (fmi2SerializedFMUstateSize)",
                         bytes.len()
-                    ));
+                    ).into());
                 }
                 let out = output_slice(serializedState.cast::<u8>(), size, "serializedState")?;
                 out.copy_from_slice(&bytes);
-                Ok(fmi2OK)
+                Ok(Completed::Ok)
             },
         )
     }
@@ -185,7 +186,7 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: Fmi2Model>(
                 let existing = read_handle(FMUstate)?;
                 let handle = instance.deserialize_fmu_state(bytes, existing)?;
                 write_handle(FMUstate, handle)?;
-                Ok(fmi2OK)
+                Ok(Completed::Ok)
             },
         )
     }

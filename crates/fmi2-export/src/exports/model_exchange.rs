@@ -5,6 +5,7 @@
 //! sizes before the model sees anything; the model checks the values.
 
 use crate::c_args::{input_slice, output_slice};
+use crate::call_result::Completed;
 use crate::guard::with_instance;
 use crate::instance::Instance;
 use crate::model::Fmi2Model;
@@ -68,7 +69,7 @@ pub unsafe fn fmi2NewDiscreteStates<M: Fmi2Model>(
                     nextEventTimeDefined: fmi2False,
                     nextEventTime: 0.0,
                 };
-                Ok(fmi2OK)
+                Ok(Completed::Ok)
             },
         )
     }
@@ -93,7 +94,7 @@ pub unsafe fn fmi2CompletedIntegratorStep<M: Fmi2Model>(
             |_| {
                 output_slice(enterEventMode, 1, "enterEventMode")?[0] = fmi2False;
                 output_slice(terminateSimulation, 1, "terminateSimulation")?[0] = fmi2False;
-                Ok(fmi2OK)
+                Ok(Completed::Ok)
             },
         )
     }
@@ -155,7 +156,7 @@ unsafe fn get_vector<M: Fmi2Model>(
     (what, expected): (&'static str, usize),
     values: *mut fmi2Real,
     n: usize,
-    get: impl FnOnce(&mut Instance<M>, &mut [f64]) -> crate::instance::CallResult,
+    get: impl FnOnce(&mut Instance<M>, &mut [f64]) -> crate::call_result::CallResult,
 ) -> fmi2Status {
     unsafe {
         with_instance::<M>(

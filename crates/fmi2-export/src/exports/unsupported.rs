@@ -21,9 +21,7 @@ unsafe fn not_offered<M: Fmi2Model>(
 ) -> fmi2Status {
     unsafe {
         with_instance::<M>(c, function, allowed, String::new, |_| {
-            Err(format!(
-                "not supported: the modelDescription.xml declares {capability}"
-            ))
+            Err(format!("not supported: the modelDescription.xml declares {capability}").into())
         })
     }
 }

@@ -1,0 +1,75 @@
+//! The `frequencies` and `diagnose` commands end to end: simulate to CSV,
+//! diagnose it (the baseline simulated by the command), plot.
+
+mod support;
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn bearing_rotor(args: &[&str]) -> (bool, String, String) {
+    let output = Command::new(env!("CARGO_BIN_EXE_bearing-rotor"))
+        .args(args)
+        .current_dir(support::workspace_root())
+        .output()
+        .unwrap();
+    (
+        output.status.success(),
+        String::from_utf8_lossy(&output.stdout).into_owned(),
+        String::from_utf8_lossy(&output.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn frequencies_match_the_model_documentation() {
+    let (ok, out, err) = bearing_rotor(&["frequencies", "scenarios/weight_outer.json", "--json"]);
+    assert!(ok, "{err}");
+    let json: serde_json::Value = serde_json::from_str(&out).unwrap();
+    // docs/MODEL.md at 20 rad/s: f_s = 3.183, f_o = 10.691, f_i = 14.774 Hz.
+    assert!((json["shaft_hz"].as_f64().unwrap() - 3.183).abs() < 5e-4);
+    assert!((json["bpfo_hz"].as_f64().unwrap() - 10.691).abs() < 5e-4);
+    assert!((json["bpfi_hz"].as_f64().unwrap() - 14.774).abs() < 5e-4);
+    let (ok, table, _) = bearing_rotor(&["frequencies", "scenarios/weight_outer.json"]);
+    assert!(
+        ok && table.contains("BPFO") && table.contains("10.6907"),
+        "{table}"
+    );
+}
+
+#[test]
+fn simulate_then_diagnose_with_svg_plot() {
+    let dir = std::env::temp_dir().join(format!("bearing-rotor-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("weight_inner.csv");
+    let svg: PathBuf = dir.join("weight_inner.svg");
+    let (ok, _, err) = bearing_rotor(&[
+        "simulate",
+        "scenarios/weight_inner.json",
+        "-o",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    let (ok, out, err) = bearing_rotor(&[
+        "diagnose",
+        "scenarios/weight_inner.json",
+        csv.to_str().unwrap(),
+        "--signal",
+        "resonator1.ay",
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    assert!(out.contains("defect: inner   load: stationary"), "{out}");
+    let figure = std::fs::read_to_string(&svg).unwrap();
+    assert!(figure.starts_with("<svg") && figure.contains(">f_i<") && figure.contains("f_i+f_s"));
+    let (ok, _, err) = bearing_rotor(&[
+        "diagnose",
+        "scenarios/weight_inner.json",
+        csv.to_str().unwrap(),
+        "--signal",
+        "resonator1.ay",
+        "--plot",
+        "figure.pdf",
+    ]);
+    assert!(!ok && err.contains(".svg or .png"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,0 +1,293 @@
+//! The envelope-analysis chain from a record to labelled lines and a decision.
+
+use std::fmt;
+
+use crate::butterworth::{BandPass, DesignError};
+use crate::decision::{decide, Decision, Evidence};
+use crate::envelope::analytic_signal;
+use crate::envelope_spectrum::{amplitude_spectrum, AmplitudeSpectrum};
+use crate::families::{combinations, label, LabelledLine};
+use crate::kurtogram::{fast_kurtogram, BandLimits, Kurtogram};
+use crate::peaks::find_peaks;
+use crate::record::{Record, RecordError};
+use bearing_rotor::model::FaultFrequencies;
+
+/// How the analysis is run. [`Settings::default`] is the recipe of
+/// `docs/MODEL.md#envelope-analysis` with
+/// the band chosen by the kurtogram.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settings {
+    /// Start-up transient to drop [s] (`docs/MODEL.md#initial-state-and-start-up-transient`: 0.5 s; the rotor falls from
+    /// the concentric start into its load zone).
+    pub settle_time_s: f64,
+    /// Prototype order of the Butterworth band-pass (`docs/MODEL.md#envelope-analysis`: 4).
+    pub filter_order: usize,
+    /// The band to demodulate; `None` lets the kurtogram choose.
+    pub band_hz: Option<(f64, f64)>,
+    /// The envelope spectrum is examined up to this many times the larger
+    /// of f_o and f_i.
+    pub harmonics_examined: f64,
+    /// Lowest lower band edge the kurtogram may choose [Hz]. The impacts
+    /// also ring the rotor-pedestal modes (pedestal ≈ 170 Hz, rotor on its
+    /// contacts some hundreds of Hz with Table 1); those bands are impulsive
+    /// but carry the rotor's own dynamics, and the sensor resonance the
+    /// paper adds for diagnosis (Section 2.1) lies far above them.
+    pub min_carrier_hz: f64,
+    /// Highest |m| of the combinations n f_b + m f_s used as labels.
+    pub max_m: i32,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            settle_time_s: 0.5,
+            filter_order: 4,
+            band_hz: None,
+            harmonics_examined: 5.0,
+            min_carrier_hz: 1000.0,
+            max_m: 4,
+        }
+    }
+}
+
+/// How the band was chosen.
+#[derive(Debug, Clone, PartialEq)]
+pub enum BandChoice {
+    /// The kurtogram's best cell.
+    Kurtogram(Kurtogram),
+    /// Given by the caller.
+    Given,
+}
+
+/// Everything the analysis computed, for reports and plots.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Analysis {
+    pub frequencies: FaultFrequencies,
+    /// The analysed part of the record (after the settle time).
+    pub sample_rate_hz: f64,
+    pub start_time_s: f64,
+    pub duration_s: f64,
+    /// The demodulated band [Hz] and how it was chosen.
+    pub band_hz: (f64, f64),
+    pub band_choice: BandChoice,
+    /// The band-passed signal.
+    pub band_passed: Vec<f64>,
+    pub spectrum: AmplitudeSpectrum,
+    /// Lines within the examined range, strongest first.
+    pub lines: Vec<LabelledLine>,
+    /// Labels are given within this distance of a combination [Hz].
+    pub label_tolerance_hz: f64,
+    pub evidence: Evidence,
+    pub decision: Decision,
+}
+
+/// Why the analysis could not be done.
+#[derive(Debug, Clone, PartialEq)]
+pub enum AnalysisError {
+    Record(RecordError),
+    /// The given band cannot be realized as a filter.
+    Band(DesignError),
+    /// The shaft does not turn: there are no fault frequencies.
+    NoSpeed,
+    /// The signal is zero in every allowed band.
+    NoBand(String),
+    /// The baseline does not match the record.
+    BaselineMismatch(String),
+    /// The shaft angle cannot be used for order tracking.
+    Tracking(String),
+}
+
+impl fmt::Display for AnalysisError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            AnalysisError::Record(e) => e.fmt(f),
+            AnalysisError::Band(e) => e.fmt(f),
+            AnalysisError::NoSpeed => write!(
+                f,
+                "the shaft speed is zero: fault frequencies need a turning shaft"
+            ),
+            AnalysisError::NoBand(reason) => f.write_str(reason),
+            AnalysisError::BaselineMismatch(reason) => f.write_str(reason),
+            AnalysisError::Tracking(reason) => f.write_str(reason),
+        }
+    }
+}
+
+impl std::error::Error for AnalysisError {}
+
+impl From<RecordError> for AnalysisError {
+    fn from(e: RecordError) -> Self {
+        AnalysisError::Record(e)
+    }
+}
+
+/// The record length the decision needs [s] and why.
+///
+/// The load decision reads the sidebands at f_b ± f_s next to the carrier
+/// f_b. With a Hann window, a line leaks less than 1 % of itself beyond
+/// 3.5 resolution bins, so f_s must span at least 4 bins: T ≥ 4 / f_s.
+pub fn needed_duration_s(frequencies: &FaultFrequencies) -> (f64, String) {
+    (
+        4.0 / frequencies.shaft_hz,
+        format!(
+            "the sidebands f_b ± f_s must lie 4 frequency bins (4/T) from their carrier; f_s = {:.3} Hz",
+            frequencies.shaft_hz
+        ),
+    )
+}
+
+/// Runs the envelope analysis of `record` for a bearing with fault
+/// frequencies `frequencies`, and decides. `baseline` is the same signal of
+/// the same machine without defects (same sample rate); without it the
+/// defect decision rests on impulsiveness alone and cannot tell a healthy
+/// bearing's compliance ticks from impacts (see [`super::decision`]).
+pub fn analyse(
+    record: &Record,
+    baseline: Option<&Record>,
+    frequencies: &FaultFrequencies,
+    settings: &Settings,
+) -> Result<Analysis, AnalysisError> {
+    if frequencies.shaft_hz.is_nan() || frequencies.shaft_hz <= 0.0 {
+        return Err(AnalysisError::NoSpeed);
+    }
+    // Cut to a length with a fast FFT (at most a fraction of a percent).
+    let analysed = record.without_first(settings.settle_time_s);
+    let fast = super::record::fast_fft_length(analysed.samples.len());
+    let analysed = analysed.truncated(fast);
+    let (needed_s, reason) = needed_duration_s(frequencies);
+    if analysed.duration_s() < needed_s {
+        return Err(RecordError::TooShort {
+            analysed_s: analysed.duration_s(),
+            needed_s,
+            reason: format!(
+                "{reason}; the first {} s are dropped as start-up transient",
+                settings.settle_time_s
+            ),
+        }
+        .into());
+    }
+    let fs = analysed.sample_rate_hz;
+    let max_hz =
+        settings.harmonics_examined * frequencies.outer_race_hz.max(frequencies.inner_race_hz);
+    let x = &analysed.samples;
+    let Demodulated {
+        band_hz,
+        band_choice,
+        band_passed,
+        band_analytic,
+        baseline_band_mean_square,
+    } = demodulate(&analysed, baseline, settings, max_hz)?;
+    let envelope: Vec<f64> = band_analytic.iter().map(|z| z.norm()).collect();
+    let spectrum = amplitude_spectrum(&envelope, fs, max_hz);
+    let label_tolerance_hz = 0.5 * spectrum.resolution_hz;
+    let candidates = combinations(frequencies, settings.max_m, max_hz);
+    let peaks = find_peaks(&spectrum, 0.5 * frequencies.shaft_hz, max_hz);
+    let lines: Vec<LabelledLine> = peaks
+        .iter()
+        .map(|&peak| LabelledLine {
+            peak,
+            combination: label(peak.frequency_hz, &candidates, label_tolerance_hz),
+        })
+        .collect();
+    let evidence = Evidence::gather(
+        x,
+        &band_analytic,
+        baseline_band_mean_square,
+        &spectrum,
+        &lines,
+        frequencies,
+        label_tolerance_hz,
+    );
+    let decision = decide(&evidence);
+    Ok(Analysis {
+        frequencies: *frequencies,
+        sample_rate_hz: fs,
+        start_time_s: analysed.start_time_s,
+        duration_s: analysed.duration_s(),
+        band_hz,
+        band_choice,
+        band_passed,
+        spectrum,
+        lines,
+        label_tolerance_hz,
+        evidence,
+        decision,
+    })
+}
+
+/// The band-passed signal and what the decision needs of it.
+pub(super) struct Demodulated {
+    pub band_hz: (f64, f64),
+    pub band_choice: BandChoice,
+    pub band_passed: Vec<f64>,
+    pub band_analytic: Vec<rustfft::num_complex::Complex<f64>>,
+    /// Mean square of the baseline through the same filter.
+    pub baseline_band_mean_square: Option<f64>,
+}
+
+/// Chooses the band (the kurtogram, for modulation up to `max_hz`, unless
+/// the settings give it), band-passes `analysed` and the settled
+/// `baseline` through it, and takes the analytic signal.
+pub(super) fn demodulate(
+    analysed: &Record,
+    baseline: Option<&Record>,
+    settings: &Settings,
+    max_hz: f64,
+) -> Result<Demodulated, AnalysisError> {
+    let fs = analysed.sample_rate_hz;
+    let nyquist = fs / 2.0;
+    let x = &analysed.samples;
+    let (band_hz, band_choice) = match settings.band_hz {
+        Some(band) => (band, BandChoice::Given),
+        None => {
+            // The band must carry the modulation up to max_hz on both sides
+            // of its carrier and lie above it (see kurtogram::BandLimits).
+            let limits = BandLimits {
+                min_bandwidth_hz: 2.0 * max_hz,
+                min_low_edge_hz: max_hz.max(settings.min_carrier_hz),
+            };
+            let kurtogram = fast_kurtogram(x, fs, limits).ok_or_else(|| {
+                AnalysisError::NoBand(format!(
+                    "no band of at least {:.0} Hz above {:.0} Hz carries any signal; \
+                     check the signal column and the sample rate ({fs} Hz)",
+                    limits.min_bandwidth_hz, limits.min_low_edge_hz
+                ))
+            })?;
+            let best = kurtogram.best;
+            // A band reaching Nyquist is cut at 95 % of it: the bilinear
+            // transform maps Nyquist to infinite analog frequency.
+            let band = (best.low_hz, best.high_hz.min(0.95 * nyquist));
+            (band, BandChoice::Kurtogram(kurtogram))
+        }
+    };
+    let filter = BandPass::butterworth(settings.filter_order, band_hz.0, band_hz.1, fs)
+        .map_err(AnalysisError::Band)?;
+    let band_passed = filter.filtfilt(x);
+    let baseline_band_mean_square = match baseline {
+        None => None,
+        Some(baseline) => {
+            if (baseline.sample_rate_hz - fs).abs() > 1e-6 * fs {
+                return Err(AnalysisError::BaselineMismatch(format!(
+                    "the baseline is sampled at {} Hz, the record at {fs} Hz",
+                    baseline.sample_rate_hz
+                )));
+            }
+            let settled = baseline.without_first(settings.settle_time_s);
+            if settled.samples.len() < super::record::MIN_SAMPLES {
+                return Err(AnalysisError::BaselineMismatch(
+                    "the baseline is shorter than the settle time".into(),
+                ));
+            }
+            let y = filter.filtfilt(&settled.samples);
+            Some(y.iter().map(|v| v * v).sum::<f64>() / y.len() as f64)
+        }
+    };
+    let band_analytic = analytic_signal(&band_passed);
+    Ok(Demodulated {
+        band_hz,
+        band_choice,
+        band_passed,
+        band_analytic,
+        baseline_band_mean_square,
+    })
+}

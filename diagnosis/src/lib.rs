@@ -1,0 +1,48 @@
+//! # bearing-rotor-diagnosis
+//!
+//! Envelope diagnosis of a bearing signal (the paper's Section 3;
+//! `docs/diagnosis.md` for the method and its thresholds).
+//!
+//! The chain, one module per step:
+//! 1. [`record`]: a checked, uniformly sampled signal; the start-up
+//!    transient (the first 0.5 s, `docs/MODEL.md`) is dropped.
+//! 2. [`kurtogram`]: the band where the impacts ring, by spectral kurtosis.
+//! 3. [`butterworth`]: a 4th-order Butterworth band-pass over that band,
+//!    applied forward and backward.
+//! 4. [`envelope`]: |analytic signal| of the band-passed signal.
+//! 5. [`envelope_spectrum`]: mean removed, Hann window, amplitude spectrum.
+//! 6. [`peaks`]: its lines; [`families`]: each labelled |n f_b + m f_s|.
+//! 7. [`decision`]: defect (outer / inner / none) and load (stationary /
+//!    rotating) from the evidence.
+//!
+//! [`order_analysis`] runs the same chain on the envelope resampled to
+//! uniform shaft angle ([`order_tracking`]): lines at fault orders, for
+//! records whose speed changes (a run-up).
+//!
+//! [`report`] and [`order_report`] turn an analysis into JSON and text;
+//! [`simulated`] diagnoses a record of a simulated scenario against the
+//! same scenario simulated without defects.
+//!
+//! Everything here is computation on slices and simulations: no files, no
+//! printing. Reading result files is `bearing-rotor-scenario`'s job,
+//! pictures are the command line's.
+
+pub mod analysis;
+pub mod butterworth;
+pub mod decision;
+pub mod envelope;
+pub mod envelope_spectrum;
+pub mod families;
+pub mod kurtogram;
+pub mod order_analysis;
+pub mod order_report;
+pub mod order_tracking;
+pub mod peaks;
+pub mod record;
+pub mod report;
+pub mod simulated;
+
+pub use analysis::{analyse, Analysis, AnalysisError, BandChoice, Settings};
+pub use decision::{Decision, Defect, Evidence, Load};
+pub use order_analysis::{analyse_orders, OrderAnalysis};
+pub use record::{Record, RecordError};

@@ -1,0 +1,146 @@
+//! Diagnosis of a simulated scenario: its fault frequencies and geometry
+//! from the scenario's parameters, its signals simulated, and the
+//! defect-free baseline the decision compares band energy against — the
+//! same scenario with every defect depth set to 0, on the record's time
+//! grid.
+
+use bearing_rotor::model::{BearingGeometry, FaultFrequencies};
+use bearing_rotor::variables::{self, Causality};
+use bearing_rotor_scenario::Scenario;
+
+use crate::{analyse, analyse_orders, Analysis, OrderAnalysis, Record, Settings};
+
+/// The defect depth parameters, set to 0 for the baseline.
+pub const DEFECT_DEPTHS: [&str; 4] = [
+    "bearing1.outer.depth",
+    "bearing1.inner.depth",
+    "bearing2.outer.depth",
+    "bearing2.inner.depth",
+];
+
+/// The bearing geometry a scenario sets (both bearings share it,
+/// `docs/MODEL.md`).
+pub fn scenario_geometry(scenario: &Scenario) -> Result<BearingGeometry, String> {
+    let value = |name: &str| {
+        scenario
+            .value_of(name)
+            .ok_or_else(|| format!("the variable table has no start value for {name}"))
+    };
+    Ok(BearingGeometry {
+        pitch_diameter_m: value("bearing.pitchDiameter")?,
+        ball_diameter_m: value("bearing.ballDiameter")?,
+        ball_count: value("bearing.ballCount")? as usize,
+        contact_stiffness: value("bearing.contactStiffness")?,
+        clearance_m: value("bearing.clearance")?,
+    })
+}
+
+/// The fault frequencies at the scenario's shaft speed (at t = 0 when the
+/// speed follows an input table).
+pub fn scenario_frequencies(scenario: &Scenario) -> Result<FaultFrequencies, String> {
+    let speed = scenario
+        .value_of("shaft.speed")
+        .ok_or("the variable table has no start value for shaft.speed")?;
+    Ok(FaultFrequencies::new(&scenario_geometry(scenario)?, speed))
+}
+
+/// `scenario` without defects, recording every 1/`sample_rate_hz` s up to
+/// `stop_time_s`.
+pub fn defect_free(scenario: &Scenario, sample_rate_hz: f64, stop_time_s: f64) -> Scenario {
+    let mut baseline = scenario.clone();
+    baseline
+        .parameters
+        .retain(|(name, _)| !DEFECT_DEPTHS.contains(&name.as_str()));
+    for name in DEFECT_DEPTHS {
+        baseline.parameters.push((name.to_string(), 0.0));
+    }
+    baseline.output_interval = 1.0 / sample_rate_hz;
+    baseline.stop_time = stop_time_s;
+    baseline
+}
+
+/// Refuses a signal name that is not an output of the model, listing them.
+pub fn check_signal_name(signal: &str) -> Result<(), String> {
+    match variables::by_name(signal) {
+        Some(v) if v.causality == Causality::Output => Ok(()),
+        _ => Err(format!(
+            "'{signal}' is not an output of the model; outputs are {}",
+            variables::outputs()
+                .map(|v| v.name)
+                .collect::<Vec<_>>()
+                .join(", ")
+        )),
+    }
+}
+
+/// Simulates `scenario` and returns output `signal` as a record.
+pub fn simulate_signal(scenario: &Scenario, signal: &str) -> Result<Record, String> {
+    check_signal_name(signal)?;
+    let mut time = Vec::with_capacity(scenario.sample_count());
+    let mut values = Vec::with_capacity(scenario.sample_count());
+    scenario
+        .run(
+            |t, sim| {
+                time.push(t);
+                values.push(sim.get_by_name(signal).unwrap_or(f64::NAN));
+            },
+            |_| {},
+        )
+        .map_err(|e| format!("simulation failed: {e}"))?;
+    let exact = vec![0.0; time.len()];
+    Record::from_time_series(&time, &exact, &values).map_err(|e| e.to_string())
+}
+
+/// `signal` of `scenario` without defects, on the grid of `record`.
+pub fn simulate_baseline(
+    scenario: &Scenario,
+    record: &Record,
+    signal: &str,
+) -> Result<Record, String> {
+    let end = record.start_time_s + (record.samples.len() - 1) as f64 / record.sample_rate_hz;
+    let reference = defect_free(scenario, record.sample_rate_hz, end);
+    simulate_signal(&reference, signal).map_err(|e| format!("defect-free baseline: {e}"))
+}
+
+/// Diagnoses `record` (output `signal` of `scenario`'s machine) against a
+/// simulated defect-free baseline, or against `baseline` when given.
+pub fn diagnose_record(
+    scenario: &Scenario,
+    record: &Record,
+    baseline: Option<&Record>,
+    settings: &Settings,
+    signal: &str,
+) -> Result<Analysis, String> {
+    let frequencies = scenario_frequencies(scenario)?;
+    let simulated;
+    let baseline = match baseline {
+        Some(b) => b,
+        None => {
+            simulated = simulate_baseline(scenario, record, signal)?;
+            &simulated
+        }
+    };
+    analyse(record, Some(baseline), &frequencies, settings).map_err(|e| e.to_string())
+}
+
+/// Order-analyses `record` with its shaft `angle`, against a simulated
+/// defect-free baseline of `scenario` unless `baseline` is given.
+pub fn diagnose_orders(
+    scenario: &Scenario,
+    record: &Record,
+    angle: &[f64],
+    baseline: Option<&Record>,
+    settings: &Settings,
+    signal: &str,
+) -> Result<OrderAnalysis, String> {
+    let geometry = scenario_geometry(scenario)?;
+    let simulated;
+    let baseline = match baseline {
+        Some(b) => b,
+        None => {
+            simulated = simulate_baseline(scenario, record, signal)?;
+            &simulated
+        }
+    };
+    analyse_orders(record, angle, Some(baseline), &geometry, settings).map_err(|e| e.to_string())
+}

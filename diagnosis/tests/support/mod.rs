@@ -1,0 +1,24 @@
+//! What the diagnosis tests share: the workspace's scenario files.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+
+use bearing_rotor_scenario::Scenario;
+
+/// The repository root (this crate sits one level below it).
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("the crate lives inside the workspace")
+        .to_path_buf()
+}
+
+/// Loads `scenarios/NAME.json`.
+pub fn scenario(name: &str) -> Scenario {
+    Scenario::load(
+        &workspace_root()
+            .join("scenarios")
+            .join(format!("{name}.json")),
+    )
+    .unwrap()
+}

@@ -1,0 +1,6 @@
+//! `BearingRotor.so`: the FMI 2.0 functions (Co-Simulation and Model
+//! Exchange) of the bearing-rotor simulation, defined by the shared FMI
+//! layer `fmi2-export`. What the simulation is to that layer (the
+//! `Fmi2Model` implementation) lives in the `bearing-rotor` library, so
+//! that its tests can drive it without the exported symbols.
+fmi2_export::export_fmi2!(bearing_rotor::Simulation);
