@@ -9,6 +9,8 @@ use std::fmt;
 use serde::de::{self, Deserializer, Visitor};
 use serde::Deserialize;
 
+use crate::error::{ScenarioError, ScenarioErrorKind};
+
 /// A scenario file (every field but the description is optional to serde;
 /// [`crate::Scenario::parse`] names a missing required one).
 #[derive(Debug, Clone, Deserialize)]
@@ -115,20 +117,37 @@ impl<'de> Deserialize<'de> for Number {
 /// Reads a scenario file's JSON text. A syntax error says "not valid
 /// JSON"; a value of the wrong type or an unknown field is named by its
 /// path in the file (`parameters.rotor.mass`, `inputs.time[2]`).
-pub fn read(text: &str) -> Result<ScenarioFile, String> {
+pub fn read(text: &str) -> Result<ScenarioFile, ScenarioError> {
     let mut json = serde_json::Deserializer::from_str(text);
     let Object(file): Object<ScenarioFile> =
         serde_path_to_error::deserialize(&mut json).map_err(|e| {
             let path = e.path().to_string();
             let inner = e.into_inner();
-            match inner.classify() {
-                serde_json::error::Category::Data if path != "." => format!("{path}: {inner}"),
-                serde_json::error::Category::Data => inner.to_string(),
-                _ => format!("not valid JSON: {inner}"),
+            if inner.classify() != serde_json::error::Category::Data {
+                return syntax_error(inner);
+            }
+            let message = inner.to_string();
+            // serde says what went wrong in its first words.
+            let kind = if message.starts_with("unknown field") {
+                ScenarioErrorKind::UnknownName
+            } else if message.starts_with("missing field") {
+                ScenarioErrorKind::MissingField
+            } else if message.starts_with("invalid type") || message.starts_with("invalid length") {
+                ScenarioErrorKind::WrongType
+            } else {
+                ScenarioErrorKind::InvalidValue
+            };
+            match path.as_str() {
+                "." => ScenarioError::new(kind, message),
+                _ => ScenarioError::new(kind, format!("{path}: {message}")),
             }
         })?;
-    json.end().map_err(|e| format!("not valid JSON: {e}"))?;
+    json.end().map_err(syntax_error)?;
     Ok(file)
+}
+
+fn syntax_error(e: serde_json::Error) -> ScenarioError {
+    ScenarioError::new(ScenarioErrorKind::Syntax, format!("not valid JSON: {e}"))
 }
 
 #[cfg(test)]
@@ -142,6 +161,19 @@ mod tests {
         assert_eq!(file.parameters["b"], Number::Real(8.0));
         assert_eq!(file.parameters["c"], Number::Real(8.5));
         assert_eq!(file.parameters["d"], Number::Integer(-3));
+    }
+
+    #[test]
+    fn errors_have_their_kind() {
+        use ScenarioErrorKind::*;
+        for (text, kind) in [
+            (r#"{"parameters": {"rotor.mass": "3"}}"#, WrongType),
+            (r#"{"gear_mesh": {"mean": [1]}}"#, WrongType),
+            (r#"{"stoptime": 1}"#, UnknownName),
+            (r#"{"parameters": "#, Syntax),
+        ] {
+            assert_eq!(read(text).unwrap_err().kind, kind, "{text}");
+        }
     }
 
     #[test]
@@ -161,7 +193,7 @@ mod tests {
             (r#"{"parameters": {"#, "not valid JSON"),
             (r#"{} {}"#, "not valid JSON"),
         ] {
-            let e = read(text).unwrap_err();
+            let e = read(text).unwrap_err().to_string();
             assert!(e.contains(expected), "{text}: {e}");
         }
     }

@@ -10,6 +10,7 @@
 //! the angle predicted for the step's end. The bearing model itself has no
 //! gear in it.
 
+use crate::error::{ScenarioError, ScenarioErrorKind};
 use crate::file_format::{GearMeshFile, Number};
 
 /// `"gear_mesh": {"teeth": 23, "mean": [0, -50], "ripple": [0, 20]}`.
@@ -35,13 +36,19 @@ impl GearMesh {
 
     /// Checks the scenario file's `gear_mesh` object, naming a bad field.
     /// Missing `mean` or `ripple` are zero.
-    pub fn from_file(file: &GearMeshFile) -> Result<GearMesh, String> {
+    pub fn from_file(file: &GearMeshFile) -> Result<GearMesh, ScenarioError> {
         let teeth = match file.teeth {
-            None => return Err("gear_mesh.teeth: missing".into()),
+            None => {
+                return Err(ScenarioError::new(
+                    ScenarioErrorKind::MissingField,
+                    "gear_mesh.teeth: missing",
+                ))
+            }
             Some(Number::Integer(z)) if (1..=MAX_TEETH).contains(&z) => z as u32,
             Some(_) => {
-                return Err(format!(
-                    "gear_mesh.teeth: must be an integer from 1 to {MAX_TEETH}"
+                return Err(ScenarioError::new(
+                    ScenarioErrorKind::InvalidValue,
+                    format!("gear_mesh.teeth: must be an integer from 1 to {MAX_TEETH}"),
                 ))
             }
         };
@@ -83,7 +90,8 @@ mod tests {
             let scenario = format!(r#"{{"gear_mesh": {text}}}"#);
             let e = crate::file_format::read(&scenario)
                 .and_then(|file| GearMesh::from_file(file.gear_mesh.as_ref().unwrap()))
-                .unwrap_err();
+                .unwrap_err()
+                .to_string();
             assert!(e.contains(field), "{text}: {e}");
         }
     }

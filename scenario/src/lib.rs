@@ -12,20 +12,23 @@
 //!   "inputs": { "time": [0, 5], "shaft.speed": [20, 300] } }
 //! ```
 //!
-//! * [`file_format`]: the JSON schema, read with serde;
+//! * [`file_format`]: the JSON schema, read with serde; [`error`]: why a
+//!   scenario is refused;
 //! * [`scenario`]: the checked [`Scenario`] (every value checked against
 //!   the variable table before anything runs, errors naming the field);
 //! * [`input_table`], [`gear_mesh`]: the time-varying inputs;
 //! * [`run`]: the loop that simulates a scenario, as an FMI master would;
-//! * [`result_csv`]: result files in CSV.
+//! * [`results`]: result files, CSV and Parquet.
 
+pub mod error;
 pub mod file_format;
 pub mod gear_mesh;
 pub mod input_table;
-pub mod result_csv;
+pub mod results;
 pub mod run;
 pub mod scenario;
 
+pub use error::{ScenarioError, ScenarioErrorKind};
 pub use gear_mesh::GearMesh;
 pub use input_table::InputTable;
 pub use scenario::Scenario;

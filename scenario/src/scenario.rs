@@ -14,6 +14,7 @@ use std::collections::BTreeMap;
 use bearing_rotor::variables::{self as var, Causality, ValueType};
 use bearing_rotor::{SimError, Simulation};
 
+use crate::error::{ScenarioError, ScenarioErrorKind};
 use crate::file_format::{self, Number};
 use crate::{GearMesh, InputTable};
 
@@ -29,8 +30,17 @@ pub struct Scenario {
     pub gear_mesh: Option<GearMesh>,
 }
 
-fn field_error(field: &str, message: impl std::fmt::Display) -> String {
-    format!("{field}: {message}")
+/// `field: message`, of `kind`.
+fn field_error(
+    kind: ScenarioErrorKind,
+    field: &str,
+    message: impl std::fmt::Display,
+) -> ScenarioError {
+    ScenarioError::new(kind, format!("{field}: {message}"))
+}
+
+fn missing(field: &str) -> ScenarioError {
+    field_error(ScenarioErrorKind::MissingField, field, "missing")
 }
 
 /// The most output rows a scenario may ask for.
@@ -40,21 +50,22 @@ impl Scenario {
     /// Parses and checks a scenario from JSON text. Every value is checked
     /// against the variable table here, before any simulation starts; the
     /// error names the offending field.
-    pub fn parse(text: &str) -> Result<Scenario, String> {
+    pub fn parse(text: &str) -> Result<Scenario, ScenarioError> {
         let file = file_format::read(text)?;
-        let stop_time = file.stop_time.ok_or("stop_time: missing")?.as_f64();
+        let stop_time = file.stop_time.ok_or_else(|| missing("stop_time"))?.as_f64();
         if !(stop_time.is_finite() && stop_time > 0.0) {
             return Err(field_error(
+                ScenarioErrorKind::InvalidValue,
                 "stop_time",
                 format!("must be a positive number of seconds, got {stop_time}"),
             ));
         }
         let output_interval = file
             .output_interval
-            .ok_or("output_interval: missing")?
+            .ok_or_else(|| missing("output_interval"))?
             .as_f64();
         if !(output_interval.is_finite() && output_interval > 0.0 && output_interval <= stop_time) {
-            return Err(field_error(
+            return Err(field_error(ScenarioErrorKind::InvalidValue,
                 "output_interval",
                 format!("must be a positive number of seconds not above stop_time, got {output_interval}"),
             ));
@@ -62,6 +73,7 @@ impl Scenario {
         let samples = stop_time / output_interval;
         if samples > MAX_SAMPLES {
             return Err(field_error(
+                ScenarioErrorKind::InvalidValue,
                 "output_interval",
                 format!("gives {samples:.0} samples; at most {MAX_SAMPLES:e}"),
             ));
@@ -83,10 +95,14 @@ impl Scenario {
     }
 
     /// Reads and parses a scenario file.
-    pub fn load(path: &std::path::Path) -> Result<Scenario, String> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-        Scenario::parse(&text).map_err(|e| format!("{}: {e}", path.display()))
+    pub fn load(path: &std::path::Path) -> Result<Scenario, ScenarioError> {
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            ScenarioError::new(
+                ScenarioErrorKind::Io,
+                format!("cannot read {}: {e}", path.display()),
+            )
+        })?;
+        Scenario::parse(&text).map_err(|e| e.within(path.display()))
     }
 
     /// The value the scenario gives a variable (its parameter entry, else
@@ -123,20 +139,32 @@ impl Scenario {
 
 /// Checks each parameter against the variable table (name, settable, type,
 /// range), then all of them together as a model.
-fn check_parameters(values: &BTreeMap<String, Number>) -> Result<Vec<(String, f64)>, String> {
+fn check_parameters(
+    values: &BTreeMap<String, Number>,
+) -> Result<Vec<(String, f64)>, ScenarioError> {
     let mut parameters = Vec::new();
     let mut probe = Simulation::new();
     for (name, &value) in values {
         let field = format!("parameters.{name}");
-        let variable =
-            var::by_name(name).ok_or_else(|| field_error(&field, "unknown variable name"))?;
+        let variable = var::by_name(name).ok_or_else(|| {
+            field_error(
+                ScenarioErrorKind::UnknownName,
+                &field,
+                "unknown variable name",
+            )
+        })?;
         if variable.causality == Causality::Output {
-            return Err(field_error(&field, "is an output and cannot be set"));
+            return Err(field_error(
+                ScenarioErrorKind::InvalidValue,
+                &field,
+                "is an output and cannot be set",
+            ));
         }
         let x = match (variable.value_type, value) {
             (ValueType::Integer, Number::Integer(i)) => i as f64,
             (ValueType::Integer, Number::Real(_)) => {
                 return Err(field_error(
+                    ScenarioErrorKind::WrongType,
                     &field,
                     format!("expected an integer, got {value}"),
                 ))
@@ -145,25 +173,38 @@ fn check_parameters(values: &BTreeMap<String, Number>) -> Result<Vec<(String, f6
         };
         probe
             .set_by_name(name, x)
-            .map_err(|e| field_error(&field, e))?;
+            .map_err(|e| field_error(ScenarioErrorKind::InvalidValue, &field, e))?;
         parameters.push((name.clone(), x));
     }
     probe.initialize(0.0).map_err(|e| match e {
-        SimError::InvalidParameters(reason) => field_error("parameters", reason),
-        other => other.to_string(),
+        SimError::InvalidParameters(reason) => {
+            field_error(ScenarioErrorKind::InvalidValue, "parameters", reason)
+        }
+        other => ScenarioError::new(ScenarioErrorKind::InvalidValue, other.to_string()),
     })?;
     Ok(parameters)
 }
 
 /// Checks the `inputs` table: a strictly increasing `time` column and
 /// columns of inputs, each as long as `time`, each value in range.
-fn check_inputs(columns: &BTreeMap<String, Vec<f64>>) -> Result<InputTable, String> {
-    let time = columns.get("time").ok_or("inputs.time: missing")?.clone();
+fn check_inputs(columns: &BTreeMap<String, Vec<f64>>) -> Result<InputTable, ScenarioError> {
+    let time = columns
+        .get("time")
+        .ok_or_else(|| missing("inputs.time"))?
+        .clone();
     if time.is_empty() {
-        return Err(field_error("inputs.time", "needs at least one row"));
+        return Err(field_error(
+            ScenarioErrorKind::InvalidValue,
+            "inputs.time",
+            "needs at least one row",
+        ));
     }
     if time.windows(2).any(|w| w[1] <= w[0]) {
-        return Err(field_error("inputs.time", "must be strictly increasing"));
+        return Err(field_error(
+            ScenarioErrorKind::InvalidValue,
+            "inputs.time",
+            "must be strictly increasing",
+        ));
     }
     let mut table = Vec::new();
     for (name, values) in columns {
@@ -171,16 +212,23 @@ fn check_inputs(columns: &BTreeMap<String, Vec<f64>>) -> Result<InputTable, Stri
             continue;
         }
         let field = format!("inputs.{name}");
-        let variable =
-            var::by_name(name).ok_or_else(|| field_error(&field, "unknown variable name"))?;
+        let variable = var::by_name(name).ok_or_else(|| {
+            field_error(
+                ScenarioErrorKind::UnknownName,
+                &field,
+                "unknown variable name",
+            )
+        })?;
         if variable.causality != Causality::Input {
             return Err(field_error(
+                ScenarioErrorKind::InvalidValue,
                 &field,
                 "is not an input (inputs are shaft.speed, load.Fx, load.Fy)",
             ));
         }
         if values.len() != time.len() {
             return Err(field_error(
+                ScenarioErrorKind::InvalidValue,
                 &field,
                 format!(
                     "has {} rows but inputs.time has {}",
@@ -190,9 +238,9 @@ fn check_inputs(columns: &BTreeMap<String, Vec<f64>>) -> Result<InputTable, Stri
             ));
         }
         for (i, &x) in values.iter().enumerate() {
-            variable
-                .check_value(x)
-                .map_err(|e| field_error(&format!("{field}[{i}]"), e))?;
+            variable.check_value(x).map_err(|e| {
+                field_error(ScenarioErrorKind::InvalidValue, &format!("{field}[{i}]"), e)
+            })?;
         }
         table.push((name.clone(), values.clone()));
     }
@@ -265,7 +313,7 @@ mod tests {
             ),
         ];
         for (text, field) in cases {
-            let e = Scenario::parse(text).unwrap_err();
+            let e = Scenario::parse(text).unwrap_err().to_string();
             assert!(e.contains(field), "{text}: {e}");
         }
     }

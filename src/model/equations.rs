@@ -169,6 +169,12 @@ impl Model {
         &self.params
     }
 
+    /// The balls' angular pattern in the cage (the same for both bearings),
+    /// derived from the parameters' ball count.
+    pub fn balls(&self) -> &BallSet {
+        &self.balls
+    }
+
     /// ω_bc / ω_s.
     pub fn cage_speed_ratio(&self) -> f64 {
         self.cage_ratio
@@ -560,89 +566,6 @@ impl Model {
 mod tests {
     use super::*;
 
-    /// The bearing forces equal the sum of the ball loads (which go through
-    /// every bearing's windows) with the defect on either bearing or both;
-    /// the forces skip the windows of a bearing without a defect.
-    #[test]
-    fn bearing_forces_sum_the_ball_loads_whichever_bearing_has_the_defect() {
-        for defects in [
-            &["bearing2.outer"][..],
-            &["bearing1.inner", "bearing2.outer"],
-        ] {
-            let mut sim = crate::Simulation::new();
-            for name in defects {
-                sim.set_by_name(&format!("{name}.depth"), 2e-6).unwrap();
-                sim.set_by_name(&format!("{name}.width"), 0.6).unwrap();
-                sim.set_by_name(&format!("{name}.angle"), 4.4).unwrap();
-            }
-            let model = sim.model().unwrap().clone();
-            let mut y = State::zeros();
-            y[ROTOR_Y] = -1.3e-5;
-            y[ROTOR_X] = 1e-6;
-            let mut changed = 0;
-            for k in 0..40 {
-                y[CAGE_ANGLE] = k as f64 * 0.05;
-                let forces = model.bearing_forces(&y);
-                for (bearing, force) in forces.iter().enumerate() {
-                    let loads = model.ball_loads(&y, bearing);
-                    let mut sum = [0.0; 2];
-                    for (q, angle) in loads.forces().iter().zip(loads.angle_rad) {
-                        sum[0] += q * angle.cos();
-                        sum[1] += q * angle.sin();
-                    }
-                    for axis in 0..2 {
-                        assert!(
-                            (force[axis] - sum[axis]).abs() <= 1e-9 * (1.0 + sum[axis].abs()),
-                            "{defects:?}, bearing {bearing}, cage {}: {force:?} vs {sum:?}",
-                            y[CAGE_ANGLE]
-                        );
-                    }
-                }
-                // The defect on bearing 2 takes load off some ball at some
-                // angle (the pedestals are at rest: r is the rotor's position).
-                let healthy = model.balls.restoring_forces(
-                    &model.params.bearing,
-                    [(y[CAGE_ANGLE].cos(), y[CAGE_ANGLE].sin()); 2],
-                    [[y[ROTOR_X], y[ROTOR_Y]]; 2],
-                );
-                if (forces[1][1] - healthy[1][1]).abs() > 1e-3 {
-                    changed += 1;
-                }
-            }
-            assert!(
-                changed > 0,
-                "{defects:?}: the defect never touched a loaded ball"
-            );
-        }
-    }
-
-    #[test]
-    fn outputs_reconstruct_the_bearing_forces() {
-        let sim = crate::Simulation::new();
-        let mut model_sim = sim.clone();
-        let model = model_sim.model().unwrap().clone();
-        let mut y = State::zeros();
-        y[ROTOR_Y] = -1.3e-5;
-        y[ROTOR_X] = 2e-6;
-        y[PEDESTAL_Y[0]] = -1e-6;
-        y[RESONATOR_DEFLECTION[0]] = 1e-9;
-        y[RESONATOR_DEFLECTION[0] + VELOCITY] = -3e-5;
-        y[PEDESTAL_X[1] + VELOCITY] = 1e-3;
-        y[CAGE_ANGLE] = 0.3;
-        let inputs = Inputs::held(20.0, [0.0; 2]);
-        let direct = model.bearing_forces(&y);
-        let out = model.outputs(0.0, &y, &inputs);
-        for (reconstructed, exact) in out
-            .bearing_force
-            .iter()
-            .flatten()
-            .zip(direct.iter().flatten())
-        {
-            assert!((reconstructed - exact).abs() < 1e-12 * (1.0 + exact.abs()));
-        }
-        assert!(direct[0][1] < -1.0, "bearing 1 is loaded: {direct:?}");
-    }
-
     #[test]
     fn the_force_ramps_from_the_reference_time_and_a_held_force_is_exact() {
         let mut inputs = Inputs::held(20.0, [-0.0, 7.0]);
@@ -651,22 +574,5 @@ mod tests {
         inputs.force_rate = [0.0, -4.0];
         assert_eq!(inputs.force_at(1.0), [-0.0, 7.0]);
         assert_eq!(inputs.force_at(1.5), [-0.0, 5.0]);
-    }
-
-    #[test]
-    fn a_force_rate_enters_the_rotor_acceleration() {
-        let mut sim = crate::Simulation::new();
-        let model = sim.model().unwrap().clone();
-        let y = State::zeros();
-        let mut held = State::zeros();
-        let mut ramped = State::zeros();
-        let mut inputs = Inputs::held(20.0, [0.0, 10.0]);
-        model.derivatives(0.5, &y, &inputs, &mut held);
-        inputs.force_rate = [0.0, 8.0];
-        model.derivatives(0.5, &y, &inputs, &mut ramped);
-        let mass = model.parameters().rotor.mass_kg;
-        let dv = ramped[ROTOR_Y + VELOCITY] - held[ROTOR_Y + VELOCITY];
-        assert!((dv - 8.0 * 0.5 / mass).abs() < 1e-12, "{dv}");
-        assert_eq!(ramped[ROTOR_X + VELOCITY], held[ROTOR_X + VELOCITY]);
     }
 }

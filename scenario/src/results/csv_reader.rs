@@ -5,20 +5,11 @@
 //!
 //! Only the requested columns are kept. The precision the time column was
 //! written with is returned too, so that the caller can tell rounding from
-//! non-uniform sampling ([`crate::diagnosis::record::Record::from_time_series`]).
+//! non-uniform sampling (the diagnosis's `Record::from_time_series`).
 
 use std::io::BufRead;
 
-/// The time column, its per-row rounding quantum, and the requested columns.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ResultColumns {
-    pub time: Vec<f64>,
-    /// The resolution of each written time value [s]: one unit in the last
-    /// significant digit of the column's precision; 0 for t = 0.
-    pub time_quantum: Vec<f64>,
-    /// The requested columns, in the order asked for.
-    pub columns: Vec<Vec<f64>>,
-}
+use super::ResultColumns;
 
 /// Splits a CSV line into fields, removing surrounding double quotes
 /// (and un-doubling `""` inside them) and surrounding spaces.

@@ -1,0 +1,86 @@
+//! Result files: the `time` column and one float64 column per signal.
+//!
+//! * [`csv_writer`] and [`csv_reader`]: CSV, every number in its shortest
+//!   round-trip form, so that it parses back to the same f64;
+//! * [`parquet_file`]: Apache Parquet (snappy), with the scenario and the
+//!   model's GUID in the file's key-value metadata;
+//! * [`sink`]: the writers behind one interface ([`ResultSink`]), and
+//!   [`sink::Pipelined`], which formats and writes on a thread of its own
+//!   while the simulation goes on;
+//! * [`float_text`]: the number formatting of the CSV.
+//!
+//! [`ResultColumns`] is what a reader returns.
+
+pub mod csv_reader;
+pub mod csv_writer;
+pub mod float_text;
+pub mod parquet_file;
+pub mod sink;
+
+pub use sink::{ResultSink, SinkError};
+
+use std::path::Path;
+
+/// The time column, its per-row rounding quantum, and the requested columns.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ResultColumns {
+    pub time: Vec<f64>,
+    /// The resolution of each written time value [s]: one unit in the last
+    /// significant digit of the column's precision; 0 for t = 0 and for
+    /// exact (binary) files.
+    pub time_quantum: Vec<f64>,
+    /// The requested columns, in the order asked for.
+    pub columns: Vec<Vec<f64>>,
+}
+
+/// The format of a result file, by its extension.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    Csv,
+    Parquet,
+}
+
+impl Format {
+    /// `.csv` or `.parquet` (also `.pq`); anything else is refused with the
+    /// extensions there are.
+    pub fn of(path: &Path) -> Result<Format, String> {
+        match path.extension().and_then(|e| e.to_str()) {
+            Some(e) if e.eq_ignore_ascii_case("csv") => Ok(Format::Csv),
+            Some(e) if e.eq_ignore_ascii_case("parquet") || e.eq_ignore_ascii_case("pq") => {
+                Ok(Format::Parquet)
+            }
+            _ => Err(format!(
+                "{}: the file name must end in .csv or .parquet",
+                path.display()
+            )),
+        }
+    }
+}
+
+/// Reads the time column and the columns named in `wanted` from a result
+/// file, CSV or Parquet by its extension.
+pub fn read_file(path: &Path, wanted: &[&str]) -> Result<ResultColumns, String> {
+    match Format::of(path)? {
+        Format::Csv => csv_reader::read_file(path, wanted),
+        Format::Parquet => parquet_file::read_file(path, wanted),
+    }
+}
+
+/// The key-value metadata a result file carries: the scenario that made it
+/// (JSON) and the model's GUID and version.
+pub fn metadata(scenario_json: &str) -> Vec<(String, String)> {
+    vec![
+        (
+            "bearing_rotor.scenario".to_string(),
+            scenario_json.to_string(),
+        ),
+        (
+            "bearing_rotor.guid".to_string(),
+            bearing_rotor::generated::GUID.to_string(),
+        ),
+        (
+            "bearing_rotor.version".to_string(),
+            env!("CARGO_PKG_VERSION").to_string(),
+        ),
+    ]
+}
