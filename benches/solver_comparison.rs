@@ -3,7 +3,7 @@
 //! 1e-9), real-time factor, steps and evaluations per simulated second, and
 //! defect entries/exits against the kinematic count.
 //!
-//! `cargo bench --bench solver_comparison -- [weight50k|weight1k|spindle] [seconds]`
+//! `cargo bench --bench solver_comparison -- [weight50k|weight1k|spindle|SCENARIO@INTERVAL] [seconds]`
 //! Extra arguments `method=TOL` (e.g. `1=3e-4`) replace the default runs.
 
 use std::time::Instant;
@@ -104,7 +104,15 @@ fn main() {
         "weight50k" => ("weight_outer", 2e-5, 2.0),
         "weight1k" => ("weight_outer", 1e-3, 2.0),
         "spindle" => ("spindle_outer", 1e-5, 0.5),
-        other => panic!("unknown case {other}"),
+        // SCENARIO@INTERVAL: any scenario of scenarios/ at any output interval.
+        other => match other.split_once('@') {
+            Some((scenario, interval)) => (
+                scenario,
+                interval.parse().expect("an output interval in seconds"),
+                2.0,
+            ),
+            None => panic!("unknown case {other} (weight50k, weight1k, spindle or SCENARIO@INTERVAL)"),
+        },
     };
     let seconds: f64 = args
         .get(1)

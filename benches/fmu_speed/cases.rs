@@ -36,23 +36,30 @@ pub fn headline(quick: bool) -> Vec<Case> {
     let t = if quick { 0.5 } else { 10.0 };
     vec![
         Case {
-            label: format!("weight-dominant outer race, {t} s, 50 kHz output"),
+            label: format!("weight-dominant outer race, {t} s, 50 kHz output, default settings (auto: Dormand–Prince)"),
             scenario: scenario("weight_outer", t),
             extra: vec![],
             step: 2e-5,
             rk4_step: None,
         },
         Case {
-            label: "vertical spindle outer race, 1000 rad/s, 0.5 s, 100 kHz output".into(),
+            label: "vertical spindle outer race, 1000 rad/s, 0.5 s, 100 kHz output, default settings".into(),
             scenario: scenario("spindle_outer", 0.5),
             extra: vec![],
             step: 1e-5,
             rk4_step: None,
         },
         Case {
-            label: format!("weight-dominant outer race, {t} s, 1 kHz communication"),
+            label: format!("weight-dominant outer race, {t} s, 1 kHz communication, default settings (solver.method auto: ETDRK4)"),
             scenario: scenario("weight_outer", t),
             extra: vec![],
+            step: 1e-3,
+            rk4_step: None,
+        },
+        Case {
+            label: format!("Dormand–Prince (solver.method 0): weight-dominant, {t} s, 1 kHz communication"),
+            scenario: scenario("weight_outer", t),
+            extra: vec![("solver.method", 0.0)],
             step: 1e-3,
             rk4_step: None,
         },
@@ -93,7 +100,7 @@ pub fn tolerance_sweep(quick: bool) -> Vec<Case> {
         .map(|tolerance| Case {
             label: format!("{tolerance:e}"),
             scenario: scenario("weight_outer", t),
-            extra: vec![("solver.tolerance", tolerance)],
+            extra: vec![("solver.method", 0.0), ("solver.tolerance", tolerance)],
             step: 2e-5,
             rk4_step: None,
         })

@@ -8,14 +8,19 @@
 //! (raw and 8–20 kHz band-passed) against a converged native run of the same
 //! scenario. A fixed-step RK4 at h = 1e-6 s, what papers use, runs in the
 //! same process as the baseline; Dormand–Prince's tolerance is swept on the
-//! weight-dominant case. The tables go to stdout and to
-//! `docs/BENCHMARKS.md`. `-- --quick` runs short versions of the cases and
-//! writes nothing; `-- --only TEXT` runs the headline cases whose label
-//! contains TEXT and writes nothing; `BENCH_DETAIL=1` prints the error of
-//! every signal.
+//! weight-dominant case. Then the same case through every front end (the
+//! C API, the Python package, fmpy, the command line to CSV and Parquet;
+//! `front_ends`). The tables go to stdout and to `docs/BENCHMARKS.md`.
+//! `-- --quick` runs short versions of the cases and writes nothing;
+//! `-- --only TEXT` runs the headline cases whose label contains TEXT (or,
+//! for `front-ends`, the front ends) and writes nothing; `BENCH_DETAIL=1`
+//! prints the error of every signal. Needs the packed FMU, the release
+//! command line and the Python package in `.venv` (`bash scripts/test.sh`
+//! builds all three).
 
 mod accuracy;
 mod cases;
+mod front_ends;
 mod master;
 mod reference;
 mod report;
@@ -31,6 +36,12 @@ fn main() {
         .and_then(|i| args.get(i + 1));
     let fmu = master::Fmu::load();
     let mut references = reference::References::default();
+    let front_end_seconds = if quick { 1.0 } else { 10.0 };
+    if only.is_some_and(|text| text == "front-ends") {
+        let front = front_ends::measure(&fmu, "weight_outer", front_end_seconds, 2e-5);
+        println!("{}", report::front_ends(&front));
+        return;
+    }
     if let Some(text) = only {
         for case in cases::headline(quick) {
             if case.label.contains(text.as_str()) {
@@ -59,8 +70,11 @@ fn main() {
         eprintln!("running {} ...", case.label);
         scaling.push(cases::measure_cost(&fmu, &case));
     }
+    eprintln!("running the front ends ...");
+    let front = front_ends::measure(&fmu, "weight_outer", front_end_seconds, 2e-5);
     let memory = master::memory_per_instance(&fmu);
-    let text = report::markdown(&rows, &sweep, &scaling, &memory);
+    let mut text = report::markdown(&rows, &sweep, &scaling, &memory);
+    text.push_str(&report::front_ends(&front));
     println!("{text}");
     if !quick {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/BENCHMARKS.md");

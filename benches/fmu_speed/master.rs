@@ -100,6 +100,25 @@ impl Fmu {
     }
 }
 
+impl Fmu {
+    /// Steps `stop_time / step` times and reads every output at each
+    /// point, as a master recording them all does; nothing is kept.
+    pub fn run_all_outputs(&self, scenario: &Scenario, step: f64) {
+        let mut instance = self.instantiate(scenario, &[]);
+        let steps = (scenario.stop_time / step).round() as usize;
+        let vrs: Vec<ValueReference> = var::outputs().map(|v| v.value_reference).collect();
+        let mut values = vec![0.0; vrs.len()];
+        let mut t = 0.0;
+        for k in 1..=steps {
+            let t_next = k as f64 * step;
+            instance.do_step(t, t_next - t, true).expect("do_step");
+            t = t_next;
+            instance.get_real(&vrs, &mut values).expect("get_real");
+            std::hint::black_box(&values);
+        }
+    }
+}
+
 /// What one instance costs in memory.
 pub struct Memory {
     /// `size_of::<Simulation>()`, the whole simulation state.

@@ -3,6 +3,7 @@
 use std::fmt::Write;
 
 use crate::cases::{CostRow, Row, RESONATORS};
+use crate::front_ends::FrontEnds;
 use crate::master::Memory;
 use crate::reference::REFERENCE_TOLERANCE;
 
@@ -129,4 +130,41 @@ fn tolerance_sweep(s: &mut String, sweep: &[Row]) {
             band(1)
         );
     }
+}
+
+/// The front-end table: what each way in costs against the C API.
+pub fn front_ends(f: &FrontEnds) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "\n## Front ends\n");
+    let _ = writeln!(
+        s,
+        "The weight-dominant outer-race case, {} s at {:.0} kHz output, every output, default settings, \
+         through each way a user has; the fastest of five runs (fmpy: one), wall time of the call \
+         (the command line: the whole process, writing the file included). Targets: the Python package \
+         at least 0.9 times the C API's real-time factor, the command line to CSV and to Parquet at \
+         least 0.75 times.\n",
+        f.stop_time,
+        1e-3 / f.interval
+    );
+    let _ = writeln!(s, "| front end | wall time [s] | real-time factor | relative to the C API |");
+    let _ = writeln!(s, "|---|---:|---:|---:|");
+    for r in &f.rows {
+        let _ = writeln!(
+            s,
+            "| {} | {:.3} | {:.1} | {:.2} |",
+            r.label, r.wall_s, r.real_time_factor, r.relative
+        );
+    }
+    let t = &f.threads;
+    let _ = writeln!(
+        s,
+        "\n`bearing_rotor.simulate_many` of {} cases of {} s (the GIL released for the whole batch): \
+         {:.3} s on one thread, {:.3} s on two, {:.2} times faster.",
+        t.cases,
+        t.case_s,
+        t.one_thread_s,
+        t.two_threads_s,
+        t.one_thread_s / t.two_threads_s
+    );
+    s
 }

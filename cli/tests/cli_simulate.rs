@@ -1,11 +1,14 @@
 //! `bearing-rotor simulate` refuses bad scenario files before
-//! simulating (naming the field, nonzero exit, no CSV left behind), and the
-//! CSV it writes round-trips to the very numbers of the library run.
+//! simulating (naming the field, nonzero exit, no file left behind), and the
+//! CSV and Parquet files it writes hold the very numbers of the library run.
+
+mod support;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use bearing_rotor::variables;
+use bearing_rotor_scenario::results::parquet_file;
 use bearing_rotor_scenario::Scenario;
 
 fn binary() -> &'static str {
@@ -161,4 +164,56 @@ fn csv_round_trips_to_the_library_run() {
     assert_eq!(rows, expected, "CSV values differ from the library's");
     assert_eq!(rows[500][0], 0.01);
     assert!(rows.iter().flatten().all(|x| x.is_finite()));
+}
+
+#[test]
+fn parquet_holds_the_library_run_and_its_scenario() {
+    let dir = temp_dir("parquet");
+    let scenario_path = dir.join("short.json");
+    let text = r#"{"parameters": {"unbalance.mass": 0, "bearing1.outer.angle": 0.1},
+                   "stop_time": 0.02, "output_interval": 2e-5}"#;
+    std::fs::write(&scenario_path, text).unwrap();
+    let parquet_path = dir.join("short.parquet");
+    let out = simulate(&scenario_path, &parquet_path);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(!dir.join("short.parquet.partial").exists());
+    let names: Vec<&str> = variables::outputs().map(|v| v.name).collect();
+    let file = parquet_file::read_file(&parquet_path, &names).unwrap();
+    let scenario = Scenario::parse(text).unwrap();
+    let (mut time, mut columns) = (Vec::new(), vec![Vec::new(); names.len()]);
+    scenario
+        .run(
+            |t, sim| {
+                time.push(t);
+                for (column, v) in columns.iter_mut().zip(variables::outputs()) {
+                    column.push(sim.get_real(v.value_reference).unwrap());
+                }
+            },
+            |_| {},
+        )
+        .unwrap();
+    assert_eq!(file.time, time);
+    assert_eq!(file.columns, columns, "Parquet values differ from the library's");
+    let metadata = parquet_file::read_metadata(&parquet_path).unwrap();
+    let value = |key: &str| {
+        metadata
+            .iter()
+            .find(|(k, _)| k == key)
+            .map(|(_, v)| v.clone())
+            .unwrap_or_else(|| panic!("no {key} in {metadata:?}"))
+    };
+    assert_eq!(value("bearing_rotor.scenario"), text);
+    assert_eq!(value("bearing_rotor.guid"), bearing_rotor::generated::GUID);
+}
+
+#[test]
+fn an_unknown_result_format_is_a_usage_error() {
+    let dir = temp_dir("format");
+    let out = simulate(
+        &support::workspace_root().join("scenarios/weight_outer.json"),
+        &dir.join("result.xlsx"),
+    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("result.xlsx") && stderr.contains(".csv or .parquet"), "{stderr}");
 }

@@ -1,5 +1,5 @@
-//! The `frequencies` and `diagnose` commands end to end: simulate to CSV,
-//! diagnose it (the baseline simulated by the command), plot.
+//! The `frequencies` and `diagnose` commands end to end: simulate to CSV
+//! and Parquet, diagnose them (the baseline simulated by the command), plot.
 
 mod support;
 
@@ -61,6 +61,28 @@ fn simulate_then_diagnose_with_svg_plot() {
     assert!(out.contains("defect: inner   load: stationary"), "{out}");
     let figure = std::fs::read_to_string(&svg).unwrap();
     assert!(figure.starts_with("<svg") && figure.contains(">f_i<") && figure.contains("f_i+f_s"));
+    // The same run as Parquet diagnoses to the same report.
+    let parquet = dir.join("weight_inner.parquet");
+    let (ok, _, err) = bearing_rotor(&[
+        "simulate",
+        "scenarios/weight_inner.json",
+        "-o",
+        parquet.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    let report = |result: &PathBuf| {
+        let (ok, out, err) = bearing_rotor(&[
+            "diagnose",
+            "scenarios/weight_inner.json",
+            result.to_str().unwrap(),
+            "--signal",
+            "resonator1.ay",
+            "--json",
+        ]);
+        assert!(ok, "{err}");
+        out
+    };
+    assert_eq!(report(&parquet), report(&csv));
     let (ok, _, err) = bearing_rotor(&[
         "diagnose",
         "scenarios/weight_inner.json",

@@ -30,7 +30,9 @@ use crate::model::{
     initial_state, BallLoads, BearingGeometry, Defect, Inputs, Model, Outputs, Overload,
     RaceDefects, Rotor, Slip, State, Support,
 };
-use crate::solver::{Integrator, RotorBearingSystem, SolverMethod, SolverSettings, SolverStats};
+use crate::solver::{
+    RotorBearingSystem, SelectedIntegrator, SolverMethod, SolverSettings, SolverStats,
+};
 use crate::variables as var;
 
 /// One simulated rotor-bearing system.
@@ -40,7 +42,7 @@ pub struct Simulation {
     values: Settable,
     /// The validated model and the inputs the solver integrates with.
     system: RotorBearingSystem,
-    solver: Integrator,
+    solver: SelectedIntegrator,
     /// The reported point: the last communication point and the state there.
     time: f64,
     state: State,
@@ -132,7 +134,7 @@ impl Simulation {
                 noise: MeasurementNoise { rms: 0.0, seed: 0 },
             },
             system: RotorBearingSystem::new(model, inputs),
-            solver: Integrator::new(SolverMethod::DormandPrince, settings),
+            solver: SelectedIntegrator::new(SolverMethod::DormandPrince, settings),
             time: 0.0,
             state: initial_state(),
             solver_time: 0.0,

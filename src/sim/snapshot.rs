@@ -12,7 +12,9 @@
 //!    reference time;
 //! 3. time, the 18 states, the 13 outputs;
 //! 4. whether parameters changed since the model was built;
-//! 5. the solver: tolerance, max step, next step size, PI error memory,
+//! 5. the solver: the active integrator (a `solver.method` code; under
+//!    auto, the one the last step used), tolerance, max step, next step
+//!    size, PI error memory,
 //!    FSAL stage (18) and its validity, the six work counters, the
 //!    continuous extension of the last step (start, size, 5 × 18
 //!    coefficients);
@@ -26,7 +28,8 @@
 use crate::model::{Model, Outputs, State, STATE_COUNT};
 use crate::snapshot::{self, Reader, SnapshotError, Writer};
 use crate::solver::{
-    DenseOutput, Integrator, RotorBearingSystem, SolverMemory, SolverSettings, SolverStats,
+    DenseOutput, RotorBearingSystem, SelectedIntegrator, SolverMemory, SolverMethod, SolverSettings,
+    SolverStats,
 };
 use crate::variables::{self as var, Causality};
 
@@ -83,6 +86,7 @@ impl Simulation {
         write_outputs(w, &self.outputs);
         w.bool(self.parameters_changed);
         let solver = self.solver.memory();
+        w.u32(self.solver.active_method() as u32);
         w.f64(solver.settings.tolerance);
         w.f64(solver.settings.max_step);
         w.f64(solver.step);
@@ -129,6 +133,10 @@ impl Simulation {
         sim.state = finite_state(r, "a state")?;
         sim.outputs = read_outputs(r)?;
         sim.parameters_changed = r.bool()?;
+        let active_code = r.u32()?;
+        let active = SolverMethod::from_code(active_code as i32).ok_or_else(|| {
+            SnapshotError::InvalidField(format!("integrator {active_code} is not a solver.method"))
+        })?;
         let settings = SolverSettings {
             tolerance: r.f64()?,
             max_step: r.f64()?,
@@ -176,8 +184,9 @@ impl Simulation {
                 "the integrator's point differs from the reported one".to_string(),
             ));
         }
-        sim.solver = Integrator::from_memory(
+        sim.solver = SelectedIntegrator::from_memory(
             sim.values.method,
+            active,
             SolverMemory {
                 settings,
                 step,
@@ -194,7 +203,13 @@ impl Simulation {
                     contact_switches,
                 },
             },
-        );
+        )
+        .ok_or_else(|| {
+            SnapshotError::InvalidField(format!(
+                "integrator {active:?} cannot be active under solver.method {:?}",
+                sim.values.method
+            ))
+        })?;
         if !sim.parameters_changed {
             // The saved simulation had built its model from these values.
             let model = Model::new(sim.values.parameters)

@@ -4,7 +4,7 @@
 //! the outputs at each reported point.
 
 use crate::model::{Model, State};
-use crate::solver::{Integrator, Landing, RotorBearingSystem};
+use crate::solver::{Landing, RotorBearingSystem, SelectedIntegrator};
 
 use super::{SimError, Simulation};
 
@@ -48,10 +48,13 @@ impl Simulation {
         let t_end = self.time + h;
         let ramped =
             self.values.inputs.speed_rate != 0.0 || self.values.inputs.force_rate != [0.0; 2];
-        if ramped {
+        // Under solver.method auto the step size picks the integrator; the
+        // other one starts from the reported point.
+        let switched = self.solver.select_for_step(h);
+        if ramped || switched {
             // A ramp restarts from the set value at this step's start, so
             // neither a step past it nor the derivative at the end of the
-            // last step applies.
+            // last step applies; a new integrator has neither.
             self.restart_solver_here();
         }
         self.values.inputs.reference_time = self.time;
@@ -200,7 +203,7 @@ impl Simulation {
                 .map_err(|e| SimError::InvalidParameters(e.to_string()))?;
             self.system = RotorBearingSystem::new(model, self.values.inputs);
             if self.solver.method() != self.values.method {
-                self.solver = Integrator::new(self.values.method, self.values.solver);
+                self.solver = SelectedIntegrator::new(self.values.method, self.values.solver);
             }
             self.solver.set_settings(self.values.solver);
             self.solver.system_changed();
@@ -218,10 +221,18 @@ mod tests {
 
     #[test]
     fn the_trajectory_does_not_depend_on_the_communication_grid() {
-        // Steps are not cut at communication points, so a fine and a coarse
-        // grid share the integrator's steps; the states they report at a
-        // common point differ only by the rounding of the point itself.
-        let (mut fine, mut coarse) = (weight_outer(), weight_outer());
+        // Dormand–Prince's steps are not cut at communication points, so a
+        // fine and a coarse grid share the integrator's steps; the states
+        // they report at a common point differ only by the rounding of the
+        // point itself. (Under solver.method auto the coarse grid would go
+        // to ETDRK4.)
+        let dormand_prince = || {
+            let mut sim = weight_outer();
+            sim.set_by_name("solver.method", 0.0).unwrap();
+            sim.initialize(0.0).unwrap();
+            sim
+        };
+        let (mut fine, mut coarse) = (dormand_prince(), dormand_prince());
         for _ in 0..2500 {
             fine.do_step(2e-5).unwrap();
         }

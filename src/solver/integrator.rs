@@ -16,6 +16,9 @@ pub enum SolverMethod {
     DormandPrince = 0,
     /// 1: ETDRK4, the supports integrated exactly.
     Exponential = 1,
+    /// 2: one of the two for each communication step, by its size
+    /// ([`super::selection`]).
+    Auto = 2,
 }
 
 impl SolverMethod {
@@ -24,6 +27,7 @@ impl SolverMethod {
         match code {
             0 => Some(SolverMethod::DormandPrince),
             1 => Some(SolverMethod::Exponential),
+            2 => Some(SolverMethod::Auto),
             _ => None,
         }
     }
@@ -42,9 +46,13 @@ pub enum Integrator {
 }
 
 impl Integrator {
+    /// The integrator of `method`, Dormand–Prince or ETDRK4 (the choice of
+    /// `Auto` is [`super::selection::SelectedIntegrator`]'s).
     pub fn new(method: SolverMethod, settings: SolverSettings) -> Self {
         match method {
-            SolverMethod::DormandPrince => Integrator::DormandPrince(DormandPrince::new(settings)),
+            SolverMethod::DormandPrince | SolverMethod::Auto => {
+                Integrator::DormandPrince(DormandPrince::new(settings))
+            }
             SolverMethod::Exponential => {
                 Integrator::Exponential(Box::new(Exponential::new(settings)))
             }
@@ -62,7 +70,7 @@ impl Integrator {
     /// The integrator of `method` continuing from `memory`.
     pub fn from_memory(method: SolverMethod, memory: SolverMemory) -> Self {
         match method {
-            SolverMethod::DormandPrince => {
+            SolverMethod::DormandPrince | SolverMethod::Auto => {
                 Integrator::DormandPrince(DormandPrince::from_memory(memory))
             }
             SolverMethod::Exponential => {

@@ -1,23 +1,23 @@
 //! Reading the signals to diagnose from result files (the `simulate`
-//! command's CSV or fmpy's) as checked records.
+//! command's CSV or Parquet, or fmpy's CSV) as checked records.
 
 use std::path::Path;
 
 use bearing_rotor_diagnosis::order_report::ANGLE_COLUMN;
 use bearing_rotor_diagnosis::Record;
-use bearing_rotor_scenario::result_csv;
+use bearing_rotor_scenario::results;
 
-/// Reads `signal` from a result CSV as a checked record.
+/// Reads `signal` from a result file (CSV or Parquet) as a checked record.
 pub fn read_record(path: &Path, signal: &str) -> Result<Record, String> {
-    let columns = result_csv::read_file(path, &[signal])?;
+    let columns = results::read_file(path, &[signal])?;
     Record::from_time_series(&columns.time, &columns.time_quantum, &columns.columns[0])
         .map_err(|e| format!("{}: column '{signal}': {e}", path.display()))
 }
 
-/// Reads `signal` and the shaft angle (the tachometer) from a result CSV.
+/// Reads `signal` and the shaft angle (the tachometer) from a result file.
 pub fn read_with_angle(path: &Path, signal: &str) -> Result<(Record, Vec<f64>), String> {
     let record = read_record(path, signal)?;
-    let angle = result_csv::read_file(path, &[ANGLE_COLUMN])
+    let angle = results::read_file(path, &[ANGLE_COLUMN])
         .map_err(|e| {
             format!(
                 "--orders needs the tachometer column '{ANGLE_COLUMN}' in {}: {e}",
