@@ -25,6 +25,13 @@ pub enum RecordError {
         needed_s: f64,
         reason: String,
     },
+    /// A sample of a bare sample array ([`Record::from_samples`]) is NaN or
+    /// infinite.
+    NotFiniteSample { index: usize },
+    /// The sample rate is not a positive finite number.
+    InvalidSampleRate { sample_rate_hz: f64 },
+    /// The start time is not a finite number.
+    InvalidStartTime { start_time_s: f64 },
 }
 
 impl fmt::Display for RecordError {
@@ -61,6 +68,19 @@ impl fmt::Display for RecordError {
                 f,
                 "the record gives {analysed_s:.3} s to analyse but the decision needs at least \
                  {needed_s:.3} s ({reason}); simulate or measure longer"
+            ),
+            RecordError::NotFiniteSample { index } => write!(
+                f,
+                "sample {index} (counting from 0) is NaN or infinite: remove or repair it \
+                 (a simulation that diverged cannot be diagnosed)"
+            ),
+            RecordError::InvalidSampleRate { sample_rate_hz } => write!(
+                f,
+                "the sample rate must be a positive finite number of Hz, got {sample_rate_hz}"
+            ),
+            RecordError::InvalidStartTime { start_time_s } => write!(
+                f,
+                "the start time must be a finite number of seconds, got {start_time_s}"
             ),
         }
     }
@@ -153,6 +173,37 @@ impl Record {
         })
     }
 
+    /// A record of `samples` taken every 1/`sample_rate_hz` s from
+    /// `start_time_s`, checked: the rate positive and finite, the start time
+    /// finite, at least [`MIN_SAMPLES`] samples, every sample finite (the
+    /// error names the index of the first that is not).
+    pub fn from_samples(
+        samples: Vec<f64>,
+        sample_rate_hz: f64,
+        start_time_s: f64,
+    ) -> Result<Record, RecordError> {
+        if !(sample_rate_hz.is_finite() && sample_rate_hz > 0.0) {
+            return Err(RecordError::InvalidSampleRate { sample_rate_hz });
+        }
+        if !start_time_s.is_finite() {
+            return Err(RecordError::InvalidStartTime { start_time_s });
+        }
+        if let Some(index) = samples.iter().position(|x| !x.is_finite()) {
+            return Err(RecordError::NotFiniteSample { index });
+        }
+        if samples.len() < MIN_SAMPLES {
+            return Err(RecordError::TooFewSamples {
+                samples: samples.len(),
+                needed: MIN_SAMPLES,
+            });
+        }
+        Ok(Record {
+            sample_rate_hz,
+            start_time_s,
+            samples,
+        })
+    }
+
     /// Duration covered by the samples, `len / rate` [s].
     pub fn duration_s(&self) -> f64 {
         self.samples.len() as f64 / self.sample_rate_hz
@@ -228,6 +279,33 @@ mod tests {
             .collect();
         let q = vec![1e-5; t.len()];
         assert!(Record::from_time_series(&t, &q, &vec![0.0; t.len()]).is_ok());
+    }
+
+    #[test]
+    fn bare_samples_are_checked() {
+        let r = Record::from_samples(vec![1.0; 100], 50_000.0, 0.5).unwrap();
+        assert_eq!(
+            (r.sample_rate_hz, r.start_time_s, r.samples.len()),
+            (50_000.0, 0.5, 100)
+        );
+        let mut x = vec![0.0; 100];
+        x[42] = f64::INFINITY;
+        x[70] = f64::NAN;
+        assert_eq!(
+            Record::from_samples(x, 1e3, 0.0).unwrap_err(),
+            RecordError::NotFiniteSample { index: 42 }
+        );
+        for rate in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            let e = Record::from_samples(vec![0.0; 100], rate, 0.0).unwrap_err();
+            assert!(matches!(e, RecordError::InvalidSampleRate { .. }), "{e}");
+        }
+        let e = Record::from_samples(vec![0.0; 100], 1e3, f64::NAN).unwrap_err();
+        assert!(matches!(e, RecordError::InvalidStartTime { .. }), "{e}");
+        let e = Record::from_samples(vec![0.0; 10], 1e3, 0.0).unwrap_err();
+        assert!(
+            matches!(e, RecordError::TooFewSamples { samples: 10, .. }),
+            "{e}"
+        );
     }
 
     #[test]
