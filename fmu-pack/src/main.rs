@@ -10,6 +10,7 @@
 //! crate's `generated` module, i.e. from its build script (`fmu-build`).
 
 mod archive;
+mod elf;
 mod fmus;
 mod library;
 mod ssp;
