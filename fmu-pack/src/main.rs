@@ -10,6 +10,7 @@
 //! crate's `generated` module, i.e. from its build script (`fmu-build`).
 
 mod archive;
+mod build_env;
 mod elf;
 mod fmus;
 mod library;

@@ -91,6 +91,13 @@ pub fn generate(table_path: &str, settings: &Settings) {
 /// `libgcc_eh.a` first resolves those symbols inside the library, and the
 /// linker's `--as-needed` then drops `libgcc_s`. No unwinding ever crosses
 /// the library's boundary, so having a private unwinder copy is safe.
+///
+/// `fmu-pack` links the shipped libraries with cargo-zigbuild, where `zig
+/// cc` takes `-lgcc_eh` (and `-lgcc_s`, which cargo-zigbuild turns into
+/// `-lunwind`) for its own LLVM libunwind, built for the target and linked
+/// statically: the same effect, and GCC's archive (whose unwinder would
+/// need `_dl_find_object` of glibc 2.35) is not linked. The probe below
+/// still runs the host's `cc`.
 pub fn link_unwinder_statically() {
     if env::var("CARGO_CFG_TARGET_OS").as_deref() != Ok("linux")
         || env::var("CARGO_CFG_TARGET_ENV").as_deref() != Ok("gnu")
