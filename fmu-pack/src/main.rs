@@ -1,6 +1,8 @@
 //! `cargo run --release -p fmu-pack [-- --write-docs]`: builds the release
-//! cdylibs, packs `target/fmu/BearingRotor.fmu` and
-//! `target/fmu/Drivetrain.fmu`, reopens and checks them, writes the run-up
+//! cdylibs for glibc 2.17 (with the pinned cargo-zigbuild and zig, which it
+//! installs into `target/build-env` when missing; see `library`), checks
+//! what each needs from the system (`elf`), packs
+//! `target/fmu/BearingRotor.fmu` and `target/fmu/Drivetrain.fmu`, reopens and checks them, writes the run-up
 //! example's `examples/runup/SystemStructure.ssd` and packs it with both
 //! FMUs into `target/fmu/RunUp.ssp`, and prints the paths. With `--write-docs` it also refreshes `docs/VARIABLES.md`, the
 //! README's variable table and `drivetrain/VARIABLES.md` from the variable
@@ -50,12 +52,28 @@ fn write_doc(root: &Path, path: &str, text: &str) -> Result<(), String> {
     Ok(())
 }
 
+/// Refuses a library that would not load on every glibc of the baseline,
+/// and says what it needs.
+fn check_library(library: &Path) -> Result<(), String> {
+    let bytes =
+        std::fs::read(library).map_err(|e| format!("cannot read {}: {e}", library.display()))?;
+    let requirements = elf::check_baseline(&library.display().to_string(), &bytes)?;
+    eprintln!(
+        "fmu-pack: {} needs {} (up to {})",
+        library.display(),
+        requirements.needed.join(", "),
+        elf::highest_glibc(&requirements).unwrap_or("no versioned symbol")
+    );
+    Ok(())
+}
+
 fn run(write_docs: bool) -> Result<Vec<PathBuf>, String> {
     let root = workspace_root();
     let target = target_dir(&root);
     let libraries = library::build_release_cdylibs(&root, &target, &fmus::ALL)?;
     let mut written = Vec::new();
     for (spec, shared_library) in fmus::ALL.iter().zip(&libraries) {
+        check_library(shared_library)?;
         let fmu = target.join("fmu").join(spec.file_name());
         archive::write_fmu(spec, &fmu, shared_library)?;
         verify::check_fmu(spec, &fmu)?;

@@ -1,0 +1,153 @@
+//! Every shared library that `cargo run --release -p fmu-pack` packed —
+//! in each `target/fmu/<model>.fmu` and in each FMU inside
+//! `target/fmu/RunUp.ssp` — loads on glibc 2.17 and later: it needs no
+//! library beyond glibc's and no symbol version above `GLIBC_2.17`
+//! (`src/elf.rs` reads both from the ELF file).
+
+#[path = "../src/elf.rs"]
+mod elf;
+#[allow(dead_code)]
+#[path = "../src/fmus.rs"]
+mod fmus;
+
+use std::io::{Cursor, Read, Seek};
+use std::path::{Path, PathBuf};
+
+use zip::ZipArchive;
+
+/// `target/fmu`, honouring `CARGO_TARGET_DIR` as fmu-pack does.
+fn fmu_dir() -> PathBuf {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
+    let target = match std::env::var_os("CARGO_TARGET_DIR") {
+        Some(dir) => root.join(dir),
+        None => root.join("target"),
+    };
+    target.join("fmu")
+}
+
+fn read_archive(path: &Path) -> ZipArchive<Cursor<Vec<u8>>> {
+    let bytes = std::fs::read(path).unwrap_or_else(|e| {
+        panic!(
+            "cannot read {}: {e} (run `cargo run --release -p fmu-pack` first)",
+            path.display()
+        )
+    });
+    ZipArchive::new(Cursor::new(bytes)).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+fn entry<R: Read + Seek>(archive: &mut ZipArchive<R>, name: &str) -> Vec<u8> {
+    let mut bytes = Vec::new();
+    archive
+        .by_name(name)
+        .unwrap()
+        .read_to_end(&mut bytes)
+        .unwrap();
+    bytes
+}
+
+fn names<R: Read + Seek>(archive: &ZipArchive<R>) -> Vec<String> {
+    archive
+        .file_names()
+        .map(|n| n.unwrap().into_owned())
+        .collect()
+}
+
+/// The libraries under `binaries/` of the FMU `archive` (named `what`):
+/// exactly `binaries/linux64/<model>.so`, whose requirements are checked.
+/// Returns the problems found, each naming the library.
+fn check_fmu<R: Read + Seek>(
+    what: &str,
+    archive: &mut ZipArchive<R>,
+    spec: &fmus::FmuSpec,
+) -> Vec<String> {
+    let binaries: Vec<String> = names(archive)
+        .into_iter()
+        .filter(|n| n.starts_with("binaries/") && !n.ends_with('/'))
+        .collect();
+    let expected = format!("binaries/linux64/{}.so", spec.model_identifier);
+    assert_eq!(
+        binaries,
+        std::slice::from_ref(&expected),
+        "the binaries of {what}"
+    );
+    let library = entry(archive, &expected);
+    match elf::check_baseline(&format!("{what}: {expected}"), &library) {
+        Ok(requirements) => {
+            eprintln!(
+                "{what}: {expected} needs {} (up to {})",
+                requirements.needed.join(", "),
+                elf::highest_glibc(&requirements).unwrap_or("no versioned symbol")
+            );
+            Vec::new()
+        }
+        Err(e) => vec![e],
+    }
+}
+
+fn spec_named(file_name: &str) -> &'static fmus::FmuSpec {
+    fmus::ALL
+        .iter()
+        .copied()
+        .find(|spec| spec.file_name() == file_name)
+        .unwrap_or_else(|| panic!("{file_name} is none of fmu-pack's FMUs"))
+}
+
+#[test]
+fn every_packed_library_needs_at_most_glibc_2_17() {
+    let dir = fmu_dir();
+    let mut problems = Vec::new();
+    let mut checked = 0;
+    for spec in fmus::ALL {
+        let path = dir.join(spec.file_name());
+        let mut archive = read_archive(&path);
+        problems.extend(check_fmu(&path.display().to_string(), &mut archive, spec));
+        checked += 1;
+    }
+    let ssp = dir.join("RunUp.ssp");
+    let mut package = read_archive(&ssp);
+    let mut inside: Vec<String> = names(&package)
+        .into_iter()
+        .filter(|n| n.ends_with(".fmu"))
+        .collect();
+    inside.sort();
+    let mut expected: Vec<String> = fmus::ALL
+        .iter()
+        .map(|s| format!("resources/{}", s.file_name()))
+        .collect();
+    expected.sort();
+    assert_eq!(inside, expected, "the FMUs inside {}", ssp.display());
+    for name in &inside {
+        let spec = spec_named(name.strip_prefix("resources/").unwrap());
+        let mut archive = ZipArchive::new(Cursor::new(entry(&mut package, name))).unwrap();
+        let what = format!("{}!{name}", ssp.display());
+        problems.extend(check_fmu(&what, &mut archive, spec));
+        checked += 1;
+    }
+    assert_eq!(checked, 2 * fmus::ALL.len());
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+/// The reader on a file the toolchain linked: this test program, which
+/// needs the host's libc with versioned symbols.
+#[test]
+fn the_reader_reads_what_a_linker_wrote() {
+    let exe = std::fs::read(std::env::current_exe().unwrap()).unwrap();
+    let requirements = elf::read(&exe).unwrap();
+    assert!(
+        requirements.needed.iter().any(|l| l == "libc.so.6"),
+        "{:?}",
+        requirements.needed
+    );
+    assert!(requirements
+        .versions
+        .iter()
+        .any(|v| v.file == "libc.so.6" && v.name == "GLIBC_2.2.5"));
+    let write = requirements
+        .imports
+        .iter()
+        .find(|i| i.name == "write")
+        .expect("the test program imports write");
+    assert_eq!(write.version.as_deref(), Some("GLIBC_2.2.5"));
+    assert!(!write.weak);
+    assert!(elf::highest_glibc(&requirements).is_some());
+}
