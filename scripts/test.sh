@@ -11,10 +11,10 @@ bash scripts/setup-build-env.sh
 bash scripts/setup-test-env.sh
 cargo run --release -p fmu-pack
 # The wheel, linked like the FMUs for glibc 2.17 (maturin runs zig from the
-# venv's ziglang). Old wheels are removed so that the glob names exactly
+X
 # one; -i builds for the test venv's interpreter.
 rm -f target/wheels/bearing_rotor-*.whl
-.venv/bin/maturin build --release --quiet --zig --compatibility manylinux2014 \
+PATH="$PWD/.venv/bin:$PATH" .venv/bin/maturin build --release --quiet --zig --compatibility manylinux2014 \
     -i .venv/bin/python -m python/Cargo.toml -o target/wheels
 .venv/bin/python -m pip install -q --disable-pip-version-check --force-reinstall --no-deps target/wheels/bearing_rotor-*.whl
 cargo test --workspace
