@@ -10,9 +10,10 @@ cd "$(dirname "$0")/.."
 bash scripts/setup-build-env.sh
 bash scripts/setup-test-env.sh
 cargo run --release -p fmu-pack
-# The wheel, linked like the FMUs for glibc 2.17 (maturin runs zig from the
-X
-# one; -i builds for the test venv's interpreter.
+# The wheel, linked like the FMUs for glibc 2.17 (maturin finds zig as the
+# venv's ziglang, so the venv comes first on PATH). Old wheels are removed
+# so that the glob names exactly one; -i builds for the test venv's
+# interpreter.
 rm -f target/wheels/bearing_rotor-*.whl
 PATH="$PWD/.venv/bin:$PATH" .venv/bin/maturin build --release --quiet --zig --compatibility manylinux2014 \
     -i .venv/bin/python -m python/Cargo.toml -o target/wheels
