@@ -19,4 +19,6 @@ PATH="$PWD/.venv/bin:$PATH" .venv/bin/maturin build --release --quiet --zig --co
     -i .venv/bin/python -m python/Cargo.toml -o target/wheels
 .venv/bin/python -m pip install -q --disable-pip-version-check --force-reinstall --no-deps target/wheels/bearing_rotor-*.whl
 cargo test --workspace
-.venv/bin/python -m pytest -q tests/python python/tests
+# Two runs: each folder has a conftest.py of its own.
+.venv/bin/python -m pytest -q tests/python
+.venv/bin/python -m pytest -q python/tests

@@ -311,7 +311,28 @@ pub fn baseline_violations(requirements: &Requirements) -> Vec<String> {
 /// [`baseline_violations`] of the library `bytes` as one error naming
 /// `what`.
 pub fn check_baseline(what: &str, bytes: &[u8]) -> Result<Requirements, String> {
-    let requirements = read(bytes).map_err(|e| format!("{what}: {e}"))?;
+    check(what, bytes, |_| false)
+}
+
+/// [`check_baseline`] for a Python extension module: the interpreter that
+/// loads it defines Python's C API (`Py…`, `_Py…`), unversioned and
+/// without a library to name, so those imports are expected; everything
+/// else is held to the baseline. (Used by `tests/shared_library_baseline.rs`,
+/// which includes this module, for the Python wheel.)
+#[allow(dead_code)]
+pub fn check_extension_module_baseline(what: &str, bytes: &[u8]) -> Result<Requirements, String> {
+    check(what, bytes, |name| name.starts_with("Py") || name.starts_with("_Py"))
+}
+
+fn check(
+    what: &str,
+    bytes: &[u8],
+    from_the_host: impl Fn(&str) -> bool,
+) -> Result<Requirements, String> {
+    let mut requirements = read(bytes).map_err(|e| format!("{what}: {e}"))?;
+    requirements
+        .imports
+        .retain(|i| !(i.version.is_none() && from_the_host(&i.name)));
     let problems = baseline_violations(&requirements);
     if problems.is_empty() {
         Ok(requirements)

@@ -154,7 +154,8 @@ fn the_reader_reads_what_a_linker_wrote() {
 
 /// The Python wheel that `scripts/test.sh` builds (`maturin build --zig
 /// --compatibility manylinux2014`) carries the manylinux 2.17 tag, and its
-/// extension module needs what the FMUs may need, nothing more.
+/// extension module needs what the FMUs may need, nothing more, besides
+/// the Python C API its interpreter provides (libpython is not linked).
 #[test]
 fn the_python_wheel_needs_at_most_glibc_2_17() {
     let wheels = fmu_dir().with_file_name("wheels");
@@ -187,8 +188,9 @@ fn the_python_wheel_needs_at_most_glibc_2_17() {
         .collect();
     assert_eq!(modules.len(), 1, "the extension modules of {name}: {modules:?}");
     let library = entry(&mut archive, &modules[0]);
-    let requirements = elf::check_baseline(&format!("{name}!{}", modules[0]), &library)
-        .unwrap_or_else(|e| panic!("{e}"));
+    let requirements =
+        elf::check_extension_module_baseline(&format!("{name}!{}", modules[0]), &library)
+            .unwrap_or_else(|e| panic!("{e}"));
     eprintln!(
         "{name}: {} needs {} (up to {})",
         modules[0],

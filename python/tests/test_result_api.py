@@ -102,12 +102,9 @@ def test_numpy_scalars_and_arrays_are_accepted():
         assert np.array_equal(bits(a[name]), bits(b[name])), name
 
 
-@pytest.mark.xfail(
-    strict=False,
-    reason="serde_json parses without its float_roundtrip feature: some 17-digit decimals "
-    "(Python's repr) arrive 1 ulp off; the root Cargo.toml's workspace serde_json needs it",
-)
 def test_every_python_float_arrives_exactly():
+    # Python's repr is the shortest text that reads back to the same float;
+    # the scenario parser (serde_json with float_roundtrip) reads it exactly.
     rng = np.random.default_rng(7)
     values = [float(x) for x in rng.uniform(0.0, 1.0, 40)]
     for x in values:
