@@ -2,7 +2,8 @@
 //!
 //! One module per command under [`commands`]; each returns `Err(message)`
 //! for a runtime failure, printed as one line naming what to fix (exit
-//! code 1). Usage errors are clap's (exit code 2, the offending argument
+//! code 1). Usage errors are clap's, or a command's [`Failure::Usage`] for
+//! options that only fit together (exit code 2, the offending argument
 //! named).
 
 use std::process::ExitCode;
@@ -41,20 +42,38 @@ impl Command {
     }
 }
 
+/// Why a command did not complete.
+pub enum Failure {
+    /// The options do not fit together (exit code 2).
+    Usage(String),
+    /// The command failed (exit code 1).
+    Runtime(String),
+}
+
+impl From<String> for Failure {
+    fn from(message: String) -> Failure {
+        Failure::Runtime(message)
+    }
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let name = cli.command.name();
     let result = match cli.command {
-        Command::Simulate(args) => commands::simulate::run(args),
-        Command::Frequencies(args) => commands::frequencies::run(args),
+        Command::Simulate(args) => commands::simulate::run(args).map_err(Failure::from),
+        Command::Frequencies(args) => commands::frequencies::run(args).map_err(Failure::from),
         Command::Diagnose(args) => commands::diagnose::run(args),
-        Command::Paper(args) => commands::paper::run(args),
+        Command::Paper(args) => commands::paper::run(args).map_err(Failure::from),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(message) => {
+        Err(Failure::Runtime(message)) => {
             eprintln!("bearing-rotor {name}: {message}");
             ExitCode::FAILURE
+        }
+        Err(Failure::Usage(message)) => {
+            eprintln!("error: {message}\n\nFor more information, try 'bearing-rotor {name} --help'.");
+            ExitCode::from(2)
         }
     }
 }

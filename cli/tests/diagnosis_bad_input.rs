@@ -89,8 +89,9 @@ fn non_uniform_time_is_refused() {
 
 #[test]
 fn too_short_a_record_is_refused_with_the_length_needed() {
-    // 1.5 s less the 0.5 s transient is 1 s; 4/f_s = 1.257 s at 20 rad/s.
-    let path = scratch("short.csv", &csv(1.5, |_, _, _| {}));
+    // 1.3 s less the 0.114 s start-up transient of the model is 1.186 s;
+    // 4/f_s = 1.257 s at 20 rad/s.
+    let path = scratch("short.csv", &csv(1.3, |_, _, _| {}));
     let (code, message) = diagnose(&path, "resonator1.ay");
     assert_ne!(code, 0);
     assert!(message.contains("needs at least 1.257 s"), "{message}");

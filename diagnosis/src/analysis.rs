@@ -10,6 +10,7 @@ use crate::families::{combinations, label, LabelledLine};
 use crate::kurtogram::{fast_kurtogram, BandLimits, Kurtogram};
 use crate::peaks::find_peaks;
 use crate::record::{Record, RecordError};
+use crate::skip::Skip;
 use bearing_rotor::model::FaultFrequencies;
 
 /// How the analysis is run. [`Settings::default`] is the recipe of
@@ -17,9 +18,10 @@ use bearing_rotor::model::FaultFrequencies;
 /// the band chosen by the kurtogram.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Settings {
-    /// Start-up transient to drop [s] (`docs/MODEL.md#initial-state-and-start-up-transient`: 0.5 s; the rotor falls from
-    /// the concentric start into its load zone).
-    pub settle_time_s: f64,
+    /// How much of the record's start to drop [s], when the caller says
+    /// (`--skip`); `None`: the start-up transient for a simulated record
+    /// ([`crate::simulated`]), nothing for a measured one ([`Skip`]).
+    pub skip_s: Option<f64>,
     /// Prototype order of the Butterworth band-pass (`docs/MODEL.md#envelope-analysis`: 4).
     pub filter_order: usize,
     /// The band to demodulate; `None` lets the kurtogram choose.
@@ -40,12 +42,34 @@ pub struct Settings {
 impl Default for Settings {
     fn default() -> Self {
         Settings {
-            settle_time_s: 0.5,
+            skip_s: None,
             filter_order: 4,
             band_hz: None,
             harmonics_examined: 5.0,
             min_carrier_hz: 1000.0,
             max_m: 4,
+        }
+    }
+}
+
+/// What the band energy was compared with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Baseline {
+    /// The same scenario simulated without defects.
+    SimulatedTwin,
+    /// A record of the healthy machine the caller gave.
+    Given,
+    /// Nothing: the decision rests on the envelope evidence alone.
+    None,
+}
+
+impl Baseline {
+    /// The baseline in words, for the reports.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Baseline::SimulatedTwin => "a defect-free simulation of the same scenario",
+            Baseline::Given => "the given healthy record (--baseline)",
+            Baseline::None => "none: the decision rests on the envelope evidence alone",
         }
     }
 }
@@ -63,7 +87,11 @@ pub enum BandChoice {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Analysis {
     pub frequencies: FaultFrequencies,
-    /// The analysed part of the record (after the settle time).
+    /// What was dropped from the record's start, and why.
+    pub skipped: Skip,
+    /// What the band energy was compared with.
+    pub baseline: Baseline,
+    /// The analysed part of the record (after `skipped`).
     pub sample_rate_hz: f64,
     pub start_time_s: f64,
     pub duration_s: f64,
@@ -95,6 +123,8 @@ pub enum AnalysisError {
     BaselineMismatch(String),
     /// The shaft angle cannot be used for order tracking.
     Tracking(String),
+    /// The time to drop from the start is negative or not a number.
+    BadSkip(f64),
 }
 
 impl fmt::Display for AnalysisError {
@@ -109,6 +139,10 @@ impl fmt::Display for AnalysisError {
             AnalysisError::NoBand(reason) => f.write_str(reason),
             AnalysisError::BaselineMismatch(reason) => f.write_str(reason),
             AnalysisError::Tracking(reason) => f.write_str(reason),
+            AnalysisError::BadSkip(seconds) => write!(
+                f,
+                "--skip {seconds}: the time to drop from the start must be a number of seconds, 0 or more"
+            ),
         }
     }
 }
@@ -118,6 +152,15 @@ impl std::error::Error for AnalysisError {}
 impl From<RecordError> for AnalysisError {
     fn from(e: RecordError) -> Self {
         AnalysisError::Record(e)
+    }
+}
+
+/// Refuses a skip that is negative or not a number.
+pub(super) fn check_skip(skip: &Skip) -> Result<(), AnalysisError> {
+    if skip.seconds.is_finite() && skip.seconds >= 0.0 {
+        Ok(())
+    } else {
+        Err(AnalysisError::BadSkip(skip.seconds))
     }
 }
 
@@ -147,11 +190,26 @@ pub fn analyse(
     frequencies: &FaultFrequencies,
     settings: &Settings,
 ) -> Result<Analysis, AnalysisError> {
+    let skip = settings.skip_s.map_or_else(Skip::measured, Skip::given);
+    analyse_skipping(record, baseline, frequencies, settings, skip)
+}
+
+/// [`analyse`] dropping `skip` from the start of the record and of the
+/// baseline (the caller decided it, e.g. from the model's start-up
+/// transient).
+pub fn analyse_skipping(
+    record: &Record,
+    baseline: Option<&Record>,
+    frequencies: &FaultFrequencies,
+    settings: &Settings,
+    skip: Skip,
+) -> Result<Analysis, AnalysisError> {
     if frequencies.shaft_hz.is_nan() || frequencies.shaft_hz <= 0.0 {
         return Err(AnalysisError::NoSpeed);
     }
+    check_skip(&skip)?;
     // Cut to a length with a fast FFT (at most a fraction of a percent).
-    let analysed = record.without_first(settings.settle_time_s);
+    let analysed = record.without_first(skip.seconds);
     let fast = super::record::fast_fft_length(analysed.samples.len());
     let analysed = analysed.truncated(fast);
     let (needed_s, reason) = needed_duration_s(frequencies);
@@ -159,10 +217,7 @@ pub fn analyse(
         return Err(RecordError::TooShort {
             analysed_s: analysed.duration_s(),
             needed_s,
-            reason: format!(
-                "{reason}; the first {} s are dropped as start-up transient",
-                settings.settle_time_s
-            ),
+            reason: format!("{reason}; dropped from the start: {skip}"),
         }
         .into());
     }
@@ -176,7 +231,7 @@ pub fn analyse(
         band_passed,
         band_analytic,
         baseline_band_mean_square,
-    } = demodulate(&analysed, baseline, settings, max_hz)?;
+    } = demodulate(&analysed, baseline, settings, skip.seconds, max_hz)?;
     let envelope: Vec<f64> = band_analytic.iter().map(|z| z.norm()).collect();
     let spectrum = amplitude_spectrum(&envelope, fs, max_hz);
     let label_tolerance_hz = 0.5 * spectrum.resolution_hz;
@@ -201,6 +256,12 @@ pub fn analyse(
     let decision = decide(&evidence);
     Ok(Analysis {
         frequencies: *frequencies,
+        skipped: skip,
+        baseline: if baseline.is_some() {
+            Baseline::Given
+        } else {
+            Baseline::None
+        },
         sample_rate_hz: fs,
         start_time_s: analysed.start_time_s,
         duration_s: analysed.duration_s(),
@@ -226,12 +287,13 @@ pub(super) struct Demodulated {
 }
 
 /// Chooses the band (the kurtogram, for modulation up to `max_hz`, unless
-/// the settings give it), band-passes `analysed` and the settled
-/// `baseline` through it, and takes the analytic signal.
+/// the settings give it), band-passes `analysed` and the `baseline` (less
+/// its first `skip_s`) through it, and takes the analytic signal.
 pub(super) fn demodulate(
     analysed: &Record,
     baseline: Option<&Record>,
     settings: &Settings,
+    skip_s: f64,
     max_hz: f64,
 ) -> Result<Demodulated, AnalysisError> {
     let fs = analysed.sample_rate_hz;
@@ -272,11 +334,12 @@ pub(super) fn demodulate(
                     baseline.sample_rate_hz
                 )));
             }
-            let settled = baseline.without_first(settings.settle_time_s);
+            let settled = baseline.without_first(skip_s);
             if settled.samples.len() < super::record::MIN_SAMPLES {
-                return Err(AnalysisError::BaselineMismatch(
-                    "the baseline is shorter than the settle time".into(),
-                ));
+                return Err(AnalysisError::BaselineMismatch(format!(
+                    "the baseline is too short: {} samples after the first {skip_s} s",
+                    settled.samples.len()
+                )));
             }
             let y = filter.filtfilt(&settled.samples);
             Some(y.iter().map(|v| v * v).sum::<f64>() / y.len() as f64)

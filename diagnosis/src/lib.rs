@@ -4,8 +4,9 @@
 //! `docs/diagnosis.md` for the method and its thresholds).
 //!
 //! The chain, one module per step:
-//! 1. [`record`]: a checked, uniformly sampled signal; the start-up
-//!    transient (the first 0.5 s, `docs/MODEL.md`) is dropped.
+//! 1. [`record`]: a checked, uniformly sampled signal; [`skip`]: what
+//!    is dropped from its start (a simulation's start-up transient, from
+//!    the model's decay times).
 //! 2. [`kurtogram`]: the band where the impacts ring, by spectral kurtosis.
 //! 3. [`butterworth`]: a 4th-order Butterworth band-pass over that band,
 //!    applied forward and backward.
@@ -21,7 +22,8 @@
 //!
 //! [`report`] and [`order_report`] turn an analysis into JSON and text;
 //! [`simulated`] diagnoses a record of a simulated scenario against the
-//! same scenario simulated without defects.
+//! same scenario simulated without defects; [`measured`] diagnoses a
+//! measured record from the bearing's geometry and the shaft speed.
 //!
 //! Everything here is computation on slices and simulations: no files, no
 //! printing. Reading result files is `bearing-rotor-scenario`'s job,
@@ -34,6 +36,7 @@ pub mod envelope;
 pub mod envelope_spectrum;
 pub mod families;
 pub mod kurtogram;
+pub mod measured;
 pub mod order_analysis;
 pub mod order_report;
 pub mod order_tracking;
@@ -41,8 +44,12 @@ pub mod peaks;
 pub mod record;
 pub mod report;
 pub mod simulated;
+pub mod skip;
 
-pub use analysis::{analyse, Analysis, AnalysisError, BandChoice, Settings};
+pub use analysis::{
+    analyse, analyse_skipping, Analysis, AnalysisError, BandChoice, Baseline, Settings,
+};
 pub use decision::{Decision, Defect, Evidence, Load};
-pub use order_analysis::{analyse_orders, OrderAnalysis};
+pub use order_analysis::{analyse_orders, analyse_orders_skipping, OrderAnalysis};
 pub use record::{Record, RecordError};
+pub use skip::Skip;

@@ -15,7 +15,10 @@
 
 use std::f64::consts::TAU;
 
-use crate::analysis::{demodulate, AnalysisError, BandChoice, Demodulated, Settings};
+use crate::analysis::{
+    check_skip, demodulate, AnalysisError, BandChoice, Baseline, Demodulated, Settings,
+};
+use crate::skip::Skip;
 use crate::decision::{decide, Decision, Evidence};
 use crate::envelope_spectrum::{amplitude_spectrum, AmplitudeSpectrum};
 use crate::families::{combinations, label, LabelledLine};
@@ -34,6 +37,10 @@ pub struct OrderAnalysis {
     /// The fault orders: the characteristic frequencies at f_s = 1, so
     /// `shaft_hz` = 1, `outer_race_hz` = BPFO/f_s, `inner_race_hz` = BPFI/f_s.
     pub orders: FaultFrequencies,
+    /// What was dropped from the record's start, and why.
+    pub skipped: Skip,
+    /// What the band energy was compared with.
+    pub baseline: Baseline,
     pub sample_rate_hz: f64,
     pub start_time_s: f64,
     pub duration_s: f64,
@@ -79,11 +86,26 @@ pub fn analyse_orders(
     geometry: &BearingGeometry,
     settings: &Settings,
 ) -> Result<OrderAnalysis, AnalysisError> {
+    let skip = settings.skip_s.map_or_else(Skip::measured, Skip::given);
+    analyse_orders_skipping(record, angle, baseline, geometry, settings, skip)
+}
+
+/// [`analyse_orders`] dropping `skip` from the start (see
+/// [`crate::analysis::analyse_skipping`]).
+pub fn analyse_orders_skipping(
+    record: &Record,
+    angle: &[f64],
+    baseline: Option<&Record>,
+    geometry: &BearingGeometry,
+    settings: &Settings,
+    skip: Skip,
+) -> Result<OrderAnalysis, AnalysisError> {
     check_angle(angle, record.samples.len()).map_err(|e| AnalysisError::Tracking(e.to_string()))?;
-    let analysed = record.without_first(settings.settle_time_s);
-    let skip = record.samples.len() - analysed.samples.len();
-    let analysed = analysed.truncated(fast_fft_length(record.samples.len() - skip));
-    let angle = &angle[skip..skip + analysed.samples.len()];
+    check_skip(&skip)?;
+    let analysed = record.without_first(skip.seconds);
+    let skipped_samples = record.samples.len() - analysed.samples.len();
+    let analysed = analysed.truncated(fast_fft_length(record.samples.len() - skipped_samples));
+    let angle = &angle[skipped_samples..skipped_samples + analysed.samples.len()];
     let fs = analysed.sample_rate_hz;
     let orders = FaultFrequencies::new(geometry, TAU);
     let revolutions = (angle[angle.len() - 1] - angle[0]) / TAU;
@@ -94,8 +116,7 @@ pub fn analyse_orders(
             needed_s: analysed.duration_s() * 4.0 / revolutions.max(1e-9),
             reason: format!(
                 "the order spectrum needs 4 shaft revolutions to separate the ±1-order \
-                 sidebands, the record has {revolutions:.2} after the first {} s",
-                settings.settle_time_s
+                 sidebands, the record has {revolutions:.2}; dropped from the start: {skip}"
             ),
         }
         .into());
@@ -108,7 +129,13 @@ pub fn analyse_orders(
         band_analytic,
         baseline_band_mean_square,
         ..
-    } = demodulate(&analysed, baseline, settings, max_order * shaft_hz_range.1)?;
+    } = demodulate(
+        &analysed,
+        baseline,
+        settings,
+        skip.seconds,
+        max_order * shaft_hz_range.1,
+    )?;
     let envelope: Vec<f64> = band_analytic.iter().map(|z| z.norm()).collect();
     let anti_alias_cutoff_hz = (CUTOFF_MARGIN * max_order * shaft_hz_range.1).min(0.4 * fs);
     let spr = samples_per_revolution(anti_alias_cutoff_hz, shaft_hz_range.0);
@@ -136,6 +163,12 @@ pub fn analyse_orders(
     let decision = decide(&evidence);
     Ok(OrderAnalysis {
         orders,
+        skipped: skip,
+        baseline: if baseline.is_some() {
+            Baseline::Given
+        } else {
+            Baseline::None
+        },
         sample_rate_hz: fs,
         start_time_s: analysed.start_time_s,
         duration_s: analysed.duration_s(),

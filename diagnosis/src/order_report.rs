@@ -62,6 +62,9 @@ pub fn orders_json(a: &OrderAnalysis, signal: &str) -> Value {
         "tracking": {
             "tachometer": ANGLE_COLUMN,
             "start_s": a.start_time_s,
+            "skipped_s": a.skipped.seconds,
+            "skipped_because": a.skipped.describe(),
+            "baseline": a.baseline.describe(),
             "duration_s": a.duration_s,
             "sample_rate_hz": a.sample_rate_hz,
             "shaft_hz_min": a.shaft_hz_range.0,
@@ -115,6 +118,8 @@ pub fn orders_summary(a: &OrderAnalysis, signal: &str) -> String {
         a.anti_alias_cutoff_hz,
         a.spectrum.resolution_hz
     );
+    let _ = writeln!(text, "dropped from the start: {}", a.skipped);
+    let _ = writeln!(text, "baseline: {}", a.baseline.describe());
     let _ = writeln!(
         text,
         "orders: BPFO/f_s {:.4}, BPFI/f_s {:.4}, FTF/f_s {:.4}, BSF/f_s {:.4}",

@@ -83,6 +83,9 @@ pub fn diagnosis_json(analysis: &Analysis, signal: &str) -> Value {
         "frequencies": frequencies_json(&analysis.frequencies),
         "analysed": {
             "start_s": analysis.start_time_s,
+            "skipped_s": analysis.skipped.seconds,
+            "skipped_because": analysis.skipped.describe(),
+            "baseline": analysis.baseline.describe(),
             "duration_s": analysis.duration_s,
             "sample_rate_hz": analysis.sample_rate_hz,
             "resolution_hz": analysis.spectrum.resolution_hz,
@@ -119,6 +122,8 @@ pub fn summary(analysis: &Analysis, signal: &str) -> String {
         analysis.start_time_s,
         analysis.spectrum.resolution_hz
     );
+    let _ = writeln!(text, "dropped from the start: {}", analysis.skipped);
+    let _ = writeln!(text, "baseline: {}", analysis.baseline.describe());
     let _ = writeln!(
         text,
         "frequencies: f_s {:.3} Hz, FTF {:.3} Hz, BPFO f_o {:.3} Hz, BPFI f_i {:.3} Hz, BSF {:.3} Hz",

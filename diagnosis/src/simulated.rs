@@ -8,7 +8,10 @@ use bearing_rotor::model::{BearingGeometry, FaultFrequencies};
 use bearing_rotor::variables::{self, Causality};
 use bearing_rotor_scenario::Scenario;
 
-use crate::{analyse, analyse_orders, Analysis, OrderAnalysis, Record, Settings};
+use crate::analysis::Baseline;
+use crate::{
+    analyse_orders_skipping, analyse_skipping, Analysis, OrderAnalysis, Record, Settings, Skip,
+};
 
 /// The defect depth parameters, set to 0 for the baseline.
 pub const DEFECT_DEPTHS: [&str; 4] = [
@@ -102,8 +105,48 @@ pub fn simulate_baseline(
     simulate_signal(&reference, signal).map_err(|e| format!("defect-free baseline: {e}"))
 }
 
+/// The masses and dampings whose decay times bound the start-up transient:
+/// the rotor and the two pedestals and resonators.
+const DECAYING_PARTS: [(&str, &str); 5] = [
+    ("rotor.mass", "rotor.damping"),
+    ("pedestal1.mass", "pedestal1.damping"),
+    ("pedestal2.mass", "pedestal2.damping"),
+    ("resonator1.mass", "resonator1.damping"),
+    ("resonator2.mass", "resonator2.damping"),
+];
+
+/// The slowest decay time of `scenario`'s parts [s]: 2m/c of a mass m on
+/// its damping c (the envelope of a damped mode decays as e^(−c t / 2m));
+/// infinite when a part has no damping. With Table 1 the pedestals' is
+/// the slowest, 2 · 12.638 / 2210 = 11.4 ms.
+pub fn slowest_decay_time_s(scenario: &Scenario) -> f64 {
+    DECAYING_PARTS
+        .iter()
+        .map(|(mass, damping)| {
+            let m = scenario.value_of(mass).unwrap_or(f64::NAN);
+            let c = scenario.value_of(damping).unwrap_or(0.0);
+            if c > 0.0 {
+                2.0 * m / c
+            } else {
+                f64::INFINITY
+            }
+        })
+        .fold(0.0, f64::max)
+}
+
+/// What to drop from the start of a record of `scenario`: the `skip_s` of
+/// `settings` when given, else the model's start-up transient.
+pub fn scenario_skip(scenario: &Scenario, settings: &Settings) -> Skip {
+    match settings.skip_s {
+        Some(seconds) => Skip::given(seconds),
+        None => Skip::startup(slowest_decay_time_s(scenario)),
+    }
+}
+
 /// Diagnoses `record` (output `signal` of `scenario`'s machine) against a
-/// simulated defect-free baseline, or against `baseline` when given.
+/// simulated defect-free baseline, or against `baseline` when given. The
+/// start-up transient is dropped unless `settings` say otherwise
+/// ([`scenario_skip`]).
 pub fn diagnose_record(
     scenario: &Scenario,
     record: &Record,
@@ -113,14 +156,18 @@ pub fn diagnose_record(
 ) -> Result<Analysis, String> {
     let frequencies = scenario_frequencies(scenario)?;
     let simulated;
-    let baseline = match baseline {
-        Some(b) => b,
+    let (baseline, source) = match baseline {
+        Some(b) => (b, Baseline::Given),
         None => {
             simulated = simulate_baseline(scenario, record, signal)?;
-            &simulated
+            (&simulated, Baseline::SimulatedTwin)
         }
     };
-    analyse(record, Some(baseline), &frequencies, settings).map_err(|e| e.to_string())
+    let skip = scenario_skip(scenario, settings);
+    let mut analysis = analyse_skipping(record, Some(baseline), &frequencies, settings, skip)
+        .map_err(|e| e.to_string())?;
+    analysis.baseline = source;
+    Ok(analysis)
 }
 
 /// Order-analyses `record` with its shaft `angle`, against a simulated
@@ -135,12 +182,17 @@ pub fn diagnose_orders(
 ) -> Result<OrderAnalysis, String> {
     let geometry = scenario_geometry(scenario)?;
     let simulated;
-    let baseline = match baseline {
-        Some(b) => b,
+    let (baseline, source) = match baseline {
+        Some(b) => (b, Baseline::Given),
         None => {
             simulated = simulate_baseline(scenario, record, signal)?;
-            &simulated
+            (&simulated, Baseline::SimulatedTwin)
         }
     };
-    analyse_orders(record, angle, Some(baseline), &geometry, settings).map_err(|e| e.to_string())
+    let skip = scenario_skip(scenario, settings);
+    let mut analysis =
+        analyse_orders_skipping(record, angle, Some(baseline), &geometry, settings, skip)
+            .map_err(|e| e.to_string())?;
+    analysis.baseline = source;
+    Ok(analysis)
 }

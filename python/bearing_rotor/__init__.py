@@ -272,61 +272,103 @@ def diagnose(
     band: Optional[Tuple[float, float]] = None,
     start_time: float = 0.0,
     shaft_angle: Optional[Union[np.ndarray, Sequence[float]]] = None,
+    orders: Optional[bool] = None,
+    skip: Optional[float] = None,
+    balls: Optional[int] = None,
+    ball_diameter: Optional[float] = None,
+    pitch_diameter: Optional[float] = None,
+    speed: Optional[Union[float, np.ndarray, Sequence[float]]] = None,
 ) -> Dict[str, Any]:
     """Envelope diagnosis of a bearing vibration signal: the defect (outer /
     inner / none) and the load (stationary / rotating), with the evidence.
 
-    The first 0.5 s are dropped as start-up transient; the band is chosen by
-    the kurtogram (the ~14.8 kHz resonance) unless ``band`` is given, then
-    band-passed, demodulated, and the envelope spectrum's lines are labelled
-    with the scenario's fault frequencies; the band energy is compared with a
-    defect-free baseline (``docs/diagnosis.md``).
+    The band is chosen by the kurtogram (the ~14.8 kHz resonance of the
+    model) unless ``band`` is given, then band-passed, demodulated, and the
+    envelope spectrum's lines are labelled with the fault frequencies
+    (``docs/diagnosis.md``).
+
+    Two kinds of signal:
+
+    * simulated (``scenario`` given): the geometry and speed are the
+      scenario's; the band energy is compared with the same scenario
+      simulated without defects (unless ``baseline`` is given); the model's
+      start-up transient is dropped (ten times its slowest decay time, 0.11 s
+      with Table 1) unless ``skip`` says otherwise;
+    * measured (no ``scenario``): ``balls``, ``ball_diameter`` and
+      ``pitch_diameter`` give the bearing, ``speed`` or ``shaft_angle`` the
+      shaft's motion. There is no simulated baseline: the decision rests on
+      the envelope evidence alone, or on a measured healthy ``baseline``.
+      Nothing is dropped unless ``skip``.
 
     Arguments:
         signal: the samples, a 1-D array of real numbers (a list is accepted),
-            in the output's unit (``resonator1.ay``: m/s^2).
+            e.g. an acceleration [m/s^2].
         sample_rate: samples per second [Hz] (for a result of
             ``output_interval`` dt: ``1 / dt``).
         scenario: the scenario (dict or path) whose machine the signal comes
-            from: the bearing geometry and speed [rad/s], and, unless
-            ``baseline`` is given, the defect-free baseline, simulated from it
-            with every defect depth 0 at this rate and length. Keyword-only;
-            required for now (diagnosis without a scenario is planned).
-        signal_name: the output the signal is (default ``resonator1.ay``); the
-            baseline simulates it.
-        baseline: the same signal of the defect-free machine, at the same
-            sample rate (1-D array), instead of the simulated one.
-        band: ``(low_hz, high_hz)``, the band to demodulate [Hz], instead of
-            the kurtogram's choice.
+            from.
+        signal_name: for a simulated signal, the output it is (default
+            ``resonator1.ay``; the baseline simulates it); for a measured
+            one, a name for the report.
+        baseline: the same signal of the healthy machine, at the same sample
+            rate (1-D array).
+        band: ``(low_hz, high_hz)``, the band to demodulate [Hz].
         start_time: the time of the first sample [s] (reported only).
-        shaft_angle: the shaft angle [rad] at each sample (``shaft.angle``, a
-            tachometer; as long as ``signal``): order tracking for run-ups,
-            the report of ``diagnose --orders --json``.
+        shaft_angle: the shaft angle [rad] at each sample (a tachometer; as
+            long as ``signal``). For a simulated signal it switches on order
+            tracking (the report of ``diagnose --orders --json``); for a
+            measured one it gives the speed.
+        orders: order tracking on or off (default: on for a simulated signal
+            with ``shaft_angle``, off for a measured one).
+        skip: seconds to drop from the start [s].
+        balls: measured bearing: the number of balls.
+        ball_diameter: measured bearing: the ball diameter [m].
+        pitch_diameter: measured bearing: the pitch diameter [m].
+        speed: measured bearing: the shaft speed [rad/s], a number or one
+            value per sample.
 
     Returns:
-        The dict ``bearing-rotor diagnose SCENARIO RESULT --signal NAME
-        --json`` prints (``--orders --json`` with ``shaft_angle``): band [Hz],
-        labelled envelope-spectrum lines [Hz, or shaft orders], evidence and
-        the decision.
+        The dict ``bearing-rotor diagnose ... --json`` prints (``--orders
+        --json`` with order tracking): band [Hz], labelled envelope-spectrum
+        lines [Hz, or shaft orders], evidence, what was dropped and what the
+        band energy was compared with, and the decision.
 
     Raises:
-        TypeError: ``scenario`` missing; a signal that is not a 1-D array of
-            real numbers.
+        TypeError: neither a scenario nor the bearing geometry; a measured
+            signal without speed or shaft_angle; a signal that is not a 1-D
+            array of real numbers.
         ValueError: a NaN or infinite sample (the message names its index), a
-            non-positive sample rate, a record too short for the decision (the
-            diagnosis's message says how long it must be), a bad band.
-        KeyError: ``signal_name`` is not an output; the scenario errors of
-            :func:`simulate`.
+            non-positive sample rate, a bad geometry (named), a record too
+            short for the decision (the message says how long it must be), a
+            bad band or skip.
+        KeyError: ``signal_name`` is not an output of a simulated signal; the
+            scenario errors of :func:`simulate`.
 
     Runs in Rust with the GIL released.
     """
-    if scenario is None:
-        raise TypeError(
-            "diagnose() needs scenario=... (a dict or a path): the bearing geometry, "
-            "the shaft speed and the defect-free baseline come from it"
-        )
     if not isinstance(signal_name, str):
-        raise TypeError(f"signal_name must be an output name (str), got {signal_name!r}")
+        raise TypeError(f"signal_name must be a name (str), got {signal_name!r}")
+    geometry = (balls, ball_diameter, pitch_diameter)
+    measured = any(g is not None for g in geometry) or speed is not None
+    if scenario is not None and measured:
+        raise TypeError(
+            "give scenario= for a simulated signal, or balls=, ball_diameter=, "
+            "pitch_diameter= and speed= (or shaft_angle=) for a measured one, not both"
+        )
+    if scenario is None:
+        missing = [n for n, g in zip(("balls", "ball_diameter", "pitch_diameter"), geometry) if g is None]
+        if missing:
+            raise TypeError(
+                "diagnose() needs scenario=... (a dict or a path) for a simulated signal, or the "
+                f"bearing of a measured one: missing {', '.join(missing)}"
+            )
+        if isinstance(balls, bool) or not isinstance(balls, numbers.Integral):
+            raise TypeError(f"balls must be an integer, got {balls!r}")
+        geometry_values = (
+            int(balls),
+            _finite("ball_diameter", ball_diameter),
+            _finite("pitch_diameter", pitch_diameter),
+        )
     samples = _samples("signal", signal)
     rate = _finite("sample_rate", sample_rate, positive=True)
     start = _finite("start_time", start_time)
@@ -339,5 +381,22 @@ def diagnose(
         except (TypeError, ValueError):
             raise TypeError(f"band must be (low_hz, high_hz), got {band!r}") from None
         band_hz = (_finite("band[0]", low), _finite("band[1]", high))
+    skip_s = None if skip is None else _finite("skip", skip)
+    if orders is not None and not isinstance(orders, bool):
+        raise TypeError(f"orders must be True or False, got {orders!r}")
+    if scenario is None:
+        speed_value = None
+        if speed is not None:
+            if isinstance(speed, numbers.Real) and not isinstance(speed, bool):
+                speed_value = _finite("speed", speed)
+            else:
+                speed_value = _samples("speed", speed)
+        return _native.diagnose(
+            samples, rate, None, None, signal_name, base, band_hz, start, angle, skip_s,
+            orders, geometry_values, speed_value,
+        )
     text, origin = _scenario.source(scenario)
-    return _native.diagnose(samples, rate, text, origin, signal_name, base, band_hz, start, angle)
+    return _native.diagnose(
+        samples, rate, text, origin, signal_name, base, band_hz, start, angle, skip_s, orders,
+        None, None,
+    )

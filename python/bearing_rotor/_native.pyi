@@ -46,13 +46,17 @@ def geometry_frequencies(
 def diagnose(
     signal: npt.NDArray[np.float64],
     sample_rate: float,
-    json: str,
+    json: Optional[str],
     origin: Optional[str],
     signal_name: str,
     baseline: Optional[npt.NDArray[np.float64]],
     band: Optional[Tuple[float, float]],
     start_time: float,
     shaft_angle: Optional[npt.NDArray[np.float64]],
+    skip: Optional[float],
+    orders: Optional[bool],
+    geometry: Optional[Tuple[int, float, float]],
+    speed: Optional[Union[float, npt.NDArray[np.float64]]],
 ) -> Dict[str, Any]: ...
 def _panic_for_test(in_worker: bool = False) -> None:
     """Panics on purpose (exists for the test suite): a PanicException,

@@ -17,11 +17,16 @@ pub fn _panic_for_test(py: Python<'_>, in_worker: bool) -> PyResult<()> {
         panic!("bearing_rotor._native._panic_for_test: a deliberate panic");
     }
     let results = py.detach(|| {
-        pool::run_indexed(2, 2, |i| {
-            if i == 1 {
-                panic!("bearing_rotor._native._panic_for_test: a deliberate panic in a worker");
-            }
-        })
+        pool::run_indexed(
+            2,
+            2,
+            |i| {
+                if i == 1 {
+                    panic!("bearing_rotor._native._panic_for_test: a deliberate panic in a worker");
+                }
+            },
+            || {},
+        )
     });
     match results.into_iter().find_map(Result::err) {
         Some(message) => Err(PanicException::new_err(message)),

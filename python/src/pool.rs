@@ -18,11 +18,14 @@ pub fn panic_message(payload: &(dyn Any + Send)) -> String {
 }
 
 /// Runs `job(0..jobs)` on `threads` threads (at least 1, at most `jobs`);
-/// the results in index order, a panic as `Err(its message)`.
+/// the results in index order, a panic as `Err(its message)`. The calling
+/// thread runs `watch` every `POLL_INTERVAL` until the jobs are done (to
+/// look for Ctrl-C).
 pub fn run_indexed<T: Send>(
     jobs: usize,
     threads: usize,
     job: impl Fn(usize) -> T + Sync,
+    watch: impl Fn(),
 ) -> Vec<Result<T, String>> {
     let next = AtomicUsize::new(0);
     let worker = || {
@@ -42,6 +45,10 @@ pub fn run_indexed<T: Send>(
         let handles: Vec<_> = (0..threads.clamp(1, jobs.max(1)))
             .map(|_| scope.spawn(worker))
             .collect();
+        while !handles.iter().all(|h| h.is_finished()) {
+            watch();
+            std::thread::sleep(crate::interrupt::POLL_INTERVAL);
+        }
         let mut lost = None;
         for handle in handles {
             match handle.join() {

@@ -6,8 +6,10 @@ use std::time::Instant;
 
 use bearing_rotor::solver::SolverStats;
 use bearing_rotor::variables::{Causality, Variable, VARIABLES};
+use std::ops::ControlFlow;
+
 use bearing_rotor::SimError;
-use bearing_rotor_scenario::Scenario;
+use bearing_rotor_scenario::{RunError, Scenario};
 
 /// The samples and the facts of a finished run.
 pub struct Run {
@@ -24,8 +26,20 @@ pub struct Run {
     pub overload: Option<String>,
 }
 
-/// Runs `scenario`, recording `outputs` at every output time.
-pub fn run(scenario: &Scenario, outputs: &[&'static Variable]) -> Result<Run, SimError> {
+/// Why a run ended early.
+pub enum Failure {
+    Simulation(SimError),
+    /// `stop` said so (a Ctrl-C).
+    Interrupted,
+}
+
+/// Runs `scenario`, recording `outputs` at every output time; `stop` is
+/// asked as the run goes (every few hundred samples) whether to give up.
+pub fn run(
+    scenario: &Scenario,
+    outputs: &[&'static Variable],
+    mut stop: impl FnMut() -> bool,
+) -> Result<Run, Failure> {
     let samples = scenario.sample_count();
     let mut time = Vec::with_capacity(samples);
     let mut columns: Vec<Vec<f64>> = outputs
@@ -34,7 +48,7 @@ pub fn run(scenario: &Scenario, outputs: &[&'static Variable]) -> Result<Run, Si
         .collect();
     let mut parameters = Vec::new();
     let start = Instant::now();
-    let sim = scenario.run(
+    let sim = scenario.run_while(
         |t, sim| {
             if time.is_empty() {
                 parameters = VARIABLES
@@ -48,8 +62,18 @@ pub fn run(scenario: &Scenario, outputs: &[&'static Variable]) -> Result<Run, Si
                 column.push(sim.value(v));
             }
         },
-        |_| {},
-    )?;
+        |_| {
+            if stop() {
+                ControlFlow::Break(())
+            } else {
+                ControlFlow::Continue(())
+            }
+        },
+    )
+    .map_err(|e| match e {
+        RunError::Simulation(e) => Failure::Simulation(e),
+        RunError::Stopped { .. } => Failure::Interrupted,
+    })?;
     let wall_time_s = start.elapsed().as_secs_f64();
     Ok(Run {
         time,

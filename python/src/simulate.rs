@@ -10,7 +10,8 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 use crate::errors::simulation_error;
-use crate::run::{run, Run};
+use crate::interrupt::{Interrupt, Poller};
+use crate::run::{run, Failure, Run};
 use crate::{outputs, pool, scenario_input};
 
 /// A run as the dict the package's `Result` is built from: `time`,
@@ -65,10 +66,15 @@ pub fn simulate<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let scenario = scenario_input::parse(json, origin)?;
     let chosen = outputs::select(outputs)?;
-    let result = py.detach(|| run(&scenario, &chosen));
+    let interrupt = Interrupt::default();
+    let result = py.detach(|| {
+        let mut poller = Poller::new(&interrupt);
+        run(&scenario, &chosen, || poller.should_stop())
+    });
     match result {
         Ok(r) => to_python(py, r, &chosen),
-        Err(e) => Err(simulation_error(py, e, None, None)),
+        Err(Failure::Simulation(e)) => Err(simulation_error(py, e, None, None)),
+        Err(Failure::Interrupted) => Err(interrupted(&interrupt)),
     }
 }
 
@@ -98,16 +104,29 @@ pub fn simulate_many<'py>(
             scenario_input::parse(json, Some(&prefix))
         })
         .collect::<PyResult<Vec<_>>>()?;
-    let results =
-        py.detach(|| pool::run_indexed(parsed.len(), threads, |i| run(&parsed[i], &chosen)));
+    let interrupt = Interrupt::default();
+    let results = py.detach(|| {
+        pool::run_indexed(
+            parsed.len(),
+            threads,
+            |i| run(&parsed[i], &chosen, || interrupt.raised()),
+            || {
+                interrupt.check_signals();
+            },
+        )
+    });
+    if interrupt.raised() {
+        return Err(interrupted(&interrupt));
+    }
     let mut runs = Vec::with_capacity(results.len());
     let mut failure: Option<(usize, Result<SimError, String>)> = None;
     for (i, result) in results.into_iter().enumerate() {
         match result {
             Ok(Ok(r)) => runs.push(r),
-            Ok(Err(e)) => {
+            Ok(Err(Failure::Simulation(e))) => {
                 failure.get_or_insert((i, Ok(e)));
             }
+            Ok(Err(Failure::Interrupted)) => unreachable!("checked above"),
             Err(panic) => {
                 failure.get_or_insert((i, Err(panic)));
             }
@@ -128,4 +147,11 @@ pub fn simulate_many<'py>(
             .map(|r| to_python(py, r, &chosen))
             .collect(),
     }
+}
+
+/// The exception of a Ctrl-C that stopped the runs.
+fn interrupted(interrupt: &Interrupt) -> PyErr {
+    interrupt.take_error().unwrap_or_else(|| {
+        pyo3::exceptions::PyKeyboardInterrupt::new_err("the simulation was interrupted")
+    })
 }

@@ -104,8 +104,83 @@ def test_too_short_a_record_is_the_diagnosis_message():
         bearing_rotor.diagnose(np.zeros(10), 50_000.0, scenario=SCENARIO)
 
 
-def test_scenario_is_required_for_now():
-    with pytest.raises(TypeError, match="scenario="):
+def test_a_scenario_or_a_measured_bearing_is_required():
+    with pytest.raises(TypeError, match="scenario=.*missing balls, ball_diameter, pitch_diameter"):
         bearing_rotor.diagnose(np.zeros(1000), 50_000.0)
     with pytest.raises(TypeError):
         bearing_rotor.diagnose(np.zeros(1000), 50_000.0, SCENARIO)  # keyword-only
+    with pytest.raises(TypeError, match="not both"):
+        bearing_rotor.diagnose(np.zeros(1000), 50_000.0, scenario=SCENARIO, balls=8)
+
+
+# The Table 1 bearing at 20 rad/s: f_s = 3.183 Hz, f_o = 10.691 Hz, f_i = 14.774 Hz.
+GEOMETRY = dict(balls=8, ball_diameter=0.0072, pitch_diameter=0.0449)
+RATE = 20_000.0
+
+
+def impact_train(fault_hz, seconds=3.0, slip=0.01, noise=1.0, zone=None, seed=3):
+    """Impacts every 1/fault_hz (jittered by slip of the period), each
+    ringing a 4 kHz resonance, amplitude zone(t), plus white noise of
+    `noise` times the ringing's rms: a signal the project's solver did not
+    make."""
+    rng = np.random.default_rng(seed)
+    n = int(seconds * RATE)
+    t = np.arange(n) / RATE
+    x = np.zeros(n)
+    w = 2 * np.pi * 4000.0
+    ring = np.arange(int(5 / (0.05 * w) * RATE))
+    for k in range(int(seconds * fault_hz) + 1):
+        t_k = (k + slip * np.clip(rng.normal(), -3, 3)) / fault_hz
+        if not 0 <= t_k < seconds:
+            continue
+        first = int(np.ceil(t_k * RATE))
+        tau = (first + ring) / RATE - t_k
+        stop = min(n, first + len(ring))
+        a = 1.0 if zone is None else zone(t_k)
+        x[first:stop] += a * (np.exp(-0.05 * w * tau) * np.sin(w * tau))[: stop - first]
+    return x + noise * np.sqrt(np.mean(x**2)) * rng.normal(size=n), t
+
+
+def test_a_measured_outer_race_signal_is_diagnosed_from_its_geometry_and_speed():
+    f_o = 10.690955  # BPFO of the Table 1 bearing at 20 rad/s
+    x, t = impact_train(f_o)
+    for speed in (20.0, np.full(len(x), 20.0)):
+        report = bearing_rotor.diagnose(x, RATE, speed=speed, signal_name="accel", **GEOMETRY)
+        assert (report["defect"], report["load"]) == ("outer", "stationary"), report
+        assert report["lines"][0]["label"] == "f_o"
+        assert abs(report["lines"][0]["frequency_hz"] - f_o) <= report["analysed"]["resolution_hz"]
+        assert report["analysed"]["skipped_s"] == 0.0
+        assert report["analysed"]["baseline"].startswith("none")
+    # A tachometer angle gives the speed, and the order spectrum.
+    report = bearing_rotor.diagnose(x, RATE, shaft_angle=20.0 * t, orders=True, **GEOMETRY)
+    assert report["mode"] == "orders" and report["defect"] == "outer"
+    assert abs(report["lines"][0]["order"] - f_o / (20.0 / (2 * np.pi))) < 0.02
+
+
+def test_a_measured_inner_race_signal_under_a_fixed_load():
+    f_s, f_i = 20.0 / (2 * np.pi), 14.774
+    x, _ = impact_train(f_i, noise=0.5, zone=lambda t: 0.5 * (1 + np.cos(2 * np.pi * f_s * t)))
+    report = bearing_rotor.diagnose(x, RATE, speed=20.0, skip=0.2, **GEOMETRY)
+    assert (report["defect"], report["load"]) == ("inner", "stationary"), report
+    assert report["analysed"]["skipped_s"] == 0.2
+
+
+def test_a_measured_bearing_is_checked():
+    x = np.zeros(70_000)
+    with pytest.raises(ValueError, match="balls 2"):
+        bearing_rotor.diagnose(x, RATE, speed=20.0, balls=2, ball_diameter=0.0072, pitch_diameter=0.0449)
+    with pytest.raises(ValueError, match="ball_diameter .* smaller than pitch_diameter"):
+        bearing_rotor.diagnose(x, RATE, speed=20.0, balls=8, ball_diameter=0.05, pitch_diameter=0.0449)
+    with pytest.raises(TypeError, match="speed="):
+        bearing_rotor.diagnose(x, RATE, **GEOMETRY)
+    with pytest.raises(ValueError, match="speed has 3 samples"):
+        bearing_rotor.diagnose(x, RATE, speed=[20.0, 20.0, 20.0], **GEOMETRY)
+
+
+def test_a_short_spindle_record_is_diagnosed():
+    spindle = SCENARIOS / "spindle_outer.json"
+    scenario = {**json.loads(spindle.read_text()), "stop_time": 0.4}
+    result = bearing_rotor.simulate(scenario, outputs=["resonator1.ay"])
+    report = bearing_rotor.diagnose(result["resonator1.ay"], 1e5, scenario=scenario)
+    assert (report["defect"], report["load"]) == ("outer", "rotating"), report
+    assert abs(report["analysed"]["skipped_s"] - 10 * 2 * 12.638 / 2210) < 1e-9

@@ -31,4 +31,5 @@ pub mod scenario;
 pub use error::{ScenarioError, ScenarioErrorKind};
 pub use gear_mesh::GearMesh;
 pub use input_table::InputTable;
+pub use run::RunError;
 pub use scenario::Scenario;

@@ -5,9 +5,37 @@
 //! simulation steps to the next output time; intervals are split at the
 //! table's breakpoints.
 
+use std::ops::ControlFlow;
+
 use bearing_rotor::{SimError, Simulation};
 
 use crate::Scenario;
+
+/// Why a run stopped before its end.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RunError {
+    /// The simulation refused a value or failed to integrate.
+    Simulation(SimError),
+    /// The caller's progress callback asked to stop, at this time [s].
+    Stopped { time: f64 },
+}
+
+impl From<SimError> for RunError {
+    fn from(e: SimError) -> RunError {
+        RunError::Simulation(e)
+    }
+}
+
+impl std::fmt::Display for RunError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RunError::Simulation(e) => e.fmt(f),
+            RunError::Stopped { time } => write!(f, "stopped at t = {time} s"),
+        }
+    }
+}
+
+impl std::error::Error for RunError {}
 
 /// How many output rows pass between two progress reports.
 const PROGRESS_EVERY_ROWS: usize = 256;
@@ -80,9 +108,26 @@ impl Scenario {
     /// every output interval, and `progress(fraction)` as it goes.
     pub fn run(
         &self,
-        mut record: impl FnMut(f64, &Simulation),
+        record: impl FnMut(f64, &Simulation),
         mut progress: impl FnMut(f64),
     ) -> Result<Simulation, SimError> {
+        self.run_while(record, |fraction| {
+            progress(fraction);
+            ControlFlow::Continue(())
+        })
+        .map_err(|e| match e {
+            RunError::Simulation(e) => e,
+            RunError::Stopped { .. } => unreachable!("progress never stops the run"),
+        })
+    }
+
+    /// [`Scenario::run`] that stops when `progress` breaks (a user's
+    /// interrupt, say).
+    pub fn run_while(
+        &self,
+        mut record: impl FnMut(f64, &Simulation),
+        mut progress: impl FnMut(f64) -> ControlFlow<()>,
+    ) -> Result<Simulation, RunError> {
         let mut sim = self.instantiate()?;
         let load_start = [sim.get_by_name("load.Fx")?, sim.get_by_name("load.Fy")?];
         record(0.0, &sim);
@@ -102,11 +147,11 @@ impl Scenario {
                 sim.do_step(piece_end - t)?;
             }
             record(t_next, &sim);
-            if k % PROGRESS_EVERY_ROWS == 0 {
-                progress(k as f64 / rows as f64);
+            if k % PROGRESS_EVERY_ROWS == 0 && progress(k as f64 / rows as f64).is_break() {
+                return Err(RunError::Stopped { time: sim.time() });
             }
         }
-        progress(1.0);
+        let _ = progress(1.0);
         Ok(sim)
     }
 }

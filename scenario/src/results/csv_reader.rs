@@ -52,6 +52,16 @@ fn significant_digits(text: &str) -> usize {
 ///
 /// Errors say what to fix: a missing column lists the columns the file has.
 pub fn read_columns(reader: impl BufRead, wanted: &[&str]) -> Result<ResultColumns, String> {
+    read_columns_timed(reader, None, wanted)
+}
+
+/// [`read_columns`] with the time in the column named `time_column` (when
+/// given; a file without it is refused naming the columns it has).
+pub fn read_columns_timed(
+    reader: impl BufRead,
+    time_column: Option<&str>,
+    wanted: &[&str],
+) -> Result<ResultColumns, String> {
     let mut lines = reader.lines().enumerate();
     let header = loop {
         match lines.next() {
@@ -64,7 +74,15 @@ pub fn read_columns(reader: impl BufRead, wanted: &[&str]) -> Result<ResultColum
             }
         }
     };
-    let time_index = header.iter().position(|h| h == "time").unwrap_or(0);
+    let time_index = match time_column {
+        None => header.iter().position(|h| h == "time").unwrap_or(0),
+        Some(name) => header.iter().position(|h| h == name).ok_or_else(|| {
+            format!(
+                "the file has no time column '{name}'; its columns are: {}",
+                header.join(", ")
+            )
+        })?,
+    };
     let mut indices = Vec::new();
     for name in wanted {
         let index = header.iter().position(|h| h == name).ok_or_else(|| {
@@ -127,9 +145,19 @@ pub fn read_columns(reader: impl BufRead, wanted: &[&str]) -> Result<ResultColum
 
 /// Reads columns from a CSV file (see [`read_columns`]).
 pub fn read_file(path: &std::path::Path, wanted: &[&str]) -> Result<ResultColumns, String> {
+    read_file_timed(path, None, wanted)
+}
+
+/// Reads columns from a CSV file with the time in `time_column` (see
+/// [`read_columns_timed`]).
+pub fn read_file_timed(
+    path: &std::path::Path,
+    time_column: Option<&str>,
+    wanted: &[&str],
+) -> Result<ResultColumns, String> {
     let file =
         std::fs::File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
-    read_columns(std::io::BufReader::new(file), wanted)
+    read_columns_timed(std::io::BufReader::new(file), time_column, wanted)
         .map_err(|e| format!("{}: {e}", path.display()))
 }
 

@@ -60,9 +60,19 @@ impl Format {
 /// Reads the time column and the columns named in `wanted` from a result
 /// file, CSV or Parquet by its extension.
 pub fn read_file(path: &Path, wanted: &[&str]) -> Result<ResultColumns, String> {
+    read_file_timed(path, None, wanted)
+}
+
+/// [`read_file`] with the time in the column named `time_column` (when
+/// given; otherwise `time`, or the first column).
+pub fn read_file_timed(
+    path: &Path,
+    time_column: Option<&str>,
+    wanted: &[&str],
+) -> Result<ResultColumns, String> {
     match Format::of(path)? {
-        Format::Csv => csv_reader::read_file(path, wanted),
-        Format::Parquet => parquet_file::read_file(path, wanted),
+        Format::Csv => csv_reader::read_file_timed(path, time_column, wanted),
+        Format::Parquet => parquet_file::read_file_timed(path, time_column, wanted),
     }
 }
 

@@ -147,6 +147,16 @@ pub fn write_columns(
 /// Parquet result file (any file whose columns are float64). The values
 /// are exact, so the time quantum is 0.
 pub fn read_file(path: &Path, wanted: &[&str]) -> Result<ResultColumns, String> {
+    read_file_timed(path, None, wanted)
+}
+
+/// [`read_file`] with the time in the column named `time_column` (when
+/// given; a file without it is refused naming its columns).
+pub fn read_file_timed(
+    path: &Path,
+    time_column: Option<&str>,
+    wanted: &[&str],
+) -> Result<ResultColumns, String> {
     let in_file = |e: parquet::errors::ParquetError| format!("{}: {e}", path.display());
     let file = File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
     let reader = SerializedFileReader::new(file).map_err(in_file)?;
@@ -161,7 +171,10 @@ pub fn read_file(path: &Path, wanted: &[&str]) -> Result<ResultColumns, String> 
             )
         })
     };
-    let time_index = index_of("time").or_else(|e| if names.is_empty() { Err(e) } else { Ok(0) })?;
+    let time_index = match time_column {
+        Some(name) => index_of(name)?,
+        None => index_of("time").or_else(|e| if names.is_empty() { Err(e) } else { Ok(0) })?,
+    };
     let indices = wanted
         .iter()
         .map(|name| index_of(name))
