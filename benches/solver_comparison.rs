@@ -111,7 +111,9 @@ fn main() {
                 interval.parse().expect("an output interval in seconds"),
                 2.0,
             ),
-            None => panic!("unknown case {other} (weight50k, weight1k, spindle or SCENARIO@INTERVAL)"),
+            None => {
+                panic!("unknown case {other} (weight50k, weight1k, spindle or SCENARIO@INTERVAL)")
+            }
         },
     };
     let seconds: f64 = args

@@ -124,11 +124,20 @@ pub fn measure(fmu: &Fmu, name: &str, stop_time: f64, interval: f64) -> FrontEnd
         stop_time,
         interval,
         rows: vec![
-            row("FMU through its C API (do_step and get_real of every output)", c_api),
-            row("`bearing_rotor.simulate` (Python, numpy arrays)", figure("python_simulate_s")),
+            row(
+                "FMU through its C API (do_step and get_real of every output)",
+                c_api,
+            ),
+            row(
+                "`bearing_rotor.simulate` (Python, numpy arrays)",
+                figure("python_simulate_s"),
+            ),
             row("`bearing-rotor simulate -o result.csv`", csv),
             row("`bearing-rotor simulate -o result.parquet`", parquet),
-            row("fmpy `simulate_fmu` (the FMU, every output)", figure("fmpy_simulate_fmu_s")),
+            row(
+                "fmpy `simulate_fmu` (the FMU, every output)",
+                figure("fmpy_simulate_fmu_s"),
+            ),
         ],
         threads: ThreadScaling {
             cases: figure("batch_cases") as usize,

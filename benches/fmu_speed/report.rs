@@ -146,7 +146,10 @@ pub fn front_ends(f: &FrontEnds) -> String {
         f.stop_time,
         1e-3 / f.interval
     );
-    let _ = writeln!(s, "| front end | wall time [s] | real-time factor | relative to the C API |");
+    let _ = writeln!(
+        s,
+        "| front end | wall time [s] | real-time factor | relative to the C API |"
+    );
     let _ = writeln!(s, "|---|---:|---:|---:|");
     for r in &f.rows {
         let _ = writeln!(

@@ -27,7 +27,7 @@ struct Cli {
 enum Command {
     Simulate(commands::simulate::Args),
     Frequencies(commands::frequencies::Args),
-    Diagnose(commands::diagnose::Args),
+    Diagnose(Box<commands::diagnose::Args>),
     Paper(commands::paper::Args),
 }
 
@@ -62,7 +62,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Simulate(args) => commands::simulate::run(args).map_err(Failure::from),
         Command::Frequencies(args) => commands::frequencies::run(args).map_err(Failure::from),
-        Command::Diagnose(args) => commands::diagnose::run(args),
+        Command::Diagnose(args) => commands::diagnose::run(*args),
         Command::Paper(args) => commands::paper::run(args).map_err(Failure::from),
     };
     match result {
@@ -72,7 +72,9 @@ fn main() -> ExitCode {
             ExitCode::FAILURE
         }
         Err(Failure::Usage(message)) => {
-            eprintln!("error: {message}\n\nFor more information, try 'bearing-rotor {name} --help'.");
+            eprintln!(
+                "error: {message}\n\nFor more information, try 'bearing-rotor {name} --help'."
+            );
             ExitCode::from(2)
         }
     }

@@ -175,7 +175,11 @@ fn parquet_holds_the_library_run_and_its_scenario() {
     std::fs::write(&scenario_path, text).unwrap();
     let parquet_path = dir.join("short.parquet");
     let out = simulate(&scenario_path, &parquet_path);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert!(!dir.join("short.parquet.partial").exists());
     let names: Vec<&str> = variables::outputs().map(|v| v.name).collect();
     let file = parquet_file::read_file(&parquet_path, &names).unwrap();
@@ -193,7 +197,10 @@ fn parquet_holds_the_library_run_and_its_scenario() {
         )
         .unwrap();
     assert_eq!(file.time, time);
-    assert_eq!(file.columns, columns, "Parquet values differ from the library's");
+    assert_eq!(
+        file.columns, columns,
+        "Parquet values differ from the library's"
+    );
     let metadata = parquet_file::read_metadata(&parquet_path).unwrap();
     let value = |key: &str| {
         metadata
@@ -215,5 +222,8 @@ fn an_unknown_result_format_is_a_usage_error() {
     );
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{stderr}");
-    assert!(stderr.contains("result.xlsx") && stderr.contains(".csv or .parquet"), "{stderr}");
+    assert!(
+        stderr.contains("result.xlsx") && stderr.contains(".csv or .parquet"),
+        "{stderr}"
+    );
 }

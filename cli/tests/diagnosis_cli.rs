@@ -132,7 +132,10 @@ fn a_short_spindle_record_is_diagnosed_after_the_models_start_up_transient() {
     assert_eq!(json["defect"], "outer", "{json}");
     assert_eq!(json["load"], "rotating", "{json}");
     let skipped = json["analysed"]["skipped_s"].as_f64().unwrap();
-    assert!((skipped - 10.0 * 2.0 * 12.638 / 2210.0).abs() < 1e-9, "{skipped}");
+    assert!(
+        (skipped - 10.0 * 2.0 * 12.638 / 2210.0).abs() < 1e-9,
+        "{skipped}"
+    );
     assert!(
         json["analysed"]["skipped_because"]
             .as_str()
@@ -151,6 +154,9 @@ fn a_short_spindle_record_is_diagnosed_after_the_models_start_up_transient() {
         "--skip",
         "0.39",
     ]);
-    assert!(!ok && err.contains("needs at least") && err.contains("0.3900 s (given (--skip))"), "{err}");
+    assert!(
+        !ok && err.contains("needs at least") && err.contains("0.3900 s (given (--skip))"),
+        "{err}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

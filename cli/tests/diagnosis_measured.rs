@@ -6,7 +6,7 @@
 
 mod support;
 
-use std::f64::consts::{PI, TAU};
+use std::f64::consts::TAU;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -153,10 +153,7 @@ fn an_outer_race_impact_train_with_slip_and_noise_is_an_outer_defect_under_a_fix
     let dir = scratch();
     let speed = vec![SPEED_RAD_S; signal.len()];
     let record = write_csv(&dir, "outer.csv", &[("accel", &signal), ("speed", &speed)]);
-    for how in [
-        vec!["--speed", "20"],
-        vec!["--speed-column", "speed"],
-    ] {
+    for how in [vec!["--speed", "20"], vec!["--speed-column", "speed"]] {
         let (code, json, stderr) = measured(&record, &how);
         assert_eq!(code, 0, "{how:?}: {stderr}");
         assert_eq!(json["defect"], "outer", "{how:?}: {json}");
@@ -165,9 +162,15 @@ fn an_outer_race_impact_train_with_slip_and_noise_is_an_outer_defect_under_a_fix
         assert_eq!(first["label"], "f_o", "{first}");
         let resolution = json["analysed"]["resolution_hz"].as_f64().unwrap();
         let found = first["frequency_hz"].as_f64().unwrap();
-        assert!((found - f_o).abs() <= resolution, "{found} Hz against f_o = {f_o} Hz");
+        assert!(
+            (found - f_o).abs() <= resolution,
+            "{found} Hz against f_o = {f_o} Hz"
+        );
         assert_eq!(json["analysed"]["skipped_s"], 0.0);
-        assert!(json["analysed"]["baseline"].as_str().unwrap().starts_with("none"));
+        assert!(json["analysed"]["baseline"]
+            .as_str()
+            .unwrap()
+            .starts_with("none"));
     }
 }
 
@@ -190,8 +193,17 @@ fn an_inner_race_impact_train_modulated_by_a_fixed_load_is_an_inner_defect() {
     assert_eq!(json["defect"], "inner", "{json}");
     assert_eq!(json["load"], "stationary", "{json}");
     let lines = json["lines"].as_array().unwrap();
-    let labels: Vec<&str> = lines.iter().take(6).map(|l| l["label"].as_str().unwrap()).collect();
-    assert!(labels.contains(&"f_i") && labels.contains(&"f_i-f_s"), "{labels:?}");
+    let labels: Vec<&str> = lines
+        .iter()
+        .take(6)
+        .map(|l| l["label"].as_str().unwrap())
+        .collect();
+    // The modulation 0.5 (1 + cos) is symmetric: f_i - f_s and f_i + f_s
+    // carry the same amplitude, so noise decides which of them ranks higher.
+    assert!(
+        labels.contains(&"f_i") && labels.iter().any(|l| *l == "f_i-f_s" || *l == "f_i+f_s"),
+        "{labels:?}"
+    );
     // The same record tracked by its angle: lines at BPFI/f_s orders.
     let (code, json, stderr) = measured(&record, &["--angle-column", "phi", "--orders"]);
     assert_eq!(code, 0, "{stderr}");
@@ -199,8 +211,10 @@ fn an_inner_race_impact_train_modulated_by_a_fixed_load_is_an_inner_defect() {
     assert_eq!(json["defect"], "inner", "{json}");
     let order = json["lines"][0]["order"].as_f64().unwrap();
     let expected = f_i / f_s;
-    assert!((order - expected).abs() < 0.02, "{order} against {expected}");
-    assert!(PI > 3.0);
+    assert!(
+        (order - expected).abs() < 0.02,
+        "{order} against {expected}"
+    );
 }
 
 #[test]
@@ -212,7 +226,9 @@ fn a_measured_record_needs_its_bearing_and_speed_and_a_scenario_refuses_them() {
     let (code, _, stderr) = diagnose(&[&path, "--signal", "accel", "--balls", "8"]);
     assert_eq!(code, 2, "{stderr}");
     assert!(
-        stderr.contains("--ball-diameter") && stderr.contains("--pitch-diameter") && stderr.contains("--speed"),
+        stderr.contains("--ball-diameter")
+            && stderr.contains("--pitch-diameter")
+            && stderr.contains("--speed"),
         "{stderr}"
     );
     let scenario = support::workspace_root().join("scenarios/weight_outer.json");
@@ -225,9 +241,16 @@ fn a_measured_record_needs_its_bearing_and_speed_and_a_scenario_refuses_them() {
         "20",
     ]);
     assert_eq!(code, 2, "{stderr}");
-    assert!(stderr.contains("--speed") && stderr.contains("without a scenario"), "{stderr}");
+    assert!(
+        stderr.contains("--speed") && stderr.contains("without a scenario"),
+        "{stderr}"
+    );
     let mut args = vec![path.clone(), "--signal".into(), "accel".into()];
-    args.extend(geometry().into_iter().map(|a| if a == "8" { "2".into() } else { a }));
+    args.extend(
+        geometry()
+            .into_iter()
+            .map(|a| if a == "8" { "2".into() } else { a }),
+    );
     args.extend(["--speed".to_string(), "20".to_string()]);
     let refs: Vec<&str> = args.iter().map(String::as_str).collect();
     let (code, _, stderr) = diagnose(&refs);
@@ -240,5 +263,8 @@ fn a_measured_record_needs_its_bearing_and_speed_and_a_scenario_refuses_them() {
     let refs: Vec<&str> = args.iter().map(String::as_str).collect();
     let (code, _, stderr) = diagnose(&refs);
     assert_eq!(code, 1, "{stderr}");
-    assert!(stderr.contains("no column 'acceleration'") && stderr.contains("accel"), "{stderr}");
+    assert!(
+        stderr.contains("no column 'acceleration'") && stderr.contains("accel"),
+        "{stderr}"
+    );
 }

@@ -27,7 +27,11 @@ fn main() {
         started.elapsed().as_secs_f64()
     );
     let frequencies = scenario_frequencies(&scenario).unwrap();
-    let settings = Settings::default();
+    // The first 0.5 s dropped: 10 s analysed.
+    let settings = Settings {
+        skip_s: Some(0.5),
+        ..Settings::default()
+    };
     let mut times = Vec::new();
     let mut analysed_s = 0.0;
     for _ in 0..7 {

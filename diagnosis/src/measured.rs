@@ -30,14 +30,19 @@ impl Geometry {
     /// line's option names.
     pub fn checked(self) -> Result<Geometry, String> {
         if self.balls < 3 {
-            return Err(format!("--balls {}: a bearing has at least 3 balls", self.balls));
+            return Err(format!(
+                "--balls {}: a bearing has at least 3 balls",
+                self.balls
+            ));
         }
         for (name, value) in [
             ("--ball-diameter", self.ball_diameter_m),
             ("--pitch-diameter", self.pitch_diameter_m),
         ] {
             if !(value.is_finite() && value > 0.0) {
-                return Err(format!("{name} {value}: must be a positive length in metres"));
+                return Err(format!(
+                    "{name} {value}: must be a positive length in metres"
+                ));
             }
         }
         if self.ball_diameter_m >= self.pitch_diameter_m {
@@ -88,7 +93,9 @@ impl Speed {
                 return if w.is_finite() && *w != 0.0 {
                     Ok(())
                 } else {
-                    Err(format!("--speed {w}: the shaft must turn (a finite, non-zero rad/s)"))
+                    Err(format!(
+                        "--speed {w}: the shaft must turn (a finite, non-zero rad/s)"
+                    ))
                 }
             }
             Speed::Signal(v) => ("the speed column", v),
@@ -111,9 +118,7 @@ impl Speed {
         match self {
             Speed::Constant(w) => *w,
             Speed::Signal(v) => v.iter().sum::<f64>() / v.len() as f64,
-            Speed::Angle(a) => {
-                (a[a.len() - 1] - a[0]) * rate_hz / (a.len() - 1).max(1) as f64
-            }
+            Speed::Angle(a) => (a[a.len() - 1] - a[0]) * rate_hz / (a.len() - 1).max(1) as f64,
         }
     }
 
@@ -207,10 +212,34 @@ mod tests {
     #[test]
     fn a_bad_geometry_is_named() {
         for (g, words) in [
-            (Geometry { balls: 2, ..table1() }, "--balls 2"),
-            (Geometry { ball_diameter_m: -1.0, ..table1() }, "--ball-diameter -1"),
-            (Geometry { ball_diameter_m: 0.05, ..table1() }, "smaller than --pitch-diameter"),
-            (Geometry { balls: 40, ..table1() }, "do not fit"),
+            (
+                Geometry {
+                    balls: 2,
+                    ..table1()
+                },
+                "--balls 2",
+            ),
+            (
+                Geometry {
+                    ball_diameter_m: -1.0,
+                    ..table1()
+                },
+                "--ball-diameter -1",
+            ),
+            (
+                Geometry {
+                    ball_diameter_m: 0.05,
+                    ..table1()
+                },
+                "smaller than --pitch-diameter",
+            ),
+            (
+                Geometry {
+                    balls: 40,
+                    ..table1()
+                },
+                "do not fit",
+            ),
         ] {
             let e = g.checked().unwrap_err();
             assert!(e.contains(words), "{e}");
@@ -231,6 +260,9 @@ mod tests {
         // At 20 rad/s: f_s = 3.183, f_o = 10.691, f_i = 14.774 Hz.
         assert!((f.outer_race_hz - 10.691).abs() < 5e-4);
         assert!(Speed::Constant(0.0).check(10).is_err());
-        assert!(Speed::Signal(vec![1.0; 9]).check(10).unwrap_err().contains("9 samples"));
+        assert!(Speed::Signal(vec![1.0; 9])
+            .check(10)
+            .unwrap_err()
+            .contains("9 samples"));
     }
 }

@@ -18,13 +18,13 @@ use std::f64::consts::TAU;
 use crate::analysis::{
     check_skip, demodulate, AnalysisError, BandChoice, Baseline, Demodulated, Settings,
 };
-use crate::skip::Skip;
 use crate::decision::{decide, Decision, Evidence};
 use crate::envelope_spectrum::{amplitude_spectrum, AmplitudeSpectrum};
 use crate::families::{combinations, label, LabelledLine};
 use crate::order_tracking::{check_angle, low_pass, resample_to_angle, samples_per_revolution};
 use crate::peaks::find_peaks;
 use crate::record::{fast_fft_length, Record, RecordError};
+use crate::skip::Skip;
 use bearing_rotor::model::{BearingGeometry, FaultFrequencies};
 
 /// The anti-alias cutoff keeps orders up to this multiple of the highest

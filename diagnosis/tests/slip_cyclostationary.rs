@@ -62,7 +62,7 @@ fn envelope_line(x: &[f64], frequencies: &FaultFrequencies) -> f64 {
         samples: x.to_vec(),
     };
     let settings = Settings {
-        settle_time_s: 0.0,
+        skip_s: Some(0.0),
         band_hz: Some((12_500.0, 16_667.0)),
         ..Settings::default()
     };

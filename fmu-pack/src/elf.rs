@@ -321,7 +321,9 @@ pub fn check_baseline(what: &str, bytes: &[u8]) -> Result<Requirements, String> 
 /// which includes this module, for the Python wheel.)
 #[allow(dead_code)]
 pub fn check_extension_module_baseline(what: &str, bytes: &[u8]) -> Result<Requirements, String> {
-    check(what, bytes, |name| name.starts_with("Py") || name.starts_with("_Py"))
+    check(what, bytes, |name| {
+        name.starts_with("Py") || name.starts_with("_Py")
+    })
 }
 
 fn check(

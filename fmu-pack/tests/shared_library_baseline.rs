@@ -174,7 +174,10 @@ fn the_python_wheel_needs_at_most_glibc_2_17() {
         })
         .collect();
     let [wheel] = found.as_slice() else {
-        panic!("expected one bearing_rotor wheel in {}, found {found:?}", wheels.display());
+        panic!(
+            "expected one bearing_rotor wheel in {}, found {found:?}",
+            wheels.display()
+        );
     };
     let name = wheel.file_name().unwrap().to_string_lossy().into_owned();
     assert!(
@@ -186,7 +189,11 @@ fn the_python_wheel_needs_at_most_glibc_2_17() {
         .into_iter()
         .filter(|n| n.starts_with("bearing_rotor/") && n.ends_with(".so"))
         .collect();
-    assert_eq!(modules.len(), 1, "the extension modules of {name}: {modules:?}");
+    assert_eq!(
+        modules.len(),
+        1,
+        "the extension modules of {name}: {modules:?}"
+    );
     let library = entry(&mut archive, &modules[0]);
     let requirements =
         elf::check_extension_module_baseline(&format!("{name}!{}", modules[0]), &library)

@@ -162,8 +162,14 @@ pub fn diagnose<'py>(
                 &signal_name,
             )
             .map(|a| orders_json(&a, &signal_name)),
-            None => diagnose_record(&scenario, &record, baseline.as_ref(), &settings, &signal_name)
-                .map(|a| diagnosis_json(&a, &signal_name)),
+            None => diagnose_record(
+                &scenario,
+                &record,
+                baseline.as_ref(),
+                &settings,
+                &signal_name,
+            )
+            .map(|a| diagnosis_json(&a, &signal_name)),
         },
         Machine::Measured { geometry, speed } => {
             if orders {
@@ -180,7 +186,11 @@ pub fn diagnose<'py>(
 }
 
 /// One finite value per sample of the signal.
-fn per_sample(name: &str, array: &PyReadonlyArray1<'_, f64>, samples_len: usize) -> PyResult<Vec<f64>> {
+fn per_sample(
+    name: &str,
+    array: &PyReadonlyArray1<'_, f64>,
+    samples_len: usize,
+) -> PyResult<Vec<f64>> {
     let values = samples(name, array)?;
     if values.len() != samples_len {
         return Err(PyValueError::new_err(format!(

@@ -48,32 +48,33 @@ pub fn run(
         .collect();
     let mut parameters = Vec::new();
     let start = Instant::now();
-    let sim = scenario.run_while(
-        |t, sim| {
-            if time.is_empty() {
-                parameters = VARIABLES
-                    .iter()
-                    .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input))
-                    .map(|v| (v, sim.value(v)))
-                    .collect();
-            }
-            time.push(t);
-            for (column, v) in columns.iter_mut().zip(outputs) {
-                column.push(sim.value(v));
-            }
-        },
-        |_| {
-            if stop() {
-                ControlFlow::Break(())
-            } else {
-                ControlFlow::Continue(())
-            }
-        },
-    )
-    .map_err(|e| match e {
-        RunError::Simulation(e) => Failure::Simulation(e),
-        RunError::Stopped { .. } => Failure::Interrupted,
-    })?;
+    let sim = scenario
+        .run_while(
+            |t, sim| {
+                if time.is_empty() {
+                    parameters = VARIABLES
+                        .iter()
+                        .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input))
+                        .map(|v| (v, sim.value(v)))
+                        .collect();
+                }
+                time.push(t);
+                for (column, v) in columns.iter_mut().zip(outputs) {
+                    column.push(sim.value(v));
+                }
+            },
+            |_| {
+                if stop() {
+                    ControlFlow::Break(())
+                } else {
+                    ControlFlow::Continue(())
+                }
+            },
+        )
+        .map_err(|e| match e {
+            RunError::Simulation(e) => Failure::Simulation(e),
+            RunError::Stopped { .. } => Failure::Interrupted,
+        })?;
     let wall_time_s = start.elapsed().as_secs_f64();
     Ok(Run {
         time,

@@ -59,7 +59,11 @@ def test_a_given_baseline_band_and_a_list(weight_outer):
     )["resonator1.ay"]
     simulated = bearing_rotor.diagnose(signal, rate, scenario=SCENARIO)
     given = bearing_rotor.diagnose(signal, rate, scenario=SCENARIO, baseline=baseline)
-    assert given == simulated  # the simulated baseline is this very run
+    # The simulated baseline is this very run: the same report but for the
+    # words saying where the baseline came from.
+    assert simulated["analysed"].pop("baseline") == "a defect-free simulation of the same scenario"
+    assert given["analysed"].pop("baseline") == "the given healthy record (--baseline)"
+    assert given == simulated
     banded = bearing_rotor.diagnose(list(signal), rate, scenario=weight_outer.scenario, band=(10000.0, 18000.0))
     assert banded["band"]["low_hz"] == 10000.0 and banded["band"]["high_hz"] == 18000.0
 

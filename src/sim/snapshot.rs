@@ -28,8 +28,8 @@
 use crate::model::{Model, Outputs, State, STATE_COUNT};
 use crate::snapshot::{self, Reader, SnapshotError, Writer};
 use crate::solver::{
-    DenseOutput, RotorBearingSystem, SelectedIntegrator, SolverMemory, SolverMethod, SolverSettings,
-    SolverStats,
+    DenseOutput, RotorBearingSystem, SelectedIntegrator, SolverMemory, SolverMethod,
+    SolverSettings, SolverStats,
 };
 use crate::variables::{self as var, Causality};
 

@@ -48,7 +48,11 @@ pub struct SelectedIntegrator {
 }
 
 /// The settings the integrator of `kind` runs with under `method`.
-fn settings_for(method: SolverMethod, kind: SolverMethod, settings: SolverSettings) -> SolverSettings {
+fn settings_for(
+    method: SolverMethod,
+    kind: SolverMethod,
+    settings: SolverSettings,
+) -> SolverSettings {
     match (method, kind) {
         (SolverMethod::Auto, SolverMethod::Exponential) => SolverSettings {
             tolerance: (settings.tolerance * EXPONENTIAL_TOLERANCE_FACTOR).min(LOOSEST_TOLERANCE),
@@ -258,9 +262,12 @@ mod tests {
     fn a_saved_state_restores_the_active_integrator() {
         let mut auto = SelectedIntegrator::new(SolverMethod::Auto, settings());
         auto.select_for_step(1e-3);
-        let restored =
-            SelectedIntegrator::from_memory(SolverMethod::Auto, auto.active_method(), auto.memory())
-                .unwrap();
+        let restored = SelectedIntegrator::from_memory(
+            SolverMethod::Auto,
+            auto.active_method(),
+            auto.memory(),
+        )
+        .unwrap();
         assert_eq!(restored.active_method(), SolverMethod::Exponential);
         assert_eq!(restored.active.memory().settings.tolerance, 3e-3);
         assert!(SelectedIntegrator::from_memory(

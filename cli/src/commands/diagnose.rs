@@ -16,9 +16,11 @@
 //! `--orders` tracks the shaft (`shaft.angle` of a simulation, or the
 //! measured angle or speed) and reports the envelope order spectrum.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
-use bearing_rotor_diagnosis::measured::{diagnose_measured, diagnose_measured_orders, Geometry, Speed};
+use bearing_rotor_diagnosis::measured::{
+    diagnose_measured, diagnose_measured_orders, Geometry, Speed,
+};
 use bearing_rotor_diagnosis::order_report::{orders_json, orders_summary};
 use bearing_rotor_diagnosis::report::{diagnosis_json, summary};
 use bearing_rotor_diagnosis::simulated::{check_signal_name, diagnose_orders, diagnose_record};
@@ -85,8 +87,12 @@ pub struct Args {
           conflicts_with_all = ["speed_column", "angle_column"])]
     pub speed: Option<f64>,
     /// Measured record: the column with the shaft speed [rad/s].
-    #[arg(long, value_name = "NAME", help_heading = "Measured records",
-          conflicts_with = "angle_column")]
+    #[arg(
+        long,
+        value_name = "NAME",
+        help_heading = "Measured records",
+        conflicts_with = "angle_column"
+    )]
     pub speed_column: Option<String>,
     /// Measured record: the column with the shaft angle [rad] (a
     /// tachometer).
@@ -140,7 +146,7 @@ pub fn run(args: Args) -> Result<(), Failure> {
         [scenario_path, result] => {
             refuse_measurement_options(&args)?;
             check_signal_name(signal).map_err(|e| Failure::Usage(format!("--signal: {e}")))?;
-            let scenario = Scenario::load(scenario_path)?;
+            let scenario = Scenario::load(scenario_path).map_err(String::from)?;
             let baseline = match &args.baseline {
                 Some(path) => Some(read_record(path, None, signal)?),
                 None => None,
@@ -233,7 +239,7 @@ fn refuse_measurement_options(args: &Args) -> Result<(), Failure> {
 
 /// The measured record, its speed and the bearing's geometry, from the
 /// options; a missing option is named.
-fn read_measurement(args: &Args, path: &PathBuf) -> Result<(Record, Speed, Geometry), Failure> {
+fn read_measurement(args: &Args, path: &Path) -> Result<(Record, Speed, Geometry), Failure> {
     let missing: Vec<&str> = [
         ("--balls N", args.balls.is_none()),
         ("--ball-diameter M", args.ball_diameter.is_none()),

@@ -17,7 +17,11 @@ pub fn read_record(path: &Path, time_column: Option<&str>, signal: &str) -> Resu
 }
 
 /// Reads the finite values of `column`, sample by sample with the signal.
-pub fn read_column(path: &Path, time_column: Option<&str>, column: &str) -> Result<Vec<f64>, String> {
+pub fn read_column(
+    path: &Path,
+    time_column: Option<&str>,
+    column: &str,
+) -> Result<Vec<f64>, String> {
     let values = results::read_file_timed(path, time_column, &[column])?
         .columns
         .remove(0);

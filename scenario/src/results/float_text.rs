@@ -37,7 +37,11 @@ fn decimal(x: f64, buffer: &mut ryu::Buffer) -> Decimal {
         }
     }
     let first = all[..n].iter().take_while(|&&c| c == b'0').count();
-    let last = n - all[first..n].iter().rev().take_while(|&&c| c == b'0').count();
+    let last = n - all[first..n]
+        .iter()
+        .rev()
+        .take_while(|&&c| c == b'0')
+        .count();
     let mut digits = [0u8; 24];
     digits[..last - first].copy_from_slice(&all[first..last]);
     Decimal {
@@ -181,13 +185,20 @@ mod tests {
         let mut ties = 0;
         for x in samples() {
             for (layout, rust) in [
-                (push_exponential as fn(&mut Vec<u8>, f64, &mut ryu::Buffer), format!("{x:e}")),
+                (
+                    push_exponential as fn(&mut Vec<u8>, f64, &mut ryu::Buffer),
+                    format!("{x:e}"),
+                ),
                 (push_plain, format!("{x}")),
             ] {
                 let mut out = Vec::new();
                 layout(&mut out, x, &mut buffer);
                 let text = std::str::from_utf8(&out).unwrap();
-                assert_eq!(text.parse::<f64>().unwrap().to_bits(), x.to_bits(), "{text}");
+                assert_eq!(
+                    text.parse::<f64>().unwrap().to_bits(),
+                    x.to_bits(),
+                    "{text}"
+                );
                 if text != rust {
                     // A tie between two shortest digit strings: same
                     // length, same layout, last digit apart.

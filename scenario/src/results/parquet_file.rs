@@ -161,7 +161,11 @@ pub fn read_file_timed(
     let file = File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
     let reader = SerializedFileReader::new(file).map_err(in_file)?;
     let schema = reader.metadata().file_metadata().schema_descr_ptr();
-    let names: Vec<String> = schema.columns().iter().map(|c| c.name().to_string()).collect();
+    let names: Vec<String> = schema
+        .columns()
+        .iter()
+        .map(|c| c.name().to_string())
+        .collect();
     let index_of = |name: &str| {
         names.iter().position(|n| n == name).ok_or_else(|| {
             format!(
@@ -222,8 +226,7 @@ pub fn read_file_timed(
 /// The key-value metadata of a Parquet file.
 pub fn read_metadata(path: &Path) -> Result<Vec<(String, String)>, String> {
     let file = File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
-    let reader =
-        SerializedFileReader::new(file).map_err(|e| format!("{}: {e}", path.display()))?;
+    let reader = SerializedFileReader::new(file).map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(reader
         .metadata()
         .file_metadata()
@@ -242,13 +245,16 @@ mod tests {
 
     #[test]
     fn columns_and_metadata_come_back_exactly() {
-        let dir = std::env::temp_dir().join(format!("bearing-rotor-parquet-{}", std::process::id()));
+        let dir =
+            std::env::temp_dir().join(format!("bearing-rotor-parquet-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join("result.parquet");
         let n = ROW_GROUP_ROWS + 1234;
         let time: Vec<f64> = (0..n).map(|k| k as f64 / 50_000.0).collect();
         let a: Vec<f64> = (0..n).map(|k| (k as f64 * 0.37).sin() * 1e-3).collect();
-        let b: Vec<f64> = (0..n).map(|k| f64::from_bits(0x3FF0_0000_0000_0000 + k as u64)).collect();
+        let b: Vec<f64> = (0..n)
+            .map(|k| f64::from_bits(0x3FF0_0000_0000_0000 + k as u64))
+            .collect();
         let metadata = vec![("bearing_rotor.guid".to_string(), "{abc}".to_string())];
         write_columns(&path, &["a", "b"], &time, &[&a, &b], &metadata).unwrap();
         let back = read_file(&path, &["b", "a"]).unwrap();
@@ -257,7 +263,10 @@ mod tests {
         assert!(back.time_quantum.iter().all(|&q| q == 0.0));
         assert_eq!(read_metadata(&path).unwrap(), metadata);
         let e = read_file(&path, &["c"]).unwrap_err();
-        assert!(e.contains("no column 'c'") && e.contains("time, a, b"), "{e}");
+        assert!(
+            e.contains("no column 'c'") && e.contains("time, a, b"),
+            "{e}"
+        );
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

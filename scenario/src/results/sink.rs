@@ -175,9 +175,12 @@ mod tests {
     use super::*;
     use std::sync::{Arc, Mutex};
 
+    /// The samples a recorder was given: (time, values).
+    type Rows = Arc<Mutex<Vec<(f64, Vec<f64>)>>>;
+
     /// Records what it is given; fails at sample `fail_at` if set.
     struct Recorder {
-        rows: Arc<Mutex<Vec<(f64, Vec<f64>)>>>,
+        rows: Rows,
         fail_at: Option<usize>,
     }
 
@@ -229,7 +232,9 @@ mod tests {
                 break;
             }
         }
-        let error = error.or_else(|| sink.finish().err()).expect("the error is reported");
+        let error = error
+            .or_else(|| sink.finish().err())
+            .expect("the error is reported");
         assert_eq!(error, SinkError("disk full".into()));
     }
 }

@@ -1,0 +1,120 @@
+"""Scoring the diagnosis on a small dataset (a real LocalCluster): the
+labels against the diagnosis, the signal of the defective bearing, refused
+and several-defect cases, the report and its figures, the command line."""
+
+import json
+import logging
+import subprocess
+import sys
+
+import pytest
+
+import bearing_rotor
+from bearing_rotor import score, sweep
+
+LOAD_ZONE = 4.812388980384689
+#: 0.7 s at 50 kHz: at 300 rad/s the diagnosis needs 0.5 s + 4/f_s = 0.58 s;
+#: the 20 rad/s case (0.5 s + 1.26 s) is too short and refused.
+SPEC = {
+    "base": {"parameters": {"unbalance.mass": 0, "bearing1.outer.depth": 0, "bearing2.outer.angle": LOAD_ZONE},
+             "stop_time": 0.7, "output_interval": 2e-5},
+    "grid": [
+        {"shaft.speed": [300], "bearing1.outer.depth": [1e-3]},
+        {"shaft.speed": [300], "bearing1.inner.depth": [1e-3]},
+        {"shaft.speed": [300], "bearing2.outer.depth": [1e-3]},
+        {"shaft.speed": [300, 20], "bearing1.outer.depth": [0]},
+        {"shaft.speed": [300], "bearing1.outer.depth": [1e-3], "bearing2.inner.depth": [1e-3]},
+    ],
+    "outputs": ["resonator1.ay", "resonator2.ay"],
+}
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    from distributed import LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
+                      silence_logs=logging.ERROR) as local:
+        yield local
+
+
+@pytest.fixture(scope="module")
+def dataset(cluster, tmp_path_factory):
+    folder = tmp_path_factory.mktemp("score") / "ds"
+    summary = sweep.run(SPEC, folder, scheduler=cluster.scheduler_address, progress=False)
+    assert summary.done == 6
+    return folder
+
+
+@pytest.fixture(scope="module")
+def scored(cluster, dataset, tmp_path_factory):
+    report = tmp_path_factory.mktemp("report")
+    return report, score.score(dataset, report, scheduler=cluster, progress=False)
+
+
+def test_the_scores(scored):
+    import pandas as pd
+
+    report, summary = scored
+    frame = pd.read_parquet(report / "scores.parquet")
+    rows = frame.set_index("case_id")
+    assert list(rows.index) == [f"c00000{i}" for i in range(6)]
+    # c000000 outer b1, c000001 inner b1, c000002 outer b2, c000003 none 300 rad/s, c000004 none 20 rad/s, c000005 several
+    assert list(rows["signal"]) == ["resonator1.ay", "resonator1.ay", "resonator2.ay", "resonator1.ay", "resonator1.ay", "resonator1.ay"]
+    assert list(rows["expected_defect"][:5]) == ["outer", "inner", "outer", "none", "none"]
+    assert list(rows["predicted_defect"][:4]) == ["outer", "inner", "outer", "none"]
+    assert set(rows["expected_load"]) == {"stationary"} and list(rows["predicted_load"][:4]) == ["stationary"] * 4
+    assert list(rows["status"]) == ["scored"] * 4 + ["refused", "several"]
+    refused = rows.loc["c000004"]
+    assert refused["predicted_defect"] == "refused" and not refused["defect_correct"]
+    assert "simulate or measure longer" in refused["reason"]
+    assert rows.loc["c000000", "excess_band_energy_db"] > 10 and rows.loc["c000003", "excess_band_energy_db"] < 10
+    assert 8000 <= rows.loc["c000000", "band_low_hz"] < rows.loc["c000000", "band_high_hz"] <= 25000
+    assert rows.loc["c000005", "predicted_defect"] in ("outer", "inner", "none")  # diagnosed, not scored
+    assert (summary.cases, summary.scored, summary.refused, summary.several) == (6, 5, 1, 1)
+    assert summary.defect_accuracy == pytest.approx(4 / 5) and summary.load_accuracy == pytest.approx(4 / 5)
+    defect = summary.confusion_defect
+    assert list(defect.columns) == ["none", "outer", "inner", "refused"] and list(defect.index) == ["none", "outer", "inner"]
+    assert defect.loc["none"].tolist() == [1, 0, 0, 1] and defect.loc["outer", "outer"] == 2 and defect.loc["inner", "inner"] == 1
+    assert summary.confusion_load.loc["stationary"].tolist() == [4, 0, 1]
+
+
+def test_the_report_and_figures(scored):
+    report, summary = scored
+    text = (report / "report.md").read_text()
+    assert "| label \\ diagnosis | none | outer | inner | refused |" in text
+    assert "| none | 1 | 0 | 0 | 1 |" in text and "## Several defects (not scored)" in text
+    assert "one more simulation per case" in text and "c000004" in text
+    for png in ("confusion_defect", "confusion_load", "accuracy_speed", "accuracy_depth", "accuracy_noise", "accuracy_slip"):
+        assert (report / f"{png}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", png
+        assert f"({png}.png)" in text
+
+
+def test_a_forced_signal(cluster, dataset, tmp_path):
+    summary = score.score(dataset, tmp_path, signal="resonator1.ay", scheduler=cluster.scheduler_address, progress=False)
+    import pandas as pd
+
+    frame = pd.read_parquet(tmp_path / "scores.parquet")
+    assert set(frame["signal"]) == {"resonator1.ay"} and summary.cases == 6
+    with pytest.raises(KeyError, match="rotor.x is not an output of this dataset"):
+        score.score(dataset, tmp_path, signal="rotor.x", progress=False)
+
+
+def run_cli(*args):
+    return subprocess.run([sys.executable, "-m", "bearing_rotor.score", *map(str, args)],
+                          capture_output=True, text=True, timeout=300)
+
+
+def test_the_command_line(cluster, dataset, tmp_path):
+    run = run_cli(dataset, "-o", tmp_path / "r", "--scheduler", cluster.scheduler_address)
+    assert run.returncode == 0, run.stderr
+    assert "6 cases diagnosed (1 refused, 1 with several defects apart)" in run.stdout
+    assert (tmp_path / "r" / "report.md").exists()
+    missing = run_cli(tmp_path / "nothing", "-o", tmp_path / "r2")
+    assert missing.returncode == 2 and missing.stderr.strip() == f"bearing_rotor.score: error: {tmp_path / 'nothing'}: no such dataset folder"
+    bad = run_cli(dataset, "--signal", "resonator3.ay")
+    assert bad.returncode == 2 and "not an output" in bad.stderr and "Traceback" not in bad.stderr
+    help_text = run_cli("--help").stdout
+    for option in ("DATASET", "-o REPORT", "--signal NAME", "--workers N", "--scheduler ADDRESS", "--no-progress", "baseline"):
+        assert option in help_text, option
+    assert score.score.__doc__ and "Arguments:" in score.score.__doc__
