@@ -231,9 +231,11 @@ pub fn analyse_skipping(
         band_passed,
         band_analytic,
         baseline_band_mean_square,
+        baseline_envelope,
     } = demodulate(&analysed, baseline, settings, skip.seconds, max_hz)?;
     let envelope: Vec<f64> = band_analytic.iter().map(|z| z.norm()).collect();
     let spectrum = amplitude_spectrum(&envelope, fs, max_hz);
+    let baseline_spectrum = baseline_envelope.map(|e| amplitude_spectrum(&e, fs, max_hz));
     let label_tolerance_hz = 0.5 * spectrum.resolution_hz;
     let candidates = combinations(frequencies, settings.max_m, max_hz);
     let peaks = find_peaks(&spectrum, 0.5 * frequencies.shaft_hz, max_hz);
@@ -248,6 +250,7 @@ pub fn analyse_skipping(
         x,
         &band_analytic,
         baseline_band_mean_square,
+        baseline_spectrum.as_ref(),
         &spectrum,
         &lines,
         frequencies,
@@ -284,6 +287,9 @@ pub(super) struct Demodulated {
     pub band_analytic: Vec<rustfft::num_complex::Complex<f64>>,
     /// Mean square of the baseline through the same filter.
     pub baseline_band_mean_square: Option<f64>,
+    /// The baseline's envelope through the same filter, as long as the
+    /// record's (shorter if the baseline is).
+    pub baseline_envelope: Option<Vec<f64>>,
 }
 
 /// Chooses the band (the kurtogram, for modulation up to `max_hz`, unless
@@ -325,8 +331,8 @@ pub(super) fn demodulate(
     let filter = BandPass::butterworth(settings.filter_order, band_hz.0, band_hz.1, fs)
         .map_err(AnalysisError::Band)?;
     let band_passed = filter.filtfilt(x);
-    let baseline_band_mean_square = match baseline {
-        None => None,
+    let (baseline_band_mean_square, baseline_envelope) = match baseline {
+        None => (None, None),
         Some(baseline) => {
             if (baseline.sample_rate_hz - fs).abs() > 1e-6 * fs {
                 return Err(AnalysisError::BaselineMismatch(format!(
@@ -342,7 +348,13 @@ pub(super) fn demodulate(
                 )));
             }
             let y = filter.filtfilt(&settled.samples);
-            Some(y.iter().map(|v| v * v).sum::<f64>() / y.len() as f64)
+            let mean_square = y.iter().map(|v| v * v).sum::<f64>() / y.len() as f64;
+            let same_length = &y[..y.len().min(x.len())];
+            let envelope = analytic_signal(same_length)
+                .iter()
+                .map(|z| z.norm())
+                .collect();
+            (Some(mean_square), Some(envelope))
         }
     };
     let band_analytic = analytic_signal(&band_passed);
@@ -352,5 +364,6 @@ pub(super) fn demodulate(
         band_passed,
         band_analytic,
         baseline_band_mean_square,
+        baseline_envelope,
     })
 }

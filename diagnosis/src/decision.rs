@@ -4,14 +4,26 @@
 //! 3.1–3.2, as settled in `docs/MODEL.md`):
 //!
 //! * **Is there a defect?** Impacts on a defect ring the sensor resonance;
-//!   a healthy bearing's varying compliance also puts lines at n f_o into
-//!   the envelope (`docs/MODEL.md#case-4-no-defect`), so lines prove nothing. The measure is
-//!   the energy reaching the demodulated band compared with a defect-free
-//!   baseline of the same machine (simulated with the same parameters):
-//!   a defect needs at least [`MIN_EXCESS_DB`] more, and the band must be
-//!   impulsive ([`MIN_BAND_KURTOSIS`]), which noise and steady tones are not.
+//!   a healthy bearing's varying compliance also puts lines into the
+//!   envelope (n f_o under a fixed load, n f_i under a load turning with
+//!   the shaft: `docs/MODEL.md#case-4-no-defect`), so lines alone prove
+//!   nothing. Two kinds of evidence count, each against a defect-free
+//!   baseline of the same machine (simulated with the same parameters, or a
+//!   healthy record the caller gives):
+//!   - the band's energy: at least [`MIN_EXCESS_DB`] over the baseline's,
+//!     in a band that is impulsive ([`MIN_BAND_KURTOSIS`]), which noise and
+//!     steady tones are not;
+//!   - the family's lines: a defect adds a periodic impact train, so the
+//!     lines of its family rise at least [`MIN_LINE_EXCESS_DB`] over the
+//!     baseline's envelope spectrum at the same frequencies, even where
+//!     noise or the healthy vibration fill the band and its energy barely
+//!     changes (a strong healthy signature at high speed, a small defect,
+//!     noise as strong as the impacts).
+//!
+//!   Without a baseline only the impulsiveness of the band can be tested.
 //! * **Which race?** The family (|n f_o + m f_s| or |n f_i + m f_s|) whose
-//!   labelled lines carry more amplitude.
+//!   labelled lines gained more amplitude over the baseline (without a
+//!   baseline: whose labelled lines carry more amplitude).
 //! * **Which load?** Lines at f_b ± f_s (odd m) come from a load zone that
 //!   moves relative to the defect once per revolution: a stationary load
 //!   over an inner defect (turning with the shaft), or a rotating load over
@@ -73,6 +85,10 @@ pub struct FamilyLines {
     pub sidebands: [f64; 4],
     /// Sum of the amplitudes of all lines labelled with this family.
     pub labelled_total: f64,
+    /// The baseline's envelope spectrum at the same lines (the largest
+    /// value within the label tolerance of each), summed; `None` without a
+    /// baseline.
+    pub baseline_total: Option<f64>,
 }
 
 impl FamilyLines {
@@ -87,6 +103,25 @@ impl FamilyLines {
     /// max(A(f_b ± 2f_s)) / A(f_b).
     pub fn second_sideband_ratio(&self) -> f64 {
         self.sidebands[0].max(self.sidebands[3]) / self.carrier
+    }
+    /// 20 log10 of the labelled lines' amplitude over the baseline's at the
+    /// same frequencies [dB]: 0 when the lines are the healthy machine's
+    /// own; `None` without a baseline or without labelled lines.
+    pub fn line_excess_db(&self) -> Option<f64> {
+        let baseline = self.baseline_total?;
+        if self.labelled_total <= 0.0 {
+            return None;
+        }
+        Some(if baseline > 0.0 {
+            20.0 * (self.labelled_total / baseline).log10()
+        } else {
+            f64::INFINITY
+        })
+    }
+    /// The amplitude the labelled lines gained over the baseline (the
+    /// labelled total without a baseline).
+    pub fn added_amplitude(&self) -> f64 {
+        self.labelled_total - self.baseline_total.unwrap_or(0.0)
     }
 }
 
@@ -129,12 +164,15 @@ pub fn line_amplitude(
 
 impl Evidence {
     /// Reads the evidence from the analysed signal `x`, its band-passed
-    /// analytic signal, the envelope spectrum and its labelled lines.
+    /// analytic signal, the envelope spectrum and its labelled lines; the
+    /// baseline's band mean square and envelope spectrum (on the same grid
+    /// of frequencies or orders) when there is a baseline.
     #[allow(clippy::too_many_arguments)]
     pub fn gather(
         x: &[f64],
         band_analytic: &[Complex<f64>],
         baseline_band_mean_square: Option<f64>,
+        baseline_spectrum: Option<&AmplitudeSpectrum>,
         spectrum: &AmplitudeSpectrum,
         lines: &[LabelledLine],
         frequencies: &FaultFrequencies,
@@ -158,15 +196,21 @@ impl Evidence {
                 let c = Combination::new(family, 1, m, frequencies);
                 line_amplitude(spectrum, lines, c.frequency_hz, tolerance_hz)
             };
+            let labelled = || {
+                lines
+                    .iter()
+                    .filter(move |l| l.combination.is_some_and(|c| c.family == family))
+            };
             FamilyLines {
                 carrier: at(0),
                 sidebands: [at(-2), at(-1), at(1), at(2)],
-                labelled_total: lines
-                    .iter()
-                    .filter(|l| l.combination.is_some_and(|c| c.family == family))
-                    .map(|l| l.peak.amplitude)
-                    .sum::<f64>()
-                    + 0.0, // an empty f64 sum is −0.0
+                labelled_total: labelled().map(|l| l.peak.amplitude).sum::<f64>() + 0.0, // an empty f64 sum is −0.0
+                baseline_total: baseline_spectrum.map(|b| {
+                    labelled()
+                        .map(|l| b.max_near(l.peak.frequency_hz, tolerance_hz))
+                        .sum::<f64>()
+                        + 0.0
+                }),
             }
         };
         Evidence {
@@ -192,6 +236,8 @@ pub struct Decision {
     /// The load the lines indicate; `None` when the envelope has no line
     /// of either family.
     pub load: Option<Load>,
+    /// What showed the defect; `None` for no defect.
+    pub grounds: Option<Grounds>,
 }
 
 /// A defect must raise the band's energy over the defect-free baseline by
@@ -205,48 +251,94 @@ pub const MIN_EXCESS_DB: f64 = 10.0;
 /// under 0.01 for a second at 50 kHz).
 pub const MIN_BAND_KURTOSIS: f64 = 1.0;
 
-/// Modulation at f_s is present when the stronger of f_b ± f_s exceeds this
-/// fraction of f_b. Sidebands below 5 % of the carrier count as absent and
-/// above 30 % as present; the threshold is their geometric mean, 0.12.
-pub const SIDEBAND_THRESHOLD: f64 = 0.12;
+/// A defect's lines must rise at least this much [dB] over the baseline's
+/// envelope spectrum at the same frequencies: a factor 3.2 in amplitude.
+/// Against a simulated twin (the same noise and slip, no defect) a healthy
+/// record gives exactly 0 dB; two records of a healthy machine differ by
+/// the spread of a noise floor's spectrum estimate (a few dB) at most.
+pub const MIN_LINE_EXCESS_DB: f64 = 10.0;
+
+/// Modulation at f_s counts when the stronger of f_b ± f_s exceeds this
+/// fraction of f_b: half, the sideband of an impact train whose strength
+/// follows 1 + cos(2π f_s t), i.e. a load on the defect that falls to zero
+/// once per revolution. A fixed and a rotating load add to a load that
+/// vanishes at the defect only when the one that moves relative to it is
+/// the larger, so 0.5 divides the two conditions. On the sweep
+/// `sweeps/diagnosis.json` (docs/diagnosis.md) the outer family's ratio is
+/// at most 0.30 under weight-dominant loads (unbalance up to 0.3 of the
+/// weight) and at least 0.75 under unbalance-dominant ones; the inner
+/// family's is at least 0.93 under stationary loads and below 0.5 once the
+/// unbalance exceeds 2.2 times the static load (between 1 and 2.2 the fixed
+/// part still modulates the impacts almost fully, and the load reads as
+/// stationary).
+pub const SIDEBAND_THRESHOLD: f64 = 0.5;
+
+/// Which kind of evidence showed the defect.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Grounds {
+    /// The band's energy rose over the baseline's, in an impulsive band
+    /// (without a baseline: the band is impulsive).
+    BandEnergy,
+    /// The family's lines rose over the baseline's.
+    Lines,
+    /// Both.
+    BandEnergyAndLines,
+}
+
+impl Grounds {
+    pub fn name(self) -> &'static str {
+        match self {
+            Grounds::BandEnergy => "band energy",
+            Grounds::Lines => "family lines",
+            Grounds::BandEnergyAndLines => "band energy and family lines",
+        }
+    }
+}
 
 /// Decides from the evidence (rules in the module documentation).
 pub fn decide(evidence: &Evidence) -> Decision {
-    let impacts = evidence.band_kurtosis >= MIN_BAND_KURTOSIS
-        && evidence
-            .excess_band_energy_db
-            .is_none_or(|db| db >= MIN_EXCESS_DB);
-    let outer = evidence.outer.labelled_total;
-    let inner = evidence.inner.labelled_total;
-    if outer <= 0.0 && inner <= 0.0 {
+    let outer = &evidence.outer;
+    let inner = &evidence.inner;
+    if outer.labelled_total <= 0.0 && inner.labelled_total <= 0.0 {
         return Decision {
             defect: Defect::None,
             load: None,
+            grounds: None,
         };
     }
-    if !impacts {
-        // No defect; the compliance lines still tell the load: balls pass
-        // a fixed load zone at n f_o, one turning with the shaft at n f_i.
-        return Decision {
-            defect: Defect::None,
-            load: Some(if outer >= inner {
-                Load::Stationary
-            } else {
-                Load::Rotating
-            }),
-        };
-    }
-    let (defect, modulated) = if outer >= inner {
-        (
-            Defect::Outer,
-            evidence.outer.first_sideband_ratio() > SIDEBAND_THRESHOLD,
-        )
+    let energy = evidence.band_kurtosis >= MIN_BAND_KURTOSIS
+        && evidence
+            .excess_band_energy_db
+            .is_none_or(|db| db >= MIN_EXCESS_DB);
+    // The family that gained more: the defect's, when there is one.
+    let (defect, lines) = if outer.added_amplitude() >= inner.added_amplitude() {
+        (Defect::Outer, outer)
     } else {
-        (
-            Defect::Inner,
-            evidence.inner.first_sideband_ratio() > SIDEBAND_THRESHOLD,
-        )
+        (Defect::Inner, inner)
     };
+    let risen = lines
+        .line_excess_db()
+        .is_some_and(|db| db >= MIN_LINE_EXCESS_DB);
+    let grounds = match (energy, risen) {
+        (true, true) => Grounds::BandEnergyAndLines,
+        (true, false) => Grounds::BandEnergy,
+        (false, true) => Grounds::Lines,
+        (false, false) => {
+            // No defect; the compliance lines still tell the load: balls
+            // pass a fixed load zone at n f_o, one turning with the shaft
+            // at n f_i.
+            return Decision {
+                defect: Defect::None,
+                load: Some(if outer.labelled_total >= inner.labelled_total {
+                    Load::Stationary
+                } else {
+                    Load::Rotating
+                }),
+                grounds: None,
+            };
+        }
+    };
+    let modulated = lines.first_sideband_ratio() > SIDEBAND_THRESHOLD;
     // Modulation at f_s means the load moves relative to the defect.
     let rotating = match defect {
         Defect::Outer => modulated,
@@ -259,5 +351,6 @@ pub fn decide(evidence: &Evidence) -> Decision {
         } else {
             Load::Stationary
         }),
+        grounds: Some(grounds),
     }
 }

@@ -37,6 +37,17 @@ impl AmplitudeSpectrum {
         let k = (frequency_hz / self.bin_hz).round().max(0.0) as usize;
         k.min(self.amplitude.len().saturating_sub(1))
     }
+
+    /// The largest amplitude within `tolerance_hz` of `frequency_hz` (the
+    /// nearest grid point's if the window holds none).
+    pub fn max_near(&self, frequency_hz: f64, tolerance_hz: f64) -> f64 {
+        let low = self.nearest_bin(frequency_hz - tolerance_hz);
+        let high = self.nearest_bin(frequency_hz + tolerance_hz);
+        self.amplitude[low..=high]
+            .iter()
+            .copied()
+            .fold(self.amplitude[self.nearest_bin(frequency_hz)], f64::max)
+    }
 }
 
 /// Zero-padding factor of [`amplitude_spectrum`]'s FFT.

@@ -128,6 +128,7 @@ pub fn analyse_orders_skipping(
         band_choice,
         band_analytic,
         baseline_band_mean_square,
+        baseline_envelope,
         ..
     } = demodulate(
         &analysed,
@@ -142,6 +143,19 @@ pub fn analyse_orders_skipping(
     let smooth = low_pass(&envelope, fs, anti_alias_cutoff_hz);
     let resampled = resample_to_angle(&smooth, angle, spr);
     let spectrum = amplitude_spectrum(&resampled, spr as f64, max_order);
+    // The baseline is tracked with the record's angle: exact for a
+    // simulated twin (the same speed input), an approximation for a given
+    // healthy record at the same speed.
+    let baseline_spectrum = baseline_envelope
+        .filter(|e| e.len() == envelope.len())
+        .map(|e| {
+            let smooth = low_pass(&e, fs, anti_alias_cutoff_hz);
+            amplitude_spectrum(
+                &resample_to_angle(&smooth, angle, spr),
+                spr as f64,
+                max_order,
+            )
+        });
     let label_tolerance_orders = 0.5 * spectrum.resolution_hz;
     let candidates = combinations(&orders, settings.max_m, max_order);
     let lines: Vec<LabelledLine> = find_peaks(&spectrum, 0.5, max_order)
@@ -155,6 +169,7 @@ pub fn analyse_orders_skipping(
         &analysed.samples,
         &band_analytic,
         baseline_band_mean_square,
+        baseline_spectrum.as_ref(),
         &spectrum,
         &lines,
         &orders,

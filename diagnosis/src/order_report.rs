@@ -6,9 +6,11 @@ use std::fmt::Write as _;
 
 use serde_json::{json, Value};
 
-use crate::decision::{FamilyLines, MIN_BAND_KURTOSIS, MIN_EXCESS_DB, SIDEBAND_THRESHOLD};
+use crate::decision::{
+    FamilyLines, MIN_BAND_KURTOSIS, MIN_EXCESS_DB, MIN_LINE_EXCESS_DB, SIDEBAND_THRESHOLD,
+};
 use crate::families::LabelledLine;
-use crate::report::write_lines_and_decision;
+use crate::report::{line_excess_words, write_lines_and_decision};
 use crate::{BandChoice, OrderAnalysis};
 
 /// The tachometer column order tracking reads from a result file.
@@ -45,6 +47,8 @@ pub fn orders_json(a: &OrderAnalysis, signal: &str) -> Value {
             "first_sideband_ratio": lines.first_sideband_ratio(),
             "second_sideband_ratio": lines.second_sideband_ratio(),
             "labelled_total": lines.labelled_total,
+            "baseline_total": lines.baseline_total,
+            "line_excess_db": lines.line_excess_db(),
         })
     };
     json!({
@@ -52,6 +56,7 @@ pub fn orders_json(a: &OrderAnalysis, signal: &str) -> Value {
         "mode": "orders",
         "defect": a.decision.defect.name(),
         "load": a.decision.load.map(|l| l.name()),
+        "grounds": a.decision.grounds.map(|g| g.name()),
         "orders": {
             "shaft": a.orders.shaft_hz,
             "ftf": a.orders.cage_hz,
@@ -93,6 +98,7 @@ pub fn orders_json(a: &OrderAnalysis, signal: &str) -> Value {
             "thresholds": {
                 "min_excess_band_energy_db": MIN_EXCESS_DB,
                 "min_band_kurtosis": MIN_BAND_KURTOSIS,
+                "min_line_excess_db": MIN_LINE_EXCESS_DB,
                 "sideband_ratio": SIDEBAND_THRESHOLD,
             },
         },
@@ -140,11 +146,12 @@ pub fn orders_summary(a: &OrderAnalysis, signal: &str) -> String {
         let _ = writeln!(
             text,
             "{name} family: {symbol} line {:.3e}, ({symbol} ± 1 order)/{symbol} {:.3}, \
-             ({symbol} ± 2 orders)/{symbol} {:.3}, labelled total {:.3e}",
+             ({symbol} ± 2 orders)/{symbol} {:.3}, labelled total {:.3e}{}",
             lines.carrier,
             lines.first_sideband_ratio(),
             lines.second_sideband_ratio(),
-            lines.labelled_total
+            lines.labelled_total,
+            line_excess_words(lines)
         );
     }
     let _ = writeln!(text, "lines (strongest first; f_s = 1 order):");

@@ -8,7 +8,7 @@ use bearing_rotor::model::FaultFrequencies;
 use serde_json::{json, Value};
 
 use crate::decision::{
-    Decision, FamilyLines, MIN_BAND_KURTOSIS, MIN_EXCESS_DB, SIDEBAND_THRESHOLD,
+    Decision, FamilyLines, MIN_BAND_KURTOSIS, MIN_EXCESS_DB, MIN_LINE_EXCESS_DB, SIDEBAND_THRESHOLD,
 };
 use crate::families::LabelledLine;
 use crate::{Analysis, BandChoice};
@@ -34,6 +34,8 @@ fn family_json(lines: &FamilyLines, carrier: &str) -> Value {
         "first_sideband_ratio": lines.first_sideband_ratio(),
         "second_sideband_ratio": lines.second_sideband_ratio(),
         "labelled_total": lines.labelled_total,
+        "baseline_total": lines.baseline_total,
+        "line_excess_db": lines.line_excess_db(),
     })
 }
 
@@ -80,6 +82,7 @@ pub fn diagnosis_json(analysis: &Analysis, signal: &str) -> Value {
         "signal": signal,
         "defect": analysis.decision.defect.name(),
         "load": analysis.decision.load.map(|l| l.name()),
+        "grounds": analysis.decision.grounds.map(|g| g.name()),
         "frequencies": frequencies_json(&analysis.frequencies),
         "analysed": {
             "start_s": analysis.start_time_s,
@@ -103,6 +106,7 @@ pub fn diagnosis_json(analysis: &Analysis, signal: &str) -> Value {
             "thresholds": {
                 "min_excess_band_energy_db": MIN_EXCESS_DB,
                 "min_band_kurtosis": MIN_BAND_KURTOSIS,
+                "min_line_excess_db": MIN_LINE_EXCESS_DB,
                 "sideband_ratio": SIDEBAND_THRESHOLD,
             },
         },
@@ -150,11 +154,12 @@ pub fn summary(analysis: &Analysis, signal: &str) -> String {
     for (name, lines, symbol) in [("outer", &e.outer, "f_o"), ("inner", &e.inner, "f_i")] {
         let _ = writeln!(
             text,
-            "{name} family: {symbol} {:.3e}, ({symbol} ± f_s)/{symbol} {:.3}, ({symbol} ± 2f_s)/{symbol} {:.3}, labelled total {:.3e}",
+            "{name} family: {symbol} {:.3e}, ({symbol} ± f_s)/{symbol} {:.3}, ({symbol} ± 2f_s)/{symbol} {:.3}, labelled total {:.3e}{}",
             lines.carrier,
             lines.first_sideband_ratio(),
             lines.second_sideband_ratio(),
-            lines.labelled_total
+            lines.labelled_total,
+            line_excess_words(lines)
         );
     }
     let _ = writeln!(text, "lines (strongest first):");
@@ -162,6 +167,14 @@ pub fn summary(analysis: &Analysis, signal: &str) -> String {
         format!("{f:10.3} Hz")
     });
     text
+}
+
+/// ", lines +12.3 dB over the baseline" (nothing without a baseline).
+pub fn line_excess_words(lines: &FamilyLines) -> String {
+    match lines.line_excess_db() {
+        Some(db) => format!(", lines {db:+.1} dB over the baseline"),
+        None => String::new(),
+    }
 }
 
 /// The end of both reports (frequency and order): the 20 strongest lines,
@@ -190,4 +203,7 @@ pub fn write_lines_and_decision(
         decision.defect.name(),
         decision.load.map_or("-", |l| l.name())
     );
+    if let Some(grounds) = decision.grounds {
+        let _ = write!(text, "   (shown by the {})", grounds.name());
+    }
 }

@@ -62,6 +62,8 @@ EVIDENCE = (
     ("inner_second_sideband_ratio", ("evidence", "inner", "second_sideband_ratio")),
     ("outer_labelled_total", ("evidence", "outer", "labelled_total")),
     ("inner_labelled_total", ("evidence", "inner", "labelled_total")),
+    ("outer_line_excess_db", ("evidence", "outer", "line_excess_db")),
+    ("inner_line_excess_db", ("evidence", "inner", "line_excess_db")),
     ("band_low_hz", ("band", "low_hz")),
     ("band_high_hz", ("band", "high_hz")),
     ("skipped_s", ("analysed", "skipped_s")),
@@ -70,6 +72,16 @@ EVIDENCE = (
 
 #: Manifest columns copied into scores.parquet.
 CONTEXT = ("defect", "bearing", "depth", "load", "unbalance_ratio", "shaft.speed", "noise.acceleration", "bearing.slip")
+
+
+#: A defect whose signature (the mean square of the record minus its
+#: defect-free twin, over the twin's, :func:`bearing_rotor._sweep.tasks.defect_signature_db`)
+#: is below this [dB] changed the signal by rounding only: it never met a
+#: loaded ball (e.g. an inner defect on the unloaded side of a load zone
+#: that turns with it), so no method can see it. On sweeps/diagnosis.json
+#: such cases lie at -167 to -94 dB and every other defect at -56 dB or
+#: more.
+SILENT_DB = -80.0
 
 
 class ScoreError(RuntimeError):
@@ -99,6 +111,14 @@ class ScoreSummary:
             scored cases, refused ones counting as wrong.
         confusion_defect, confusion_load: pandas DataFrames (rows: label,
             columns: diagnosis).
+        silent: defect cases whose defect never changed the signal beyond
+            rounding (``SILENT_DB``): no method can see them.
+        false_none_rate: defect cases diagnosed "none", over the defect
+            cases; audible_false_none_rate: the same without the silent ones.
+        false_defect_rate: defect-free cases diagnosed with a defect, over
+            the defect-free cases.
+        confusion_defect_audible, audible_defect_accuracy: the defect
+            confusion matrix and accuracy without the silent cases.
         wall_time_s: this call's wall time [s].
     """
 
@@ -113,10 +133,18 @@ class ScoreSummary:
     confusion_defect: Any
     confusion_load: Any
     wall_time_s: float
+    silent: int = 0
+    false_none_rate: float = math.nan
+    audible_false_none_rate: float = math.nan
+    false_defect_rate: float = math.nan
+    audible_defect_accuracy: float = math.nan
+    confusion_defect_audible: Any = None
 
     def __str__(self) -> str:
         return (f"{self.cases} cases diagnosed ({self.refused} refused, {self.several} with several defects apart): "
                 f"defect {self.defect_accuracy:.1%}, load {self.load_accuracy:.1%}, both {self.accuracy:.1%} right; "
+                f"false none {self.false_none_rate:.1%} ({self.audible_false_none_rate:.1%} without the {self.silent} "
+                f"silent defects), false defect {self.false_defect_rate:.1%}; "
                 f"{self.wall_time_s:.1f} s -> {self.report}")
 
 
@@ -142,8 +170,10 @@ def _score_rows(ds, manifest, results: Dict[str, Dict[str, Any]]) -> List[Dict[s
         report = r.get("report")
         if r["status"] == "scored":
             row["predicted_defect"], row["predicted_load"] = report["defect"], report["load"]
+            row["grounds"] = report.get("grounds")
         else:
             row["predicted_defect"] = row["predicted_load"] = "refused"
+            row["grounds"] = None
         row["status"] = "several" if m["defect"] == "several" else r["status"]
         row["reason"] = r.get("reason")
         row["defect_correct"] = None if exp_defect is None else row["predicted_defect"] == exp_defect
@@ -152,6 +182,9 @@ def _score_rows(ds, manifest, results: Dict[str, Dict[str, Any]]) -> List[Dict[s
                           else bool(row["defect_correct"] and row["load_correct"]))
         for name, path in EVIDENCE:
             row[name] = _dig(report, path) if report else math.nan
+        signature = r.get("signature_db")
+        row["signature_db"] = math.nan if signature is None else float(signature)
+        row["silent"] = bool(exp_defect not in (None, "none") and signature is not None and signature < SILENT_DB)
         row["score_time_s"] = r.get("score_time_s", math.nan)
         rows.append(row)
     return rows
@@ -277,7 +310,7 @@ def _report(ds, frame, report_dir: str, summary: ScoreSummary, signal: Optional[
     lines = [
         "# Diagnosis scored on a sweep",
         "",
-        f"Dataset `{ds.path}` (sweep sha256 `{ds.sha256[:16]}`, {len(ds.manifest)} cases, bearing_rotor {ds.version}, "
+        f"Dataset `{_shown_path(ds.path)}` (sweep sha256 `{ds.sha256[:16]}`, {len(ds.manifest)} cases, bearing_rotor {ds.version}, "
         f"model GUID `{ds.guid}`), diagnosed with `bearing_rotor.diagnose` on {where}, "
         f"signal: {('`' + signal + '` for every case') if signal else 'the resonator of the defective bearing (resonator1.ay for none)'}. "
         "Each diagnosis simulates a defect-free baseline of the case (one more simulation per case).",
@@ -285,6 +318,10 @@ def _report(ds, frame, report_dir: str, summary: ScoreSummary, signal: Optional[
         f"* cases diagnosed: {summary.cases} (done in the dataset; {len(ds.manifest) - summary.cases} not done are left out)",
         f"* scored: {len(scored)}; refused by the diagnosis: {summary.refused} (counted wrong); several defects (apart): {summary.several}",
         f"* defect right: **{summary.defect_accuracy:.1%}**, load right: **{summary.load_accuracy:.1%}**, both: **{summary.accuracy:.1%}**",
+        f"* false \"none\" (a defect called none): **{summary.false_none_rate:.1%}** of the defect cases; "
+        f"**{summary.audible_false_none_rate:.1%}** without the {summary.silent} silent ones",
+        f"* false defect (a defect-free case called outer or inner): **{summary.false_defect_rate:.1%}**",
+        f"* defect right without the silent cases: **{summary.audible_defect_accuracy:.1%}**",
         f"* scoring wall time: {summary.wall_time_s:.0f} s",
         "",
         "Labels: defect none / outer / inner from the depths; load weight- or external-load-dominant = stationary, "
@@ -295,6 +332,13 @@ def _report(ds, frame, report_dir: str, summary: ScoreSummary, signal: Optional[
         _markdown(summary.confusion_defect),
         "",
         "![defect confusion](confusion_defect.png)",
+        "",
+        "A defect is *silent* when it changed the signal by rounding only: the record minus its defect-free "
+        f"twin has a mean square below {SILENT_DB:g} dB of the twin's (`signature_db` in scores.parquet). It never "
+        "met a loaded ball, e.g. an inner defect on the unloaded side of a load zone that turns with it (an "
+        "unbalance-dominant load), and no method can see it. Without the silent cases:",
+        "",
+        _markdown(summary.confusion_defect_audible),
         "",
         "## Load",
         "",
@@ -314,13 +358,14 @@ def _report(ds, frame, report_dir: str, summary: ScoreSummary, signal: Optional[
     wrong = scored[(scored["correct"] == False) | (scored["status"] == "refused")]  # noqa: E712 -- nullable column
     if len(wrong):
         lines += ["## Wrong or refused cases", "",
-                  "| case | defect | bearing | depth [m] | load | speed [rad/s] | noise [m/s^2] | slip | diagnosis | excess [dB] | reason |",
-                  "|---|---|---|---:|---|---:|---:|---:|---|---:|---|"]
+                  "| case | defect | bearing | depth [m] | load | speed [rad/s] | noise [m/s^2] | slip | diagnosis | excess [dB] | signature [dB] | reason |",
+                  "|---|---|---|---:|---|---:|---:|---:|---|---:|---:|---|"]
         for _, r in wrong.head(60).iterrows():
             diag = f"{r['predicted_defect']} / {r['predicted_load']}"
             lines.append(f"| {r['case_id']} | {r['defect']} | {r['bearing']} | {r['depth']:.3g} | {r['load']} | "
                          f"{r['shaft.speed']:g} | {r['noise.acceleration']:.3g} | {r['bearing.slip']:.3g} | {diag} | "
-                         f"{r['excess_band_energy_db']:.1f} | {r['reason'] or ''} |")
+                         f"{r['excess_band_energy_db']:.1f} | {r['signature_db']:.0f}{' (silent)' if r['silent'] else ''} | "
+                         f"{r['reason'] or ''} |")
         if len(wrong) > 60:
             lines.append(f"\n... and {len(wrong) - 60} more (scores.parquet).")
         lines.append("")
@@ -333,6 +378,12 @@ def _report(ds, frame, report_dir: str, summary: ScoreSummary, signal: Optional[
     with open(os.path.join(report_dir, "report.md"), "w", encoding="utf-8") as f:
         f.write(text)
     return text
+
+
+def _shown_path(path: str) -> str:
+    """``path`` relative to the working directory when it lies below it."""
+    relative = os.path.relpath(path)
+    return path if relative.startswith("..") else relative
 
 
 def _pct(x: float) -> str:
@@ -391,7 +442,8 @@ def score(
         case_id = m["case_id"]
         scenario = ds.scenario(case_id)
         name = signal or default_signal(m["bearing"])
-        jobs.append((case_id, (case_id, ds.case_path(case_id), name, 1.0 / float(scenario["output_interval"]), scenario)))
+        jobs.append((case_id, (case_id, ds.case_path(case_id), name, 1.0 / float(scenario["output_interval"]), scenario,
+                               m["defect"] != "none")))
     results: Dict[str, Dict[str, Any]] = {}
     names = {case_id: args[2] for case_id, args in jobs}
     with cluster.client_for(workers, scheduler) as (client, where):
@@ -425,6 +477,7 @@ def score(
         confusion_load=_confusion(scored, "expected_load", "predicted_load", LOADS),
         wall_time_s=0.0,
     )
+    _rates(summary, scored)
     try:
         for column in ("defect_correct", "load_correct", "correct"):
             frame[column] = frame[column].astype("boolean")
@@ -436,6 +489,23 @@ def score(
     except OSError as e:
         raise ScoreError(f"cannot write the report in {report_dir}: {e.strerror or e}") from None
     return summary
+
+
+def _rates(summary: ScoreSummary, scored) -> None:
+    """Fills the false-"none" and false-defect rates and the figures without
+    the silent cases."""
+    defects = scored[scored["expected_defect"].isin(("outer", "inner"))]
+    healthy = scored[scored["expected_defect"] == "none"]
+    audible = scored[~scored["silent"]]
+    audible_defects = defects[~defects["silent"]]
+    summary.silent = int(defects["silent"].sum())
+    share = lambda part, whole: float(len(part)) / len(whole) if len(whole) else math.nan  # noqa: E731
+    summary.false_none_rate = share(defects[defects["predicted_defect"] == "none"], defects)
+    summary.audible_false_none_rate = share(audible_defects[audible_defects["predicted_defect"] == "none"], audible_defects)
+    summary.false_defect_rate = share(healthy[healthy["predicted_defect"].isin(("outer", "inner"))], healthy)
+    ok = audible["defect_correct"].dropna()
+    summary.audible_defect_accuracy = float(ok.mean()) if len(ok) else math.nan
+    summary.confusion_defect_audible = _confusion(audible, "expected_defect", "predicted_defect", DEFECTS)
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -488,6 +558,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     print(f"{prog}: {summary}")
     print("defect (rows: label, columns: diagnosis):")
     print(summary.confusion_defect.to_string())
+    print(f"false none {summary.false_none_rate:.1%} ({summary.audible_false_none_rate:.1%} without the "
+          f"{summary.silent} silent defects), false defect {summary.false_defect_rate:.1%}")
     print("load:")
     print(summary.confusion_load.to_string())
     return 0

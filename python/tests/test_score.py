@@ -24,6 +24,10 @@ SPEC = {
         {"shaft.speed": [300], "bearing2.outer.depth": [1e-3]},
         {"shaft.speed": [300, 20], "bearing1.outer.depth": [0]},
         {"shaft.speed": [300], "bearing1.outer.depth": [1e-3], "bearing2.inner.depth": [1e-3]},
+        # An inner defect 137 degrees from the centre of a load zone that
+        # turns with it (unbalance 14 x the static load): never loaded.
+        {"shaft.speed": [300], "bearing1.inner.depth": [1e-4], "bearing1.inner.angle": [3.8910206117157093],
+         "unbalance.mass": [0.01962], "unbalance.eccentricity": [0.5], "load.Fy": [-33.240196126763465]},
     ],
     "outputs": ["resonator1.ay", "resonator2.ay"],
 }
@@ -42,7 +46,7 @@ def cluster():
 def dataset(cluster, tmp_path_factory):
     folder = tmp_path_factory.mktemp("score") / "ds"
     summary = sweep.run(SPEC, folder, scheduler=cluster.scheduler_address, progress=False)
-    assert summary.done == 6
+    assert summary.done == 7
     return folder
 
 
@@ -58,24 +62,36 @@ def test_the_scores(scored):
     report, summary = scored
     frame = pd.read_parquet(report / "scores.parquet")
     rows = frame.set_index("case_id")
-    assert list(rows.index) == [f"c00000{i}" for i in range(6)]
-    # c000000 outer b1, c000001 inner b1, c000002 outer b2, c000003 none 300 rad/s, c000004 none 20 rad/s, c000005 several
-    assert list(rows["signal"]) == ["resonator1.ay", "resonator1.ay", "resonator2.ay", "resonator1.ay", "resonator1.ay", "resonator1.ay"]
+    assert list(rows.index) == [f"c00000{i}" for i in range(7)]
+    # c000000 outer b1, c000001 inner b1, c000002 outer b2, c000003 none 300 rad/s, c000004 none 20 rad/s,
+    # c000005 several, c000006 a silent inner defect under a rotating load
+    assert list(rows["signal"]) == ["resonator1.ay", "resonator1.ay", "resonator2.ay"] + ["resonator1.ay"] * 4
     assert list(rows["expected_defect"][:5]) == ["outer", "inner", "outer", "none", "none"]
     assert list(rows["predicted_defect"][:4]) == ["outer", "inner", "outer", "none"]
-    assert set(rows["expected_load"]) == {"stationary"} and list(rows["predicted_load"][:4]) == ["stationary"] * 4
-    assert list(rows["status"]) == ["scored"] * 4 + ["refused", "several"]
+    assert set(rows["expected_load"].iloc[:6]) == {"stationary"} and list(rows["predicted_load"][:4]) == ["stationary"] * 4
+    assert list(rows["status"]) == ["scored"] * 4 + ["refused", "several", "scored"]
+    silent = rows.loc["c000006"]
+    assert silent["expected_defect"] == "inner" and silent["expected_load"] == "rotating"
+    assert silent["predicted_defect"] == "none" and silent["silent"] and silent["signature_db"] < score.SILENT_DB
+    assert (rows["signature_db"].iloc[:3] > -60).all() and rows["signature_db"].iloc[3:5].isna().all()
+    assert not rows["silent"].iloc[:6].any()
+    assert list(rows["grounds"].iloc[:3]) == ["band energy and family lines"] * 3 and pd.isna(rows["grounds"].iloc[3])
     refused = rows.loc["c000004"]
     assert refused["predicted_defect"] == "refused" and not refused["defect_correct"]
     assert "simulate or measure longer" in refused["reason"]
     assert rows.loc["c000000", "excess_band_energy_db"] > 10 and rows.loc["c000003", "excess_band_energy_db"] < 10
     assert 8000 <= rows.loc["c000000", "band_low_hz"] < rows.loc["c000000", "band_high_hz"] <= 25000
     assert rows.loc["c000005", "predicted_defect"] in ("outer", "inner", "none")  # diagnosed, not scored
-    assert (summary.cases, summary.scored, summary.refused, summary.several) == (6, 5, 1, 1)
-    assert summary.defect_accuracy == pytest.approx(4 / 5) and summary.load_accuracy == pytest.approx(4 / 5)
+    assert (summary.cases, summary.scored, summary.refused, summary.several, summary.silent) == (7, 6, 1, 1, 1)
+    assert summary.defect_accuracy == pytest.approx(4 / 6) and summary.audible_defect_accuracy == pytest.approx(4 / 5)
+    # Four defect cases, the silent one called none; two defect-free, neither called a defect.
+    assert summary.false_none_rate == pytest.approx(1 / 4) and summary.audible_false_none_rate == 0.0
+    assert summary.false_defect_rate == 0.0
     defect = summary.confusion_defect
     assert list(defect.columns) == ["none", "outer", "inner", "refused"] and list(defect.index) == ["none", "outer", "inner"]
-    assert defect.loc["none"].tolist() == [1, 0, 0, 1] and defect.loc["outer", "outer"] == 2 and defect.loc["inner", "inner"] == 1
+    assert defect.loc["none"].tolist() == [1, 0, 0, 1] and defect.loc["outer", "outer"] == 2
+    assert defect.loc["inner"].tolist() == [1, 0, 1, 0]
+    assert summary.confusion_defect_audible.loc["inner"].tolist() == [0, 0, 1, 0]
     assert summary.confusion_load.loc["stationary"].tolist() == [4, 0, 1]
 
 
@@ -84,6 +100,7 @@ def test_the_report_and_figures(scored):
     text = (report / "report.md").read_text()
     assert "| label \\ diagnosis | none | outer | inner | refused |" in text
     assert "| none | 1 | 0 | 0 | 1 |" in text and "## Several defects (not scored)" in text
+    assert "false \"none\"" in text and "silent" in text and "(silent)" in text
     assert "one more simulation per case" in text and "c000004" in text
     for png in ("confusion_defect", "confusion_load", "accuracy_speed", "accuracy_depth", "accuracy_noise", "accuracy_slip"):
         assert (report / f"{png}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", png
@@ -95,7 +112,7 @@ def test_a_forced_signal(cluster, dataset, tmp_path):
     import pandas as pd
 
     frame = pd.read_parquet(tmp_path / "scores.parquet")
-    assert set(frame["signal"]) == {"resonator1.ay"} and summary.cases == 6
+    assert set(frame["signal"]) == {"resonator1.ay"} and summary.cases == 7
     with pytest.raises(KeyError, match="rotor.x is not an output of this dataset"):
         score.score(dataset, tmp_path, signal="rotor.x", progress=False)
 
@@ -108,7 +125,8 @@ def run_cli(*args):
 def test_the_command_line(cluster, dataset, tmp_path):
     run = run_cli(dataset, "-o", tmp_path / "r", "--scheduler", cluster.scheduler_address)
     assert run.returncode == 0, run.stderr
-    assert "6 cases diagnosed (1 refused, 1 with several defects apart)" in run.stdout
+    assert "7 cases diagnosed (1 refused, 1 with several defects apart)" in run.stdout
+    assert "false none 25.0% (0.0% without the 1 silent defects), false defect 0.0%" in run.stdout
     assert (tmp_path / "r" / "report.md").exists()
     missing = run_cli(tmp_path / "nothing", "-o", tmp_path / "r2")
     assert missing.returncode == 2 and missing.stderr.strip() == f"bearing_rotor.score: error: {tmp_path / 'nothing'}: no such dataset folder"
