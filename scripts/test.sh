@@ -19,6 +19,10 @@ PATH="$PWD/.venv/bin:$PATH" .venv/bin/maturin build --release --quiet --zig --co
     -i .venv/bin/python -m python/Cargo.toml -o target/wheels
 .venv/bin/python -m pip install -q --disable-pip-version-check --force-reinstall --no-deps target/wheels/bearing_rotor-*.whl
 cargo test --workspace
+# The Python tests compare with the command line that `cargo test` just
+# built (the test profile is optimized); a second, release build of it
+# would cost minutes on a fresh clone.
+export BEARING_ROTOR_CLI="$PWD/target/debug/bearing-rotor"
 # Two runs: each folder has a conftest.py of its own.
 .venv/bin/python -m pytest -q tests/python
 .venv/bin/python -m pytest -q python/tests

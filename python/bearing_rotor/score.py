@@ -523,12 +523,7 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--signal", metavar="NAME",
                         help="the output to diagnose in every case (default: resonator1.ay for bearing 1 or no "
                              "defect, resonator2.ay for a defect on bearing 2)")
-    parser.add_argument("--workers", type=int, metavar="N",
-                        help="worker processes of the local Dask cluster (default: one per core; not with --scheduler)")
-    parser.add_argument("--scheduler", metavar="ADDRESS",
-                        help="a running Dask scheduler (tcp://host:8786) instead of a local cluster; its workers "
-                             "need bearing_rotor and must see DATASET under the same path")
-    parser.add_argument("--no-progress", action="store_true", help="no progress bar (it is shown on a terminal only)")
+    cluster.add_arguments(parser, "DATASET")
     return parser
 
 
@@ -537,10 +532,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
     prog = "bearing_rotor.score"
-    if args.workers is not None and args.scheduler:
-        parser.error("--workers sizes the local cluster; with --scheduler the cluster's own workers run the cases")
-    if args.workers is not None and args.workers < 1:
-        parser.error(f"--workers must be at least 1, got {args.workers}")
+    cluster.check_arguments(parser, args)
     if args.signal is not None and args.signal not in bearing_rotor.OUTPUTS:
         parser.error(f"--signal {args.signal}: not an output (the outputs are {', '.join(bearing_rotor.OUTPUTS)})")
     try:

@@ -501,16 +501,10 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("sweep", metavar="SWEEP.json", help="the sweep file: base scenario, grid, random draws, outputs")
     parser.add_argument("-o", "--output", metavar="DATASET", required=True,
                         help="the dataset folder (created; an existing one of the same sweep is resumed)")
-    parser.add_argument("--workers", type=int, metavar="N",
-                        help="worker processes of the local Dask cluster (default: one per core; "
-                             "not with --scheduler)")
-    parser.add_argument("--scheduler", metavar="ADDRESS",
-                        help="a running Dask scheduler (tcp://host:8786) instead of a local cluster; its "
-                             "workers need bearing_rotor installed and must see DATASET under the same path")
+    cluster.add_arguments(parser, "DATASET")
     parser.add_argument("--dry-run", action="store_true",
                         help="print the case count and an estimate of time and disk (from a short calibration "
                              "run in this process), run nothing")
-    parser.add_argument("--no-progress", action="store_true", help="no progress bar (it is shown on a terminal only)")
     return parser
 
 
@@ -520,10 +514,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
     prog = "bearing_rotor.sweep"
-    if args.workers is not None and args.scheduler:
-        parser.error("--workers sizes the local cluster; with --scheduler the cluster's own workers run the cases")
-    if args.workers is not None and args.workers < 1:
-        parser.error(f"--workers must be at least 1, got {args.workers}")
+    cluster.check_arguments(parser, args)
     try:
         if args.dry_run:
             print(dry_run(args.sweep, args.output, args.workers))

@@ -3,6 +3,7 @@ wheel (scripts/test.sh builds and installs it), against the CLI
 (target/release/bearing-rotor) and the packed FMU (target/fmu)."""
 
 import json
+import os
 import pathlib
 import subprocess
 
@@ -12,7 +13,10 @@ import bearing_rotor
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SCENARIOS = ROOT / "scenarios"
-CLI = ROOT / "target" / "release" / "bearing-rotor"
+#: The command line to compare with: $BEARING_ROTOR_CLI when set (the test
+#: command points it at the binary `cargo test` built), else the release
+#: build, built here if needed.
+CLI = pathlib.Path(os.environ.get("BEARING_ROTOR_CLI", ROOT / "target" / "release" / "bearing-rotor"))
 FMU = ROOT / "target" / "fmu" / "BearingRotor.fmu"
 
 #: The weight-dominant outer-race case, shortened for the comparisons.
@@ -32,9 +36,11 @@ def load_scenario(name):
 @pytest.fixture(scope="session")
 def cli():
     """The command line, built if needed (as tests/python does)."""
-    subprocess.run(
-        ["cargo", "build", "--release", "--quiet", "--bin", "bearing-rotor"], cwd=ROOT, check=True
-    )
+    if "BEARING_ROTOR_CLI" not in os.environ:
+        subprocess.run(
+            ["cargo", "build", "--release", "--quiet", "--bin", "bearing-rotor"], cwd=ROOT, check=True
+        )
+    assert CLI.is_file(), f"{CLI} is missing"
     return str(CLI)
 
 
@@ -82,3 +88,16 @@ def failing_scenario():
         "output_interval": 1e-3,
         "inputs": {"time": [0.0, 0.004, 0.005], "load.Fy": [0.0, 0.0, -1e300]},
     }
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    """A real Dask LocalCluster of 2 worker processes, one per test module
+    that asks for it."""
+    import logging
+
+    from distributed import LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
+                      silence_logs=logging.ERROR) as local:
+        yield local

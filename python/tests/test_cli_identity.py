@@ -32,19 +32,14 @@ def test_every_column_equals_the_cli_csv_bit_for_bit(cli, weight_outer_short_fil
 
 
 def test_every_column_equals_the_cli_parquet_bit_for_bit(cli, weight_outer_short_file, weight_outer_short_result, tmp_path):
-    pq = pytest.importorskip("pyarrow.parquet")
+    import pyarrow.parquet as pq
+
     out = tmp_path / "cli.parquet"
     run = subprocess.run(
         [cli, "simulate", str(weight_outer_short_file), "-o", str(out)], capture_output=True, text=True
     )
     assert run.returncode == 0, run.stderr
-    # Parquet output of the CLI is being added; a CLI without it writes
-    # its CSV under the .parquet name.
-    if out.read_bytes()[:4] != b"PAR1":
-        pytest.skip(
-            "the CLI does not write Parquet yet (`bearing-rotor simulate -o x.parquet` "
-            "wrote CSV); the CSV comparison covers the values"
-        )
+    assert out.read_bytes()[:4] == b"PAR1"  # .parquet: Parquet, not CSV under that name
     table = pq.read_table(out)
     result = weight_outer_short_result
     assert table.column_names == ["time", *result.outputs]

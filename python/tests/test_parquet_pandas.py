@@ -12,7 +12,8 @@ from conftest import bits
 
 
 def test_pyarrow_reads_to_parquet_exactly_with_the_metadata(weight_outer_short_result, tmp_path):
-    pq = pytest.importorskip("pyarrow.parquet")
+    import pyarrow.parquet as pq
+
     result = weight_outer_short_result
     path = tmp_path / "result.parquet"
     result.to_parquet(path)
@@ -31,7 +32,8 @@ def test_pyarrow_reads_to_parquet_exactly_with_the_metadata(weight_outer_short_r
 
 
 def test_to_parquet_of_chosen_outputs_and_a_path_string(tmp_path):
-    pq = pytest.importorskip("pyarrow.parquet")
+    import pyarrow.parquet as pq
+
     scenario = {"stop_time": 0.01, "output_interval": 1e-4}
     result = bearing_rotor.simulate(scenario, outputs=["rotor.y", "resonator1.ay"])
     path = str(tmp_path / "two.parquet")
@@ -46,7 +48,6 @@ def test_to_parquet_into_a_missing_folder_is_an_oserror(weight_outer_short_resul
 
 
 def test_to_pandas(weight_outer_short_result):
-    pytest.importorskip("pandas")
     result = weight_outer_short_result
     frame = result.to_pandas()
     assert list(frame.columns) == ["time", *result.outputs]

@@ -3,7 +3,6 @@ labels against the diagnosis, the signal of the defective bearing, refused
 and several-defect cases, the report and its figures, the command line."""
 
 import json
-import logging
 import subprocess
 import sys
 
@@ -31,15 +30,6 @@ SPEC = {
     ],
     "outputs": ["resonator1.ay", "resonator2.ay"],
 }
-
-
-@pytest.fixture(scope="module")
-def cluster():
-    from distributed import LocalCluster
-
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
-                      silence_logs=logging.ERROR) as local:
-        yield local
 
 
 @pytest.fixture(scope="module")

@@ -5,7 +5,6 @@ folders, and reading the dataset back (bearing_rotor.dataset, pyarrow,
 dask.dataframe)."""
 
 import json
-import logging
 import os
 import subprocess
 import sys
@@ -35,15 +34,6 @@ FAILING = {
     "grid": {"bearing.ballDiameter": [0.0072, 0.05], "load.Fy": [0, -1e300], "shaft.speed": [20, 40]},
     "outputs": OUTPUTS,
 }
-
-
-@pytest.fixture(scope="module")
-def cluster():
-    from distributed import LocalCluster
-
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
-                      silence_logs=logging.ERROR) as local:
-        yield local
 
 
 @pytest.fixture(scope="module")

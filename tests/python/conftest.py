@@ -3,6 +3,7 @@ native reference run (the CLI `bearing-rotor simulate`, i.e. the same Rust
 library without the FMI layer)."""
 
 import json
+import os
 import pathlib
 import subprocess
 
@@ -11,7 +12,10 @@ import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU = ROOT / "target" / "fmu" / "BearingRotor.fmu"
-CLI = ROOT / "target" / "release" / "bearing-rotor"
+#: The command line to compare with: $BEARING_ROTOR_CLI when set (the test
+#: command points it at the binary `cargo test` built), else the release
+#: build, built here if needed.
+CLI = pathlib.Path(os.environ.get("BEARING_ROTOR_CLI", ROOT / "target" / "release" / "bearing-rotor"))
 
 #: The weight-dominant case of docs/MODEL.md, shortened to 0.5 s.
 WEIGHT_OUTER_STOP_TIME = 0.5
@@ -36,11 +40,13 @@ def weight_outer():
 @pytest.fixture(scope="session")
 def native_run(weight_outer, tmp_path_factory):
     """The native CLI's CSV of the scenario as a numpy record array."""
-    subprocess.run(
-        ["cargo", "build", "--release", "--quiet", "--bin", "bearing-rotor"],
-        cwd=ROOT,
-        check=True,
-    )
+    if "BEARING_ROTOR_CLI" not in os.environ:
+        subprocess.run(
+            ["cargo", "build", "--release", "--quiet", "--bin", "bearing-rotor"],
+            cwd=ROOT,
+            check=True,
+        )
+    assert CLI.is_file(), f"{CLI} is missing"
     directory = tmp_path_factory.mktemp("native")
     scenario_file = directory / "weight_outer.json"
     scenario_file.write_text(json.dumps(weight_outer))

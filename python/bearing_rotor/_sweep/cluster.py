@@ -166,3 +166,24 @@ def run_tasks(
         if not completed and inflight:
             with contextlib.suppress(Exception):
                 client.cancel([f for *_, f in inflight.values()])
+
+
+def add_arguments(parser: Any, folder: str) -> None:
+    """The options of a command that runs on a cluster: ``--workers``,
+    ``--scheduler`` (whose workers must see ``folder``), ``--no-progress``."""
+    parser.add_argument("--workers", type=int, metavar="N",
+                        help="worker processes of the local Dask cluster (default: one per core; "
+                             "not with --scheduler)")
+    parser.add_argument("--scheduler", metavar="ADDRESS",
+                        help="a running Dask scheduler (tcp://host:8786) instead of a local cluster; its "
+                             f"workers need bearing_rotor installed and must see {folder} under the same path")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar (it is shown on a terminal only)")
+
+
+def check_arguments(parser: Any, args: Any) -> None:
+    """Refuses ``--workers`` with ``--scheduler`` and a worker count below 1
+    (``parser.error``: exit status 2)."""
+    if args.workers is not None and args.scheduler:
+        parser.error("--workers sizes the local cluster; with --scheduler the cluster's own workers run the cases")
+    if args.workers is not None and args.workers < 1:
+        parser.error(f"--workers must be at least 1, got {args.workers}")

@@ -19,7 +19,7 @@ from __future__ import annotations
 import datetime
 import json
 import os
-from typing import Any, Dict, List, Mapping, Optional, Sequence
+from typing import Callable, Any, Dict, List, Mapping, Optional, Sequence
 
 import bearing_rotor
 
@@ -113,16 +113,7 @@ def write(path: str, rows: Sequence[Mapping[str, Any]], sha256: str) -> None:
     ordered = sorted(rows, key=lambda r: r["case_id"])
     arrays = [pa.array([r[f.name] for r in ordered], type=f.type) for f in schema]
     table = pa.Table.from_arrays(arrays, schema=schema)
-    partial = path + ".partial"
-    try:
-        pq.write_table(table, partial)
-        os.replace(partial, path)
-    except BaseException:
-        try:
-            os.remove(partial)
-        except OSError:
-            pass
-        raise
+    _write_then_rename(path, lambda partial: pq.write_table(table, partial))
 
 
 def read(path: str):
@@ -161,11 +152,21 @@ def dataset_info(spec: Spec) -> Dict[str, Any]:
 
 def write_json(path: str, content: Mapping[str, Any]) -> None:
     """Writes JSON to ``path + ".partial"`` and renames it."""
-    partial = path + ".partial"
-    try:
+
+    def dump(partial: str) -> None:
         with open(partial, "w", encoding="utf-8") as f:
             json.dump(content, f, indent=2, ensure_ascii=False, allow_nan=False)
             f.write("\n")
+
+    _write_then_rename(path, dump)
+
+
+def _write_then_rename(path: str, write: Callable[[str], None]) -> None:
+    """``write(path + ".partial")``, then renames it to ``path``, so a reader
+    never sees half a file; the partial file is removed if writing fails."""
+    partial = path + ".partial"
+    try:
+        write(partial)
         os.replace(partial, path)
     except BaseException:
         try:
