@@ -53,10 +53,13 @@ impl Default for Settings {
 }
 
 /// What the band energy was compared with.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Baseline {
-    /// The same scenario simulated without defects.
-    SimulatedTwin,
+    /// The same scenario simulated without defects. `difference_ratio`:
+    /// the rms of the record minus this twin over the twin's rms, after the
+    /// start-up drop — how much the defect changed the signal (0 when it
+    /// never met a loaded ball, so that nothing can show it).
+    SimulatedTwin { difference_ratio: f64 },
     /// A record of the healthy machine the caller gave.
     Given,
     /// Nothing: the decision rests on the envelope evidence alone.
@@ -64,12 +67,30 @@ pub enum Baseline {
 }
 
 impl Baseline {
+    /// [`Baseline::Given`] when the caller gave a baseline record, else
+    /// [`Baseline::None`].
+    pub fn given_or_none(baseline: Option<&Record>) -> Baseline {
+        if baseline.is_some() {
+            Baseline::Given
+        } else {
+            Baseline::None
+        }
+    }
+
     /// The baseline in words, for the reports.
     pub fn describe(self) -> &'static str {
         match self {
-            Baseline::SimulatedTwin => "a defect-free simulation of the same scenario",
+            Baseline::SimulatedTwin { .. } => "a defect-free simulation of the same scenario",
             Baseline::Given => "the given healthy record (--baseline)",
             Baseline::None => "none: the decision rests on the envelope evidence alone",
+        }
+    }
+
+    /// The twin's `difference_ratio`, if the baseline is the simulated twin.
+    pub fn twin_difference_ratio(self) -> Option<f64> {
+        match self {
+            Baseline::SimulatedTwin { difference_ratio } => Some(difference_ratio),
+            _ => None,
         }
     }
 }
@@ -260,11 +281,7 @@ pub fn analyse_skipping(
     Ok(Analysis {
         frequencies: *frequencies,
         skipped: skip,
-        baseline: if baseline.is_some() {
-            Baseline::Given
-        } else {
-            Baseline::None
-        },
+        baseline: Baseline::given_or_none(baseline),
         sample_rate_hz: fs,
         start_time_s: analysed.start_time_s,
         duration_s: analysed.duration_s(),

@@ -179,11 +179,7 @@ pub fn analyse_orders_skipping(
     Ok(OrderAnalysis {
         orders,
         skipped: skip,
-        baseline: if baseline.is_some() {
-            Baseline::Given
-        } else {
-            Baseline::None
-        },
+        baseline: Baseline::given_or_none(baseline),
         sample_rate_hz: fs,
         start_time_s: analysed.start_time_s,
         duration_s: analysed.duration_s(),

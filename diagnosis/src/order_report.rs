@@ -70,6 +70,7 @@ pub fn orders_json(a: &OrderAnalysis, signal: &str) -> Value {
             "skipped_s": a.skipped.seconds,
             "skipped_because": a.skipped.describe(),
             "baseline": a.baseline.describe(),
+            "twin_difference_ratio": a.baseline.twin_difference_ratio(),
             "duration_s": a.duration_s,
             "sample_rate_hz": a.sample_rate_hz,
             "shaft_hz_min": a.shaft_hz_range.0,

@@ -89,6 +89,7 @@ pub fn diagnosis_json(analysis: &Analysis, signal: &str) -> Value {
             "skipped_s": analysis.skipped.seconds,
             "skipped_because": analysis.skipped.describe(),
             "baseline": analysis.baseline.describe(),
+            "twin_difference_ratio": analysis.baseline.twin_difference_ratio(),
             "duration_s": analysis.duration_s,
             "sample_rate_hz": analysis.sample_rate_hz,
             "resolution_hz": analysis.spectrum.resolution_hz,

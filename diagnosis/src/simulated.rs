@@ -4,6 +4,8 @@
 //! same scenario with every defect depth set to 0, on the record's time
 //! grid.
 
+use std::borrow::Cow;
+
 use bearing_rotor::model::{BearingGeometry, FaultFrequencies};
 use bearing_rotor::variables::{self, Causality};
 use bearing_rotor_scenario::Scenario;
@@ -143,6 +145,48 @@ pub fn scenario_skip(scenario: &Scenario, settings: &Settings) -> Skip {
     }
 }
 
+/// The baseline to compare `record` with: `given` (borrowed), or
+/// `scenario`'s defect-free twin simulated on the record's grid (owned).
+fn baseline_or_twin<'a>(
+    scenario: &Scenario,
+    record: &Record,
+    given: Option<&'a Record>,
+    signal: &str,
+) -> Result<Cow<'a, Record>, String> {
+    Ok(match given {
+        Some(b) => Cow::Borrowed(b),
+        None => Cow::Owned(simulate_baseline(scenario, record, signal)?),
+    })
+}
+
+/// The rms of `record` − `twin` over the rms of `twin`, both without their
+/// first `skip_s` seconds (0 when they are equal, also for a silent twin).
+pub fn twin_difference_ratio(record: &Record, twin: &Record, skip_s: f64) -> f64 {
+    let (x, y) = (record.without_first(skip_s), twin.without_first(skip_s));
+    let (difference, reference) = x
+        .samples
+        .iter()
+        .zip(&y.samples)
+        .fold((0.0, 0.0), |(d, r), (a, b)| {
+            (d + (a - b) * (a - b), r + b * b)
+        });
+    if difference == 0.0 {
+        0.0
+    } else {
+        (difference / reference).sqrt()
+    }
+}
+
+/// What [`baseline_or_twin`] chose, as the report says it.
+fn source(record: &Record, baseline: Cow<'_, Record>, skip: &Skip) -> Baseline {
+    match baseline {
+        Cow::Owned(twin) => Baseline::SimulatedTwin {
+            difference_ratio: twin_difference_ratio(record, &twin, skip.seconds),
+        },
+        Cow::Borrowed(_) => Baseline::Given,
+    }
+}
+
 /// Diagnoses `record` (output `signal` of `scenario`'s machine) against a
 /// simulated defect-free baseline, or against `baseline` when given. The
 /// start-up transient is dropped unless `settings` say otherwise
@@ -155,18 +199,11 @@ pub fn diagnose_record(
     signal: &str,
 ) -> Result<Analysis, String> {
     let frequencies = scenario_frequencies(scenario)?;
-    let simulated;
-    let (baseline, source) = match baseline {
-        Some(b) => (b, Baseline::Given),
-        None => {
-            simulated = simulate_baseline(scenario, record, signal)?;
-            (&simulated, Baseline::SimulatedTwin)
-        }
-    };
+    let baseline = baseline_or_twin(scenario, record, baseline, signal)?;
     let skip = scenario_skip(scenario, settings);
-    let mut analysis = analyse_skipping(record, Some(baseline), &frequencies, settings, skip)
+    let mut analysis = analyse_skipping(record, Some(&baseline), &frequencies, settings, skip)
         .map_err(|e| e.to_string())?;
-    analysis.baseline = source;
+    analysis.baseline = source(record, baseline, &skip);
     Ok(analysis)
 }
 
@@ -181,18 +218,11 @@ pub fn diagnose_orders(
     signal: &str,
 ) -> Result<OrderAnalysis, String> {
     let geometry = scenario_geometry(scenario)?;
-    let simulated;
-    let (baseline, source) = match baseline {
-        Some(b) => (b, Baseline::Given),
-        None => {
-            simulated = simulate_baseline(scenario, record, signal)?;
-            (&simulated, Baseline::SimulatedTwin)
-        }
-    };
+    let baseline = baseline_or_twin(scenario, record, baseline, signal)?;
     let skip = scenario_skip(scenario, settings);
     let mut analysis =
-        analyse_orders_skipping(record, angle, Some(baseline), &geometry, settings, skip)
+        analyse_orders_skipping(record, angle, Some(&baseline), &geometry, settings, skip)
             .map_err(|e| e.to_string())?;
-    analysis.baseline = source;
+    analysis.baseline = source(record, baseline, &skip);
     Ok(analysis)
 }

@@ -36,6 +36,8 @@ fn a_defect_drowned_in_noise_is_shown_by_its_lines() {
     assert!(lines_db > MIN_LINE_EXCESS_DB + 10.0, "{lines_db} dB");
     assert_eq!(a.decision.defect, Defect::Inner, "{e:?}");
     assert_eq!(a.decision.grounds, Some(Grounds::Lines));
+    // The defect changed the signal well beyond rounding.
+    assert!(a.baseline.twin_difference_ratio().unwrap() > 1e-3);
     assert_eq!(a.decision.load, Some(Load::Stationary), "{e:?}");
 }
 
@@ -76,6 +78,10 @@ fn a_defect_no_loaded_ball_meets_is_none() {
         "the defect changed the signal by {:.1} dB",
         10.0 * (difference / reference).log10()
     );
+    // The report measures the same against its own twin (dropping its
+    // start-up transient, 0.114 s here).
+    let ratio = a.baseline.twin_difference_ratio().unwrap();
+    assert!(ratio < 3.2e-5, "{ratio}");
 }
 
 #[test]

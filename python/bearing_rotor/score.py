@@ -75,7 +75,7 @@ CONTEXT = ("defect", "bearing", "depth", "load", "unbalance_ratio", "shaft.speed
 
 
 #: A defect whose signature (the mean square of the record minus its
-#: defect-free twin, over the twin's, :func:`bearing_rotor._sweep.tasks.defect_signature_db`)
+#: defect-free twin, over the twin's, :func:`bearing_rotor._sweep.tasks.signature_db`)
 #: is below this [dB] changed the signal by rounding only: it never met a
 #: loaded ball (e.g. an inner defect on the unloaded side of a load zone
 #: that turns with it), so no method can see it. On sweeps/diagnosis.json

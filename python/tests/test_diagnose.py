@@ -63,6 +63,9 @@ def test_a_given_baseline_band_and_a_list(weight_outer):
     # words saying where the baseline came from.
     assert simulated["analysed"].pop("baseline") == "a defect-free simulation of the same scenario"
     assert given["analysed"].pop("baseline") == "the given healthy record (--baseline)"
+    # Only the twin is compared sample by sample: how much the defect changed the signal.
+    assert given["analysed"].pop("twin_difference_ratio") is None
+    assert simulated["analysed"].pop("twin_difference_ratio") > 0.1
     assert given == simulated
     banded = bearing_rotor.diagnose(list(signal), rate, scenario=weight_outer.scenario, band=(10000.0, 18000.0))
     assert banded["band"]["low_hz"] == 10000.0 and banded["band"]["high_hz"] == 18000.0

@@ -73,35 +73,23 @@ def run_case(case_id: str, scenario: Dict[str, Any], outputs: List[str], path: s
     return out
 
 
-#: The defect depth parameters, 0 in the defect-free twin of a case.
-DEPTHS = ("bearing1.outer.depth", "bearing1.inner.depth", "bearing2.outer.depth", "bearing2.inner.depth")
-
-
-def defect_signature_db(record: Any, twin: Any, skip: int) -> float:
-    """10 log10 of the mean square of ``record - twin`` over that of
-    ``twin``, both after their first ``skip`` samples [dB]: how much the
-    defect changed the signal. Below about -90 dB the two differ by
-    rounding only: the defect never met a loaded ball."""
-    import numpy as np
-
-    x = np.asarray(record, dtype=float)[skip:]
-    y = np.asarray(twin, dtype=float)[skip:]
-    n = min(len(x), len(y))
-    difference = float(np.mean((x[:n] - y[:n]) ** 2))
-    reference = float(np.mean(y[:n] ** 2))
-    if difference == 0.0:
-        return -math.inf
-    return 10.0 * math.log10(difference / reference) if reference > 0 else math.inf
+def signature_db(report: Dict[str, Any]) -> float:
+    """How much the defect changed the signal [dB]: 20 log10 of the
+    diagnosis report's ``twin_difference_ratio`` (the rms of the record
+    minus its simulated defect-free twin over the twin's rms), -inf when
+    they are equal. Below about -90 dB the two differ by rounding only: the
+    defect never met a loaded ball."""
+    ratio = float(report["analysed"]["twin_difference_ratio"])
+    return 20.0 * math.log10(ratio) if ratio > 0.0 else -math.inf
 
 
 def score_case(case_id: str, path: str, signal: str, sample_rate: float, scenario: Dict[str, Any],
                has_defect: bool = False) -> Dict[str, Any]:
     """Diagnoses one case: reads ``signal`` from its Parquet file and runs
     :func:`bearing_rotor.diagnose` with the case's scenario (which simulates
-    the defect-free baseline of the same length: one more simulation).
-    For a case with a defect (``has_defect``), also simulates that defect-free twin here and
-    measures how much the defect changed the signal
-    (:func:`defect_signature_db`, ``signature_db``).
+    the defect-free twin of the same length: one more simulation). For a
+    case with a defect (``has_defect``) the report's comparison with that
+    twin gives ``signature_db`` (:func:`signature_db`).
 
     Returns ``{"case_id", "status": "scored", "report": {...}, "signature_db"}``,
     or status ``refused`` with ``reason`` when the diagnosis raises (a record
@@ -119,11 +107,7 @@ def score_case(case_id: str, path: str, signal: str, sample_rate: float, scenari
         out["report"] = bearing_rotor.diagnose(samples, sample_rate, scenario=scenario, signal_name=signal)
         out["status"] = "scored"
         if has_defect:
-            parameters = scenario.get("parameters", {})
-            twin = {**scenario, "parameters": {**parameters, **{name: 0.0 for name in DEPTHS}}}
-            healthy = bearing_rotor.simulate(twin, outputs=[signal])[signal]
-            skip = int(round(out["report"]["analysed"]["skipped_s"] * sample_rate))
-            out["signature_db"] = defect_signature_db(samples, healthy, skip)
+            out["signature_db"] = signature_db(out["report"])
     except (KeyError, TypeError, ValueError, OSError, bearing_rotor.SimulationError) as e:
         out["reason"] = _message(e)
     out["score_time_s"] = time.perf_counter() - start
