@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use bearing_rotor::variables;
-use bearing_rotor_scenario::results::parquet_file;
+use bearing_rotor_scenario::results::{self, parquet_file};
 use bearing_rotor_scenario::Scenario;
 
 fn binary() -> &'static str {
@@ -182,7 +182,7 @@ fn parquet_holds_the_library_run_and_its_scenario() {
     );
     assert!(!dir.join("short.parquet.partial").exists());
     let names: Vec<&str> = variables::outputs().map(|v| v.name).collect();
-    let file = parquet_file::read_file(&parquet_path, &names).unwrap();
+    let file = results::read_file(&parquet_path, &names).unwrap();
     let scenario = Scenario::parse(text).unwrap();
     let (mut time, mut columns) = (Vec::new(), vec![Vec::new(); names.len()]);
     scenario

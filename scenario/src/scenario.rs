@@ -11,7 +11,7 @@
 
 use std::collections::BTreeMap;
 
-use bearing_rotor::variables::{self as var, Causality, ValueType};
+use bearing_rotor::variables::{self as var, Causality, ValueType, Variable};
 use bearing_rotor::{SimError, Simulation};
 
 use crate::error::{ScenarioError, ScenarioErrorKind};
@@ -137,6 +137,17 @@ impl Scenario {
     }
 }
 
+/// The variable `name` of the table; an unknown one is refused at `field`.
+fn variable_named(name: &str, field: &str) -> Result<&'static Variable, ScenarioError> {
+    var::by_name(name).ok_or_else(|| {
+        field_error(
+            ScenarioErrorKind::UnknownName,
+            field,
+            "unknown variable name",
+        )
+    })
+}
+
 /// Checks each parameter against the variable table (name, settable, type,
 /// range), then all of them together as a model.
 fn check_parameters(
@@ -146,13 +157,7 @@ fn check_parameters(
     let mut probe = Simulation::new();
     for (name, &value) in values {
         let field = format!("parameters.{name}");
-        let variable = var::by_name(name).ok_or_else(|| {
-            field_error(
-                ScenarioErrorKind::UnknownName,
-                &field,
-                "unknown variable name",
-            )
-        })?;
+        let variable = variable_named(name, &field)?;
         if variable.causality == Causality::Output {
             return Err(field_error(
                 ScenarioErrorKind::InvalidValue,
@@ -212,13 +217,7 @@ fn check_inputs(columns: &BTreeMap<String, Vec<f64>>) -> Result<InputTable, Scen
             continue;
         }
         let field = format!("inputs.{name}");
-        let variable = var::by_name(name).ok_or_else(|| {
-            field_error(
-                ScenarioErrorKind::UnknownName,
-                &field,
-                "unknown variable name",
-            )
-        })?;
+        let variable = variable_named(name, &field)?;
         if variable.causality != Causality::Input {
             return Err(field_error(
                 ScenarioErrorKind::InvalidValue,

@@ -143,11 +143,6 @@ pub fn read_columns_timed(
     })
 }
 
-/// Reads columns from a CSV file (see [`read_columns`]).
-pub fn read_file(path: &std::path::Path, wanted: &[&str]) -> Result<ResultColumns, String> {
-    read_file_timed(path, None, wanted)
-}
-
 /// Reads columns from a CSV file with the time in `time_column` (see
 /// [`read_columns_timed`]).
 pub fn read_file_timed(

@@ -143,15 +143,10 @@ pub fn write_columns(
     writer.finish()
 }
 
-/// Reads the `time` column and the columns named in `wanted` from a
+/// Reads the time column (`time_column`, or `time`; a file without it is
+/// refused naming its columns) and the columns named in `wanted` from a
 /// Parquet result file (any file whose columns are float64). The values
 /// are exact, so the time quantum is 0.
-pub fn read_file(path: &Path, wanted: &[&str]) -> Result<ResultColumns, String> {
-    read_file_timed(path, None, wanted)
-}
-
-/// [`read_file`] with the time in the column named `time_column` (when
-/// given; a file without it is refused naming its columns).
 pub fn read_file_timed(
     path: &Path,
     time_column: Option<&str>,
@@ -257,12 +252,12 @@ mod tests {
             .collect();
         let metadata = vec![("bearing_rotor.guid".to_string(), "{abc}".to_string())];
         write_columns(&path, &["a", "b"], &time, &[&a, &b], &metadata).unwrap();
-        let back = read_file(&path, &["b", "a"]).unwrap();
+        let back = read_file_timed(&path, None, &["b", "a"]).unwrap();
         assert_eq!(back.time, time);
         assert_eq!(back.columns, vec![b, a]);
         assert!(back.time_quantum.iter().all(|&q| q == 0.0));
         assert_eq!(read_metadata(&path).unwrap(), metadata);
-        let e = read_file(&path, &["c"]).unwrap_err();
+        let e = read_file_timed(&path, None, &["c"]).unwrap_err();
         assert!(
             e.contains("no column 'c'") && e.contains("time, a, b"),
             "{e}"
