@@ -16,7 +16,7 @@ cargo run --release -p fmu-pack
 # interpreter.
 rm -f target/wheels/bearing_rotor-*.whl
 PATH="$PWD/.venv/bin:$PATH" .venv/bin/maturin build --release --quiet --zig --compatibility manylinux2014 \
-    -i .venv/bin/python -m python/Cargo.toml -o target/wheels
+    -i .venv/bin/python -m crates/bearing-rotor-python/Cargo.toml -o target/wheels
 .venv/bin/python -m pip install -q --disable-pip-version-check --force-reinstall --no-deps target/wheels/bearing_rotor-*.whl
 cargo test --workspace
 # The Python tests compare with the command line that `cargo test` just
@@ -25,4 +25,4 @@ cargo test --workspace
 export BEARING_ROTOR_CLI="$PWD/target/debug/bearing-rotor"
 # Two runs: each folder has a conftest.py of its own.
 .venv/bin/python -m pytest -q tests/python
-.venv/bin/python -m pytest -q python/tests
+.venv/bin/python -m pytest -q crates/bearing-rotor-python/tests

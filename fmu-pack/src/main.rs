@@ -5,7 +5,7 @@
 //! `target/fmu/BearingRotor.fmu` and `target/fmu/Drivetrain.fmu`, reopens and checks them, writes the run-up
 //! example's `examples/runup/SystemStructure.ssd` and packs it with both
 //! FMUs into `target/fmu/RunUp.ssp`, and prints the paths. With `--write-docs` it also refreshes `docs/VARIABLES.md` and
-//! `drivetrain/VARIABLES.md` from the variable tables.
+//! `crates/drivetrain/VARIABLES.md` from the variable tables.
 //!
 //! Everything an archive holds besides the library comes from the model
 //! crate's `generated` module, i.e. from its build script (`fmu-build`).
@@ -86,7 +86,7 @@ fn run(write_docs: bool) -> Result<Vec<PathBuf>, String> {
     if write_docs {
         write_doc(
             &root,
-            "drivetrain/VARIABLES.md",
+            "crates/drivetrain/VARIABLES.md",
             drivetrain::generated::VARIABLES_MARKDOWN,
         )?;
         write_doc(&root, "docs/VARIABLES.md", generated::VARIABLES_MARKDOWN)?;

@@ -1,0 +1,52 @@
+//! Benchmark: diagnosing 10 s of 50 kHz data (the target: well under a
+//! second). Simulates case 1 of docs/MODEL.md for 10.5 s once (the first 0.5 s are
+//! the dropped transient, so 10 s are analysed) and its defect-free
+//! baseline, then times `diagnosis::analyse` — kurtogram, band-pass,
+//! envelope, spectrum, lines, decision — over several runs.
+//!
+//! Run with `cargo bench --bench diagnose`.
+
+use std::time::Instant;
+
+use bearing_rotor_diagnosis::simulated::scenario_frequencies;
+use bearing_rotor_diagnosis::simulated::{defect_free, simulate_signal};
+use bearing_rotor_diagnosis::{analyse, Settings};
+use bearing_rotor_scenario::Scenario;
+
+fn main() {
+    let mut scenario = Scenario::parse(include_str!("../../../scenarios/weight_outer.json")).unwrap();
+    scenario.stop_time = 10.5;
+    let started = Instant::now();
+    let record = simulate_signal(&scenario, "resonator1.ay").unwrap();
+    let baseline =
+        simulate_signal(&defect_free(&scenario, 50_000.0, 10.5), "resonator1.ay").unwrap();
+    println!(
+        "simulated 2 x {:.1} s at {:.0} Hz in {:.2} s (not part of the figure)",
+        record.duration_s(),
+        record.sample_rate_hz,
+        started.elapsed().as_secs_f64()
+    );
+    let frequencies = scenario_frequencies(&scenario).unwrap();
+    // The first 0.5 s dropped: 10 s analysed.
+    let settings = Settings {
+        skip_s: Some(0.5),
+        ..Settings::default()
+    };
+    let mut times = Vec::new();
+    let mut analysed_s = 0.0;
+    for _ in 0..7 {
+        let t = Instant::now();
+        let analysis = analyse(&record, Some(&baseline), &frequencies, &settings).unwrap();
+        times.push(t.elapsed().as_secs_f64());
+        assert_eq!(analysis.decision.defect.name(), "outer");
+        analysed_s = analysis.duration_s;
+    }
+    times.sort_by(f64::total_cmp);
+    println!(
+        "diagnose 10 s of 50 kHz data ({analysed_s:.3} s analysed): median {:.0} ms, min {:.0} ms, max {:.0} ms over {} runs",
+        1e3 * times[times.len() / 2],
+        1e3 * times[0],
+        1e3 * times[times.len() - 1],
+        times.len()
+    );
+}

@@ -1,0 +1,14 @@
+//! The artefacts `build.rs` generates from the variable table, as text, so
+//! that `fmu-pack` and the tests use exactly what the build produced.
+
+include!(concat!(env!("OUT_DIR"), "/guid.rs"));
+
+/// The FMU's `modelDescription.xml`.
+pub const MODEL_DESCRIPTION_XML: &str =
+    include_str!(concat!(env!("OUT_DIR"), "/modelDescription.xml"));
+
+/// The FMU's `documentation/index.html`.
+pub const DOCUMENTATION_HTML: &str = include_str!(concat!(env!("OUT_DIR"), "/index.html"));
+
+/// The variable table for people (`crates/drivetrain/VARIABLES.md`).
+pub const VARIABLES_MARKDOWN: &str = include_str!(concat!(env!("OUT_DIR"), "/VARIABLES.md"));
