@@ -5,7 +5,7 @@
 //! `fmu-pack` takes them from the library instead of running a second
 //! generator.
 
-use fmu_build::{DefaultExperiment, FieldAccess, ModelExchange, Settings};
+use fmu_build::{DefaultExperiment, FieldAccess, ModelExchange, Settings, Table};
 
 // The state layout and the structure of Eq. 4, shared with the model.
 #[allow(dead_code)]
@@ -15,22 +15,36 @@ mod state_layout;
 #[path = "src/model/structure.rs"]
 mod structure;
 
+const TABLE: &str = "modelDescription/variables.json";
+
 /// The inputs in the order of `structure`'s input bits.
 const INPUTS: [&str; 3] = ["shaft.speed", "load.Fx", "load.Fy"];
 
+/// The table's state names by state-vector index (the rows' `"state": k`).
+fn state_names() -> Vec<String> {
+    let json = std::fs::read_to_string(TABLE).unwrap_or_else(|e| panic!("read {TABLE}: {e}"));
+    let table = Table::parse(&json);
+    assert_eq!(
+        table.state_count(),
+        state_layout::STATE_COUNT,
+        "{TABLE} must name every state of src/model/state_layout.rs"
+    );
+    (0..table.state_count())
+        .map(|k| table.rows[table.state_index(k) - 1].name.clone())
+        .collect()
+}
+
 /// The knowns an output or a `der(x)` depends on, by name (`model::structure`).
 fn dependencies(name: &str) -> Option<Vec<String>> {
+    let states = state_names();
     let d = match name.strip_prefix("der(").and_then(|n| n.strip_suffix(')')) {
         Some(state) => {
-            let k = state_layout::STATE_NAMES.iter().position(|&s| s == state)?;
+            let k = states.iter().position(|s| s == state)?;
             structure::derivative(k)
         }
         None => structure::output(name)?,
     };
-    let mut knowns: Vec<String> = d
-        .state_indices()
-        .map(|k| state_layout::STATE_NAMES[k].to_string())
-        .collect();
+    let mut knowns: Vec<String> = d.state_indices().map(|k| states[k].clone()).collect();
     for (m, input) in INPUTS.iter().enumerate() {
         if d.inputs & (1 << m) != 0 {
             knowns.push(input.to_string());
@@ -43,7 +57,7 @@ fn main() {
     println!("cargo:rerun-if-changed=src/model/state_layout.rs");
     println!("cargo:rerun-if-changed=src/model/structure.rs");
     fmu_build::generate(
-        "modelDescription/variables.json",
+        TABLE,
         &Settings {
             // 1 s at the 50 kHz output rate of the paper's figures.
             default_experiment: DefaultExperiment {

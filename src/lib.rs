@@ -16,6 +16,11 @@
 //! `modelDescription/variables.json`; [`variables`] and [`generated`] come
 //! from it.
 
+// Until the FMU's tests leave this package, its tests use `unsafe` (they
+// dlopen the packed library), so the workspace's `unsafe_code = "forbid"`
+// is set on the library alone.
+#![forbid(unsafe_code)]
+
 pub mod fmi_model;
 pub mod generated;
 pub mod model;

@@ -5,7 +5,8 @@
 use std::str::FromStr;
 
 use bearing_rotor::generated::{GUID, MODEL_DESCRIPTION_XML, VARIABLES_MARKDOWN};
-use bearing_rotor::model::state::{STATE_COUNT, STATE_NAMES};
+use bearing_rotor::model::state::STATE_COUNT;
+use bearing_rotor::variables::STATE_NAMES;
 use bearing_rotor::variables::{self as var, Causality};
 use bearing_rotor::Simulation;
 use fmi::schema::fmi2::Fmi2ModelDescription;

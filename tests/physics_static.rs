@@ -3,8 +3,6 @@
 //! method independently of the model code; and with zero clearance the
 //! most loaded ball carries Stribeck's discrete-sum share of the load.
 
-mod common;
-
 use std::f64::consts::{PI, TAU};
 
 use bearing_rotor::model::state::{CAGE_ANGLE, PEDESTAL_Y, ROTOR_X, ROTOR_Y};

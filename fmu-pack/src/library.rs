@@ -15,8 +15,8 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use crate::build_env;
-use crate::elf::GLIBC_BASELINE;
 use crate::fmus::FmuSpec;
+use crate::glibc_baseline;
 
 /// The FMI platform `linux64`.
 pub const TARGET: &str = "x86_64-unknown-linux-gnu";
@@ -30,7 +30,7 @@ pub fn build_release_cdylibs(
     fmus: &[&FmuSpec],
 ) -> Result<Vec<PathBuf>, String> {
     let tools = build_env::ensure(target)?;
-    let triple = format!("{TARGET}.{}.{}", GLIBC_BASELINE[0], GLIBC_BASELINE[1]);
+    let triple = glibc_baseline::zigbuild_target(TARGET);
     let mut args = vec!["zigbuild", "--release", "--lib", "--target", &triple];
     for fmu in fmus {
         args.extend(["-p", fmu.package]);

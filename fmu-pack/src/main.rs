@@ -1,7 +1,7 @@
 //! `cargo run --release -p fmu-pack [-- --write-docs]`: builds the release
 //! cdylibs for glibc 2.17 (with the pinned cargo-zigbuild and zig, which it
 //! installs into `target/build-env` when missing; see `library`), checks
-//! what each needs from the system (`elf`), packs
+//! what each needs from the system (`glibc_baseline`), packs
 //! `target/fmu/BearingRotor.fmu` and `target/fmu/Drivetrain.fmu`, reopens and checks them, writes the run-up
 //! example's `examples/runup/SystemStructure.ssd` and packs it with both
 //! FMUs into `target/fmu/RunUp.ssp`, and prints the paths. With `--write-docs` it also refreshes `docs/VARIABLES.md` and
@@ -10,18 +10,12 @@
 //! Everything an archive holds besides the library comes from the model
 //! crate's `generated` module, i.e. from its build script (`fmu-build`).
 
-mod archive;
-mod build_env;
-mod elf;
-mod fmus;
-mod library;
-mod ssp;
-mod verify;
-
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use bearing_rotor::generated;
+use fmu_pack::repository_file::{write_if_changed, Written};
+use fmu_pack::{archive, fmus, glibc_baseline, library, ssp, verify};
 
 /// The repository root (this crate sits one level below it).
 fn workspace_root() -> PathBuf {
@@ -39,15 +33,13 @@ fn target_dir(root: &Path) -> PathBuf {
     }
 }
 
-/// Writes `text` to `path` (relative to the workspace root), saying so.
+/// Writes `text` to `path` (relative to the workspace root) if it
+/// changed, saying so.
 fn write_doc(root: &Path, path: &str, text: &str) -> Result<(), String> {
     let path = root.join(path);
-    if let Some(dir) = path.parent() {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    if write_if_changed(&path, text)? == Written::Changed {
+        eprintln!("fmu-pack: wrote {}", path.display());
     }
-    std::fs::write(&path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    eprintln!("fmu-pack: wrote {}", path.display());
     Ok(())
 }
 
@@ -56,12 +48,12 @@ fn write_doc(root: &Path, path: &str, text: &str) -> Result<(), String> {
 fn check_library(library: &Path) -> Result<(), String> {
     let bytes =
         std::fs::read(library).map_err(|e| format!("cannot read {}: {e}", library.display()))?;
-    let requirements = elf::check_baseline(&library.display().to_string(), &bytes)?;
+    let requirements = glibc_baseline::check_baseline(&library.display().to_string(), &bytes)?;
     eprintln!(
         "fmu-pack: {} needs {} (up to {})",
         library.display(),
         requirements.needed.join(", "),
-        elf::highest_glibc(&requirements).unwrap_or("no versioned symbol")
+        glibc_baseline::highest_glibc(&requirements).unwrap_or("no versioned symbol")
     );
     Ok(())
 }

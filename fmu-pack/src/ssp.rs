@@ -16,6 +16,8 @@ use std::fs::File;
 use std::io::Write as _;
 use std::path::Path;
 
+use bearing_rotor::variables::names as bearing;
+use drivetrain::variables::names as drive;
 use fmi2_export::variables::{Causality, ValueType, Variable};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
@@ -50,9 +52,9 @@ const BEARING: Component = Component {
 
 /// The connections: (from drive output, to bearing input).
 const CONNECTIONS: [(&str, &str); 3] = [
-    ("shaft.speed", "shaft.speed"),
-    ("mesh.Fx", "load.Fx"),
-    ("mesh.Fy", "load.Fy"),
+    (drive::SHAFT_SPEED, bearing::SHAFT_SPEED),
+    (drive::MESH_FX, bearing::LOAD_FX),
+    (drive::MESH_FY, bearing::LOAD_FY),
 ];
 
 /// The parameter set of the run-up, per component: the drive ramps from
@@ -63,20 +65,20 @@ const CONNECTIONS: [(&str, &str); 3] = [
 /// and the defect depth differ from the FMUs' start values, so that a
 /// master that ignored the parameter set would be seen to.
 const PARAMETERS: [(&Component, &str, f64); 14] = [
-    (&DRIVE, "motor.startSpeed", 20.0),
-    (&DRIVE, "motor.endSpeed", 300.0),
-    (&DRIVE, "motor.rampStart", 0.0),
-    (&DRIVE, "motor.rampTime", 5.0),
-    (&DRIVE, "gear.teeth", 19.0),
-    (&DRIVE, "gear.meanForce", 40.0),
-    (&DRIVE, "gear.forceVariation", 8.0),
-    (&BEARING, "bearing1.outer.depth", 5e-4),
-    (&BEARING, "bearing1.outer.width", 1e-3),
-    (&BEARING, "bearing1.outer.angle", 4.812388980384689),
-    (&BEARING, "bearing1.inner.depth", 0.0),
-    (&BEARING, "bearing2.outer.depth", 0.0),
-    (&BEARING, "bearing2.inner.depth", 0.0),
-    (&BEARING, "unbalance.mass", 0.01),
+    (&DRIVE, drive::MOTOR_START_SPEED, 20.0),
+    (&DRIVE, drive::MOTOR_END_SPEED, 300.0),
+    (&DRIVE, drive::MOTOR_RAMP_START, 0.0),
+    (&DRIVE, drive::MOTOR_RAMP_TIME, 5.0),
+    (&DRIVE, drive::GEAR_TEETH, 19.0),
+    (&DRIVE, drive::GEAR_MEAN_FORCE, 40.0),
+    (&DRIVE, drive::GEAR_FORCE_VARIATION, 8.0),
+    (&BEARING, bearing::BEARING1_OUTER_DEPTH, 5e-4),
+    (&BEARING, bearing::BEARING1_OUTER_WIDTH, 1e-3),
+    (&BEARING, bearing::BEARING1_OUTER_ANGLE, 4.812388980384689),
+    (&BEARING, bearing::BEARING1_INNER_DEPTH, 0.0),
+    (&BEARING, bearing::BEARING2_OUTER_DEPTH, 0.0),
+    (&BEARING, bearing::BEARING2_INNER_DEPTH, 0.0),
+    (&BEARING, bearing::UNBALANCE_MASS, 0.01),
 ];
 
 /// The run's length and the communication step the example suggests.
@@ -174,7 +176,7 @@ pub fn runup_ssd() -> Result<String, String> {
     let mut xml = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     xml.push_str(
         // No double hyphen may appear inside an XML comment.
-        "<!-- Generated from the FMUs' variable tables by fmu-pack (fmu-pack/src/ssp.rs) on every run. -->\n",
+        "<!-- Generated from the FMUs' variable tables by fmu-pack (fmu-pack/src/ssp.rs). -->\n",
     );
     xml.push_str(
         "<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"RunUp\" generationTool=\"fmu-pack\">\n",

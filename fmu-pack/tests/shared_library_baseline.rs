@@ -2,17 +2,13 @@
 //! in each `target/fmu/<model>.fmu` and in each FMU inside
 //! `target/fmu/RunUp.ssp` — loads on glibc 2.17 and later: it needs no
 //! library beyond glibc's and no symbol version above `GLIBC_2.17`
-//! (`src/elf.rs` reads both from the ELF file).
-
-#[path = "../src/elf.rs"]
-mod elf;
-#[allow(dead_code)]
-#[path = "../src/fmus.rs"]
-mod fmus;
+//! (`fmu_pack::elf` reads both from the ELF file, `fmu_pack::glibc_baseline`
+//! holds them to the baseline).
 
 use std::io::{Cursor, Read, Seek};
 use std::path::{Path, PathBuf};
 
+use fmu_pack::{elf, fmus, glibc_baseline};
 use zip::ZipArchive;
 
 /// `target/fmu`, honouring `CARGO_TARGET_DIR` as fmu-pack does.
@@ -71,12 +67,12 @@ fn check_fmu<R: Read + Seek>(
         "the binaries of {what}"
     );
     let library = entry(archive, &expected);
-    match elf::check_baseline(&format!("{what}: {expected}"), &library) {
+    match glibc_baseline::check_baseline(&format!("{what}: {expected}"), &library) {
         Ok(requirements) => {
             eprintln!(
                 "{what}: {expected} needs {} (up to {})",
                 requirements.needed.join(", "),
-                elf::highest_glibc(&requirements).unwrap_or("no versioned symbol")
+                glibc_baseline::highest_glibc(&requirements).unwrap_or("no versioned symbol")
             );
             Vec::new()
         }
@@ -149,7 +145,7 @@ fn the_reader_reads_what_a_linker_wrote() {
         .expect("the test program imports write");
     assert_eq!(write.version.as_deref(), Some("GLIBC_2.2.5"));
     assert!(!write.weak);
-    assert!(elf::highest_glibc(&requirements).is_some());
+    assert!(glibc_baseline::highest_glibc(&requirements).is_some());
 }
 
 /// The Python wheel that `scripts/test.sh` builds (`maturin build --zig
@@ -195,13 +191,15 @@ fn the_python_wheel_needs_at_most_glibc_2_17() {
         "the extension modules of {name}: {modules:?}"
     );
     let library = entry(&mut archive, &modules[0]);
-    let requirements =
-        elf::check_extension_module_baseline(&format!("{name}!{}", modules[0]), &library)
-            .unwrap_or_else(|e| panic!("{e}"));
+    let requirements = glibc_baseline::check_extension_module_baseline(
+        &format!("{name}!{}", modules[0]),
+        &library,
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
     eprintln!(
         "{name}: {} needs {} (up to {})",
         modules[0],
         requirements.needed.join(", "),
-        elf::highest_glibc(&requirements).unwrap_or("no versioned symbol")
+        glibc_baseline::highest_glibc(&requirements).unwrap_or("no versioned symbol")
     );
 }

@@ -2,6 +2,7 @@
 //! no dependency at all, so that `build.rs` can include this file to
 //! generate the Model Exchange part of modelDescription.xml (state and
 //! derivative variables, their dependencies) from the same definition.
+//! The states' names are the variable table's (`variables::STATE_NAMES`).
 
 /// Number of continuous states.
 pub const STATE_COUNT: usize = 18;
@@ -22,25 +23,3 @@ pub const VELOCITY: usize = 8;
 pub const SHAFT_ANGLE: usize = 16;
 /// Cage angle θ_c [rad], unwrapped; ball 1 sits at θ_c.
 pub const CAGE_ANGLE: usize = 17;
-
-/// Human-readable names of the states, in order (for logs and Model Exchange).
-pub const STATE_NAMES: [&str; STATE_COUNT] = [
-    "rotor.x",
-    "rotor.y",
-    "pedestal1.x",
-    "pedestal1.y",
-    "resonator1.deflection",
-    "pedestal2.x",
-    "pedestal2.y",
-    "resonator2.deflection",
-    "rotor.vx",
-    "rotor.vy",
-    "pedestal1.vx",
-    "pedestal1.vy",
-    "resonator1.deflectionRate",
-    "pedestal2.vx",
-    "pedestal2.vy",
-    "resonator2.deflectionRate",
-    "shaft.angle",
-    "cage.angle",
-];

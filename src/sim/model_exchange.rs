@@ -14,10 +14,7 @@ use super::{SimError, Simulation};
 use crate::model::structure::{INPUT_FORCE_X, INPUT_FORCE_Y, INPUT_SPEED};
 use crate::model::{Jacobian, State, EVENT_INDICATOR_COUNT, STATE_COUNT};
 use crate::solver::OdeSystem;
-use crate::variables::{self as var, Causality, ValueReference, Variable};
-
-/// The model's state names, for messages.
-use crate::model::state::STATE_NAMES;
+use crate::variables::{self as var, Causality, ValueReference, Variable, STATE_NAMES};
 
 impl Simulation {
     /// `fmi2SetTime`: the time at which the following evaluations apply.

@@ -76,7 +76,7 @@ impl Simulation {
     pub fn set_speed_rate(&mut self, rate_rad_s2: f64) -> Result<(), SimError> {
         if !rate_rad_s2.is_finite() {
             return Err(SimError::InvalidValue {
-                name: "shaft.speed",
+                name: var::names::SHAFT_SPEED,
                 value: rate_rad_s2,
                 reason: format!("the derivative of shaft.speed must be finite, got {rate_rad_s2}"),
             });
@@ -91,7 +91,10 @@ impl Simulation {
     /// dF/dt of the external load (x, y) applied over the following steps,
     /// from the load set at each step's start; 0 holds the load.
     pub fn set_force_rate(&mut self, rate_n_s: [f64; 2]) -> Result<(), SimError> {
-        for (rate, name) in rate_n_s.iter().zip(["load.Fx", "load.Fy"]) {
+        for (rate, name) in rate_n_s
+            .iter()
+            .zip([var::names::LOAD_FX, var::names::LOAD_FY])
+        {
             if !rate.is_finite() {
                 return Err(SimError::InvalidValue {
                     name,

@@ -2,7 +2,7 @@
 //! simulating (naming the field, nonzero exit, no file left behind), and the
 //! CSV and Parquet files it writes hold the very numbers of the library run.
 
-mod support;
+use bearing_rotor_test_support as support;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

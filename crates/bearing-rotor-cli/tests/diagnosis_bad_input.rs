@@ -1,7 +1,7 @@
 //! `bearing-rotor diagnose` refuses bad input with a message saying what to
 //! fix and a nonzero exit code.
 
-mod support;
+use bearing_rotor_test_support as support;
 
 use std::path::PathBuf;
 use std::process::Command;

@@ -1,7 +1,7 @@
 //! The `frequencies` and `diagnose` commands end to end: simulate to CSV
 //! and Parquet, diagnose them (the baseline simulated by the command), plot.
 
-mod support;
+use bearing_rotor_test_support as support;
 
 use std::path::PathBuf;
 use std::process::Command;

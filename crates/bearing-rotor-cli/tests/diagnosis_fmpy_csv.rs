@@ -2,12 +2,18 @@
 //! the header and every value printed with `%g` (six significant digits,
 //! so from t = 10 s on the time column has 1e-4 s steps at 50 kHz).
 
-mod support;
+use bearing_rotor_test_support as support;
 
 use std::process::Command;
 
 use bearing_rotor_diagnosis::simulated::simulate_signal;
-use support::{scenario, workspace_root};
+use bearing_rotor_scenario::Scenario;
+use support::{scenario_file, workspace_root};
+
+/// Loads `scenarios/NAME.json`.
+fn scenario(name: &str) -> Scenario {
+    Scenario::load(&scenario_file(name)).unwrap()
+}
 
 /// C's `%g`: six significant digits, trailing zeros removed.
 fn percent_g(x: f64) -> String {

@@ -4,7 +4,7 @@
 //! noise — diagnosed from the bearing's geometry and the shaft speed (a
 //! constant, a speed column or a tachometer angle column).
 
-mod support;
+use bearing_rotor_test_support as support;
 
 use std::f64::consts::TAU;
 use std::path::{Path, PathBuf};

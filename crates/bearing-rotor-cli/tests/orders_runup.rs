@@ -6,7 +6,7 @@
 //! The inner-race run-up (`scenarios/runup_inner.json`) shows BPFI/f_s
 //! with its ±1-order sidebands.
 
-mod support;
+use bearing_rotor_test_support as support;
 
 use std::path::PathBuf;
 use std::process::Command;

@@ -8,18 +8,20 @@
 
 use std::time::Instant;
 
+use bearing_rotor::variables::names;
 use bearing_rotor_diagnosis::simulated::scenario_frequencies;
 use bearing_rotor_diagnosis::simulated::{defect_free, simulate_signal};
 use bearing_rotor_diagnosis::{analyse, Settings};
 use bearing_rotor_scenario::Scenario;
 
 fn main() {
-    let mut scenario = Scenario::parse(include_str!("../../../scenarios/weight_outer.json")).unwrap();
+    let mut scenario =
+        Scenario::parse(include_str!("../../../scenarios/weight_outer.json")).unwrap();
     scenario.stop_time = 10.5;
     let started = Instant::now();
-    let record = simulate_signal(&scenario, "resonator1.ay").unwrap();
+    let record = simulate_signal(&scenario, names::RESONATOR1_AY).unwrap();
     let baseline =
-        simulate_signal(&defect_free(&scenario, 50_000.0, 10.5), "resonator1.ay").unwrap();
+        simulate_signal(&defect_free(&scenario, 50_000.0, 10.5), names::RESONATOR1_AY).unwrap();
     println!(
         "simulated 2 x {:.1} s at {:.0} Hz in {:.2} s (not part of the figure)",
         record.duration_s(),

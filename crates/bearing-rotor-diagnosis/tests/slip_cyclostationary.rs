@@ -6,12 +6,12 @@
 //! smeared band — while the envelope spectrum keeps its line at f_o: the
 //! signal is cyclostationary, not periodic.
 
-mod support;
+mod diagnosis_common;
 
 use bearing_rotor::model::FaultFrequencies;
 use bearing_rotor_diagnosis::envelope_spectrum::amplitude_spectrum;
 use bearing_rotor_diagnosis::{analyse, Record, Settings};
-use support::scenario;
+use diagnosis_common::scenario;
 
 const FS: f64 = 50_000.0;
 

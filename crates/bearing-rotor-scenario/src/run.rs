@@ -7,6 +7,7 @@
 
 use std::ops::ControlFlow;
 
+use bearing_rotor::variables::names;
 use bearing_rotor::{SimError, Simulation};
 
 use crate::Scenario;
@@ -58,7 +59,7 @@ impl Scenario {
             for (c, (name, _)) in table.columns.iter().enumerate() {
                 let (value, slope) = table.value_and_slope(c, t);
                 sim.set_by_name(name, value)?;
-                if name == "shaft.speed" {
+                if name == names::SHAFT_SPEED {
                     sim.set_speed_rate(slope)?;
                 }
             }
@@ -71,7 +72,7 @@ impl Scenario {
     fn base_load(&self, t: f64, load_start: [f64; 2]) -> [f64; 2] {
         let mut load = load_start;
         if let Some(table) = &self.inputs {
-            for (k, name) in ["load.Fx", "load.Fy"].into_iter().enumerate() {
+            for (k, name) in [names::LOAD_FX, names::LOAD_FY].into_iter().enumerate() {
                 if let Some(c) = table.column(name) {
                     load[k] = table.value_and_slope(c, t).0;
                 }
@@ -93,14 +94,14 @@ impl Scenario {
             return Ok(());
         };
         let t = sim.time();
-        let phi = sim.get_by_name("shaft.angle")?;
-        let speed = sim.get_by_name("shaft.speed")?;
+        let phi = sim.get_by_name(names::SHAFT_ANGLE)?;
+        let speed = sim.get_by_name(names::SHAFT_SPEED)?;
         let alpha = sim.input_rates().0;
         let phi_end = phi + speed * h + 0.5 * alpha * h * h;
         let base = self.base_load(t, load_start);
         let (start, end) = (gear.force(phi), gear.force(phi_end));
-        sim.set_by_name("load.Fx", base[0] + start[0])?;
-        sim.set_by_name("load.Fy", base[1] + start[1])?;
+        sim.set_by_name(names::LOAD_FX, base[0] + start[0])?;
+        sim.set_by_name(names::LOAD_FY, base[1] + start[1])?;
         sim.set_force_rate([0, 1].map(|i| (end[i] - start[i]) / h))
     }
 
@@ -129,7 +130,10 @@ impl Scenario {
         mut progress: impl FnMut(f64) -> ControlFlow<()>,
     ) -> Result<Simulation, RunError> {
         let mut sim = self.instantiate()?;
-        let load_start = [sim.get_by_name("load.Fx")?, sim.get_by_name("load.Fy")?];
+        let load_start = [
+            sim.get_by_name(names::LOAD_FX)?,
+            sim.get_by_name(names::LOAD_FY)?,
+        ];
         record(0.0, &sim);
         let rows = self.sample_count();
         for k in 1..rows {

@@ -58,6 +58,27 @@ fn constant(row: &Row) -> String {
     )
 }
 
+fn name_constant(row: &Row) -> String {
+    format!(
+        "    /// `{}`.\n    pub const {}: &str = {:?};\n",
+        row.name,
+        constant_name(&row.name),
+        row.name
+    )
+}
+
+/// The names of the continuous states, by state-vector index.
+fn state_names(table: &Table) -> String {
+    let names: String = (0..table.state_count())
+        .map(|k| format!("{:?}, ", table.rows[table.state_index(k) - 1].name))
+        .collect();
+    format!(
+        "/// The names of the continuous states, by their index in the state vector.\n\
+         pub static STATE_NAMES: [&str; {}] = [{names}];\n",
+        table.state_count()
+    )
+}
+
 fn rust_index(v: Option<usize>) -> String {
     match v {
         Some(k) => format!("Some({k})"),
@@ -112,6 +133,8 @@ fn value_reference_index(table: &Table) -> String {
 /// The text of `variables.rs`.
 pub fn variables_rs(table: &Table) -> String {
     let constants: String = table.rows.iter().map(constant).collect();
+    let names: String = table.rows.iter().map(name_constant).collect();
+    let states = state_names(table);
     let entries: String = table.rows.iter().map(|r| entry(table, r)).collect();
     let index = value_reference_index(table);
     format!(
@@ -119,6 +142,9 @@ pub fn variables_rs(table: &Table) -> String {
          /// The model name of the variable table.\npub const MODEL_NAME: &str = {:?};\n\
          /// The FMI model identifier (the shared library's name).\npub const MODEL_IDENTIFIER: &str = {:?};\n\n\
          {constants}\n\
+         /// Every variable's name, under the name of its value-reference constant.\n\
+         pub mod names {{\n{names}}}\n\n\
+         {states}\n\
          /// Every variable of the model, in the order of the table.\npub static VARIABLES: &[Variable] = &[\n{entries}];\n\n\
          /// `VARIABLES[VALUE_REFERENCE_INDEX[vr]]` is the variable of vr (u16::MAX: none; empty: search the table).\n\
          pub static VALUE_REFERENCE_INDEX: &[u16] = &[{index}];\n",

@@ -1,7 +1,9 @@
 //! The variable table `modelDescription/variables.json`, read once into typed
 //! rows so that every generator below works on the same checked data.
 
-use serde_json::Value;
+use std::collections::{BTreeMap, BTreeSet};
+
+use serde::Deserialize;
 
 /// One unit of the `units` map: its name and SI base-unit exponents
 /// (FMI 2.0 section 2.2.2, `BaseUnit`). An empty list means the unit has no
@@ -11,10 +13,14 @@ pub struct Unit {
     pub exponents: Vec<(String, i64)>,
 }
 
-/// One row of the table, as written in the JSON file.
+/// One row of the table, as written in the JSON file. A key the table
+/// does not define (a misspelt `"positve"`) fails the build.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "camelCase")]
 pub struct Row {
     pub name: String,
     pub value_reference: u64,
+    #[serde(rename = "type")]
     pub value_type: String,
     pub causality: String,
     pub variability: String,
@@ -23,7 +29,9 @@ pub struct Row {
     pub unit: Option<String>,
     pub min: Option<f64>,
     pub max: Option<f64>,
+    #[serde(rename = "positive", default)]
     pub strictly_positive: bool,
+    #[serde(default)]
     pub description: String,
     /// The index in the model's state vector, for a continuous state.
     pub state: Option<usize>,
@@ -33,6 +41,19 @@ pub struct Row {
     /// holds the model's settable values or its outputs (see
     /// [`crate::FieldAccess`]), e.g. `parameters.rotor.mass_kg`.
     pub field: Option<String>,
+}
+
+/// The file as written: units keyed by name (sorted, so that the XML does
+/// not depend on the file's order), exponents keyed by base unit.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "camelCase")]
+struct TableFile {
+    model_name: String,
+    model_identifier: String,
+    description: String,
+    author: String,
+    units: BTreeMap<String, BTreeMap<String, i64>>,
+    variables: Vec<Row>,
 }
 
 /// The whole table.
@@ -45,96 +66,49 @@ pub struct Table {
     pub rows: Vec<Row>,
 }
 
-fn text(v: &Value, key: &str) -> String {
-    v[key]
-        .as_str()
-        .unwrap_or_else(|| panic!("variables.json: '{key}' must be a string"))
-        .to_string()
-}
-
-fn optional_text(v: &Value, key: &str) -> Option<String> {
-    v.get(key).and_then(Value::as_str).map(str::to_string)
-}
-
 impl Table {
     /// Parses the JSON text; panics (failing the build) with the offending
-    /// field on anything malformed or duplicated.
+    /// field on anything malformed, unknown or duplicated.
     pub fn parse(json: &str) -> Table {
-        let root: Value =
-            serde_json::from_str(json).expect("parse modelDescription/variables.json");
-        let units = root["units"]
-            .as_object()
-            .expect("variables.json: 'units' must be an object")
-            .iter()
+        let file: TableFile = serde_json::from_str(json)
+            .unwrap_or_else(|e| panic!("modelDescription/variables.json: {e}"));
+        let units: Vec<Unit> = file
+            .units
+            .into_iter()
             .map(|(name, exponents)| Unit {
-                name: name.clone(),
-                exponents: exponents
-                    .as_object()
-                    .unwrap_or_else(|| panic!("unit {name}: exponents must be an object"))
-                    .iter()
-                    .map(|(base, e)| {
-                        let e = e.as_i64().unwrap_or_else(|| {
-                            panic!("unit {name}: exponent of {base} must be an integer")
-                        });
-                        (base.clone(), e)
-                    })
-                    .collect(),
+                name,
+                exponents: exponents.into_iter().collect(),
             })
-            .collect::<Vec<_>>();
-        let mut seen_vr = std::collections::BTreeSet::new();
-        let mut seen_name = std::collections::BTreeSet::new();
-        let rows = root["variables"]
-            .as_array()
-            .expect("variables.json: 'variables' must be an array")
-            .iter()
-            .map(|v| {
-                let row = Row {
-                    name: text(v, "name"),
-                    value_reference: v["valueReference"].as_u64().expect("valueReference"),
-                    value_type: text(v, "type"),
-                    causality: text(v, "causality"),
-                    variability: text(v, "variability"),
-                    initial: optional_text(v, "initial"),
-                    start: v.get("start").and_then(Value::as_f64),
-                    unit: optional_text(v, "unit"),
-                    min: v.get("min").and_then(Value::as_f64),
-                    max: v.get("max").and_then(Value::as_f64),
-                    strictly_positive: v.get("positive").and_then(Value::as_bool).unwrap_or(false),
-                    description: optional_text(v, "description").unwrap_or_default(),
-                    state: v
-                        .get("state")
-                        .map(|k| k.as_u64().expect("state must be a state-vector index") as usize),
-                    derivative_of: optional_text(v, "derivativeOf"),
-                    field: optional_text(v, "field"),
-                };
+            .collect();
+        let mut seen_vr = BTreeSet::new();
+        let mut seen_name = BTreeSet::new();
+        for row in &file.variables {
+            assert!(
+                seen_vr.insert(row.value_reference),
+                "duplicate valueReference {}",
+                row.value_reference
+            );
+            assert!(
+                seen_name.insert(row.name.as_str()),
+                "duplicate name {}",
+                row.name
+            );
+            if let Some(unit) = &row.unit {
                 assert!(
-                    seen_vr.insert(row.value_reference),
-                    "duplicate valueReference {}",
-                    row.value_reference
-                );
-                assert!(
-                    seen_name.insert(row.name.clone()),
-                    "duplicate name {}",
+                    units.iter().any(|u| &u.name == unit),
+                    "{}: unit {unit} is not in 'units'",
                     row.name
                 );
-                if let Some(unit) = &row.unit {
-                    assert!(
-                        units.iter().any(|u| &u.name == unit),
-                        "{}: unit {unit} is not in 'units'",
-                        row.name
-                    );
-                }
-                row
-            })
-            .collect::<Vec<Row>>();
-        check_states(&rows);
+            }
+        }
+        check_states(&file.variables);
         Table {
-            model_name: text(&root, "modelName"),
-            model_identifier: text(&root, "modelIdentifier"),
-            description: text(&root, "description"),
-            author: text(&root, "author"),
+            model_name: file.model_name,
+            model_identifier: file.model_identifier,
+            description: file.description,
+            author: file.author,
             units,
-            rows,
+            rows: file.variables,
         }
     }
 
@@ -244,6 +218,18 @@ mod tests {
     #[should_panic(expected = "duplicate valueReference 1")]
     fn a_duplicate_value_reference_fails_the_build() {
         Table::parse(&TABLE.replace("\"valueReference\": 2", "\"valueReference\": 1"));
+    }
+
+    #[test]
+    #[should_panic(expected = "unknown field `positve`")]
+    fn a_misspelt_key_fails_the_build() {
+        Table::parse(&TABLE.replace("\"positive\"", "\"positve\""));
+    }
+
+    #[test]
+    #[should_panic(expected = "unknown field `modelVersion`")]
+    fn an_unknown_table_key_fails_the_build() {
+        Table::parse(&TABLE.replace("\"author\"", "\"modelVersion\": \"1\", \"author\""));
     }
 
     #[test]

@@ -3,6 +3,7 @@
 
 use std::path::PathBuf;
 
+use bearing_rotor::variables::names;
 use bearing_rotor_diagnosis::report::frequencies_json;
 use bearing_rotor_diagnosis::simulated::scenario_frequencies;
 use bearing_rotor_scenario::Scenario;
@@ -33,7 +34,7 @@ pub fn run(args: Args) -> Result<(), String> {
         );
         return Ok(());
     }
-    let speed = scenario.value_of("shaft.speed").unwrap_or(0.0);
+    let speed = scenario.value_of(names::SHAFT_SPEED).unwrap_or(0.0);
     println!("shaft speed {speed} rad/s (contact angle 0)");
     for (name, symbol, hz) in [
         ("shaft", "f_s", f.shaft_hz),

@@ -71,7 +71,7 @@ pub const CASES: [PaperCase; 7] = [
 ];
 
 /// The signal the paper analyses: the resonator on the defective bearing.
-pub const SIGNAL: &str = "resonator1.ay";
+pub const SIGNAL: &str = bearing_rotor::variables::names::RESONATOR1_AY;
 
 /// Simulates and diagnoses one case.
 pub fn run_case(case: &PaperCase) -> Result<Analysis, String> {

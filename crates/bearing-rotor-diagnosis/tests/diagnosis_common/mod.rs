@@ -6,10 +6,10 @@ use bearing_rotor_diagnosis::simulated::{diagnose_record, simulate_signal};
 use bearing_rotor_diagnosis::{Analysis, Record, Settings};
 use bearing_rotor_scenario::Scenario;
 
-#[path = "../support/mod.rs"]
-mod support;
-/// A scenario file of `scenarios/`.
-pub use support::scenario;
+/// Loads `scenarios/NAME.json`.
+pub fn scenario(name: &str) -> Scenario {
+    Scenario::load(&bearing_rotor_test_support::scenario_file(name)).unwrap()
+}
 
 /// Simulates `scenario`, reads `signal`, diagnoses it against the simulated
 /// defect-free baseline; `noise` (if any) is added to the record first.

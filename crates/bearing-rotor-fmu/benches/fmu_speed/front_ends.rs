@@ -37,7 +37,7 @@ pub struct FrontEnds {
 }
 
 fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).to_path_buf()
+    bearing_rotor_test_support::workspace_root()
 }
 
 fn best_of(repeats: usize, mut run: impl FnMut()) -> f64 {
@@ -93,7 +93,7 @@ pub fn measure(fmu: &Fmu, name: &str, stop_time: f64, interval: f64) -> FrontEnd
 
     let python = root().join(".venv/bin/python");
     let output = Command::new(&python)
-        .arg(root().join("benches/fmu_speed/front_ends.py"))
+        .arg(root().join("crates/bearing-rotor-fmu/benches/fmu_speed/front_ends.py"))
         .arg(&scenario_path)
         .arg(root().join("target/fmu/BearingRotor.fmu"))
         .arg(stop_time.to_string())

@@ -1,4 +1,4 @@
-"""The Python side of the front-end benchmark (`cargo bench --bench fmu_speed`):
+"""The Python side of the front-end benchmark (`cargo bench -p bearing-rotor-fmu --bench fmu_speed`):
 times `bearing_rotor.simulate`, `bearing_rotor.simulate_many` on one and two
 threads, and fmpy's `simulate_fmu` on one scenario file, and prints the
 figures as one JSON object on stdout.

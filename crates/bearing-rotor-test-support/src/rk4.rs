@@ -1,6 +1,6 @@
 //! Classical fixed-step RK4, written independently of the crate's adaptive
 //! solvers: the reference of the accuracy tests, and the literature's
-//! baseline in the `fmu_speed` benchmark (which includes this file).
+//! baseline in the `fmu_speed` benchmark.
 
 use bearing_rotor::model::{Inputs, Model, Outputs, State};
 use bearing_rotor::solver::{OdeSystem, RotorBearingSystem};

@@ -12,13 +12,18 @@
 //! exit indicator changes sign; in the weight-dominant outer-race case
 //! none at all.
 
-mod common;
+use bearing_rotor_test_support as common;
 
 use bearing_rotor::model::event_indicators::indicator_of;
 use bearing_rotor::model::{EdgeCrossing, IndicatorKind, Inputs, EVENT_INDICATOR_COUNT};
 use bearing_rotor::variables as var;
 use bearing_rotor::Simulation;
-use common::scenario;
+use bearing_rotor_scenario::Scenario;
+
+/// Loads `scenarios/NAME.json`.
+fn scenario(name: &str) -> Scenario {
+    Scenario::load(&common::scenario_file(name)).unwrap()
+}
 
 type Indicators = [f64; EVENT_INDICATOR_COUNT];
 

@@ -1,22 +1,31 @@
-//! Helpers shared by the physics tests: scenario loading, signal recording,
-//! error measures and an FFT-free band-pass.
-#![allow(dead_code)]
+//! What the tests and benchmarks of several crates share: the
+//! workspace's files, signal recording, error measures, an FFT-free
+//! band-pass and a fixed-step RK4 reference. It depends on the model
+//! library alone, so that every crate above it (the scenario crate
+//! included) can use it without a dependency cycle.
 
 pub mod rk4;
-// Every test crate includes this module; only the accuracy tests use RK4.
-#[allow(unused_imports)]
 pub use rk4::rk4_sampled;
+
+use std::path::{Path, PathBuf};
 
 use bearing_rotor::variables::ValueReference;
 use bearing_rotor::Simulation;
-use bearing_rotor_scenario::Scenario;
 
-/// Loads `scenarios/NAME.json`.
-pub fn scenario(name: &str) -> Scenario {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+/// The repository root (this crate sits in `crates/`, two levels below it).
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .ancestors()
+        .nth(2)
+        .expect("the crate lives in the workspace's crates/ folder")
+        .to_path_buf()
+}
+
+/// The path of `scenarios/NAME.json`.
+pub fn scenario_file(name: &str) -> PathBuf {
+    workspace_root()
         .join("scenarios")
-        .join(format!("{name}.json"));
-    Scenario::load(&path).unwrap()
+        .join(format!("{name}.json"))
 }
 
 /// Steps `sim` `count` times by `h`, recording the variables `vrs` after each step.

@@ -40,7 +40,7 @@ pub fn markdown(rows: &[Row], sweep: &[Row], scaling: &[CostRow], memory: &Memor
     let _ = writeln!(s, "# Benchmarks\n");
     let _ = writeln!(
         s,
-        "Written by `cargo bench --bench fmu_speed` (after `cargo run --release -p fmu-pack`) on {} cores, \
+        "Written by `cargo bench -p bearing-rotor-fmu --bench fmu_speed` (after `cargo run --release -p fmu-pack`) on {} cores, \
          one used. The FMU is driven through its C API by the `fmi` crate's importer; real-time factors are \
          the fastest of five runs (the machine is shared; single runs varied by ±20 %, whole runs of the \
          benchmark by up to ±30 %); errors are the worst \
@@ -97,7 +97,7 @@ pub fn markdown(rows: &[Row], sweep: &[Row], scaling: &[CostRow], memory: &Memor
         s,
         "One simulation instance is {} bytes (`size_of::<Simulation>()`); 1000 live FMU instances hold \
          {:.0} heap bytes each (malloc's count of bytes in use: the instance, its logger and the \
-         importer's wrapper). `fmi2DoStep` allocates nothing (`tests/no_allocation.rs`).",
+         importer's wrapper). `fmi2DoStep` allocates nothing (`crates/bearing-rotor-scenario/tests/no_allocation.rs`).",
         memory.simulation_bytes, memory.heap_bytes_per_instance
     );
     s

@@ -23,10 +23,7 @@ pub struct Case {
 }
 
 fn scenario(name: &str, stop_time: f64) -> Scenario {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("scenarios")
-        .join(format!("{name}.json"));
-    let mut s = Scenario::load(&path).expect("scenario");
+    let mut s = Scenario::load(&bearing_rotor_test_support::scenario_file(name)).expect("scenario");
     s.stop_time = stop_time;
     s
 }

@@ -3,7 +3,7 @@
 //! tolerance and (b) classical fixed-step RK4 at h = 1e-8 s, to 0.5 %
 //! relative rms, raw and after an 8–20 kHz band-pass.
 
-mod common;
+use bearing_rotor_test_support as common;
 
 use bearing_rotor::model::{Inputs, State};
 use bearing_rotor::variables as var;
@@ -50,7 +50,7 @@ fn adaptive_run(start: &State, tolerance_factor: f64) -> Vec<Vec<f64>> {
     columns
 }
 
-/// Classical RK4 at a fixed step (tests/common/rk4.rs), independent of the solver.
+/// Classical RK4 at a fixed step (`bearing_rotor_test_support::rk4`), independent of the solver.
 fn rk4_run(start: &State, h: f64) -> Vec<Vec<f64>> {
     let sim = scenario("weight_outer").instantiate().unwrap();
     let speed = sim.get_real(var::SHAFT_SPEED).unwrap();

@@ -11,6 +11,7 @@ use std::time::Instant;
 use bearing_rotor::variables as var;
 use bearing_rotor::Simulation;
 use bearing_rotor_scenario::Scenario;
+use bearing_rotor_test_support::scenario_file;
 
 const SIGNALS: [(&str, var::ValueReference); 5] = [
     ("resonator1.ay", var::RESONATOR1_AY),
@@ -27,10 +28,7 @@ struct Run {
 }
 
 fn simulation(name: &str, method: i32, tolerance: f64) -> Simulation {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("scenarios")
-        .join(format!("{name}.json"));
-    let scenario = Scenario::load(&path).unwrap();
+    let scenario = Scenario::load(&scenario_file(name)).unwrap();
     let mut sim = scenario.instantiate().unwrap();
     sim.set_integer(var::SOLVER_METHOD, method).unwrap();
     sim.set_real(var::SOLVER_TOLERANCE, tolerance).unwrap();

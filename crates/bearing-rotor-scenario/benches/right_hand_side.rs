@@ -2,19 +2,16 @@
 //! scenarios of `docs/MODEL.md` (run with `cargo bench --bench right_hand_side`).
 
 use std::hint::black_box;
-use std::path::Path;
 use std::time::Instant;
 
 use bearing_rotor::model::{Inputs, State};
 use bearing_rotor::variables as var;
 use bearing_rotor_scenario::Scenario;
+use bearing_rotor_test_support::scenario_file;
 
 fn main() {
     for name in ["weight_outer", "unbalance_inner", "spindle_outer"] {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("scenarios")
-            .join(format!("{name}.json"));
-        let scenario = Scenario::load(&path).unwrap();
+        let scenario = Scenario::load(&scenario_file(name)).unwrap();
         let mut sim = scenario.instantiate().unwrap();
         for _ in 0..5000 {
             sim.do_step(1e-5).unwrap();

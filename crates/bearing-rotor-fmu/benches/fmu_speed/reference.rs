@@ -10,7 +10,7 @@ use bearing_rotor::Simulation;
 use bearing_rotor_scenario::Scenario;
 
 use crate::master::SIGNALS;
-use crate::rk4::rk4_sampled;
+use bearing_rotor_test_support::rk4_sampled;
 
 /// Tolerance of the converged reference: 1e4 times tighter than the default.
 pub const REFERENCE_TOLERANCE: f64 = 1e-9;

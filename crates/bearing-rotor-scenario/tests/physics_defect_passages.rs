@@ -7,13 +7,18 @@
 //! passage, measured against a defect-free run, scaling with the load the
 //! ball lost (a skipped passage would give no response at all).
 
-mod common;
+use bearing_rotor_test_support as common;
 
 use std::f64::consts::TAU;
 
 use bearing_rotor::model::state::{CAGE_ANGLE, PEDESTAL_X, PEDESTAL_Y, ROTOR_X, ROTOR_Y};
 use bearing_rotor::variables as var;
-use common::scenario;
+use bearing_rotor_scenario::Scenario;
+
+/// Loads `scenarios/NAME.json`.
+fn scenario(name: &str) -> Scenario {
+    Scenario::load(&common::scenario_file(name)).unwrap()
+}
 
 const DURATION: f64 = 0.05;
 

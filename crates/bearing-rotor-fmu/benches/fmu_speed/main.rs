@@ -1,4 +1,4 @@
-//! Speed at accuracy, through the FMI API: `cargo bench --bench fmu_speed`.
+//! Speed at accuracy, through the FMI API: `cargo bench -p bearing-rotor-fmu --bench fmu_speed`.
 //!
 //! Loads the packed `target/fmu/BearingRotor.fmu` with the `fmi` crate's
 //! importer (dlopen, as any master does), steps it through the cases whose
@@ -24,8 +24,6 @@ mod front_ends;
 mod master;
 mod reference;
 mod report;
-#[path = "../../tests/common/rk4.rs"]
-mod rk4;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -77,7 +75,7 @@ fn main() {
     text.push_str(&report::front_ends(&front));
     println!("{text}");
     if !quick {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/BENCHMARKS.md");
+        let path = bearing_rotor_test_support::workspace_root().join("docs/BENCHMARKS.md");
         std::fs::write(&path, &text).expect("write docs/BENCHMARKS.md");
         eprintln!("wrote {}", path.display());
     }

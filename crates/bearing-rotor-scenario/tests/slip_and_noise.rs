@@ -3,7 +3,7 @@
 //! on, a seed reproduces a run exactly, an FMU state carries them, and the
 //! solver still ends its steps exactly on every defect edge.
 
-mod common;
+use bearing_rotor_test_support as common;
 
 use std::f64::consts::TAU;
 
@@ -12,7 +12,12 @@ use bearing_rotor::model::state::{CAGE_ANGLE, SHAFT_ANGLE};
 use bearing_rotor::model::{EdgeCrossing, Inputs, State};
 use bearing_rotor::variables::{self as var, ValueReference};
 use bearing_rotor::Simulation;
-use common::scenario;
+use bearing_rotor_scenario::Scenario;
+
+/// Loads `scenarios/NAME.json`.
+fn scenario(name: &str) -> Scenario {
+    Scenario::load(&common::scenario_file(name)).unwrap()
+}
 
 const H: f64 = 2e-5;
 

@@ -1,11 +1,10 @@
 //! With a varying speed the shaft and cage angles are the
 //! integrals of the kinematics (φ_s = ∫ω_s dt, θ_c = ∫ω_bc dt), never ω t.
 
-mod common;
-
 use bearing_rotor::model::state::{CAGE_ANGLE, SHAFT_ANGLE};
 use bearing_rotor::variables as var;
 use bearing_rotor_scenario::Scenario;
+use bearing_rotor_test_support::scenario_file;
 
 const RATIO: f64 = 0.5 * (1.0 - 0.0072 / 0.0449);
 
@@ -53,7 +52,10 @@ fn speed_ramp_angles_are_the_integrals_of_the_kinematics() {
 #[test]
 fn held_speed_steps_integrate_piecewise() {
     // The FMU's way: the master sets a new speed at each communication point.
-    let mut sim = common::scenario("weight_outer").instantiate().unwrap();
+    let mut sim = Scenario::load(&scenario_file("weight_outer"))
+        .unwrap()
+        .instantiate()
+        .unwrap();
     let mut integral = 0.0;
     for k in 0..200 {
         let speed = 20.0 + 3.0 * (k as f64 * 0.1).sin() * k as f64;

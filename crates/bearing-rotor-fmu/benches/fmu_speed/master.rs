@@ -33,8 +33,7 @@ pub struct Fmu {
 impl Fmu {
     /// The packed FMU; it must come from this source tree (same GUID).
     pub fn load() -> Fmu {
-        let path =
-            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmu/BearingRotor.fmu");
+        let path = bearing_rotor_test_support::workspace_root().join("target/fmu/BearingRotor.fmu");
         assert!(
             path.is_file(),
             "{} is missing: run `cargo run --release -p fmu-pack` first",
@@ -129,6 +128,7 @@ pub struct Memory {
 }
 
 /// Bytes malloc has handed out and not taken back, process-wide.
+#[allow(unsafe_code)]
 fn heap_in_use() -> f64 {
     // SAFETY: mallinfo2 only reads the allocator's counters.
     unsafe { libc::mallinfo2() }.uordblks as f64

@@ -3,7 +3,7 @@
 //! the accuracy it is documented for (docs/BENCHMARKS.md): 0.5 % relative
 //! rms at 50 kHz output (raw and 8–20 kHz), 1 % at 1 kHz communication.
 
-mod common;
+use bearing_rotor_test_support as common;
 
 use bearing_rotor::model::State;
 use bearing_rotor::variables as var;
