@@ -5,8 +5,7 @@
 //! FMUs may need is [`crate::glibc_baseline`]'s business.
 
 use object::elf::{self, FileHeader64};
-use object::read::elf::{FileHeader, SectionHeader, Sym};
-use object::read::SectionIndex;
+use object::read::elf::{FileHeader, Sym};
 use object::Endianness;
 
 /// One version of `.gnu.version_r`: a version `name` of library `file`.
@@ -79,10 +78,10 @@ pub fn read(bytes: &[u8]) -> Result<Requirements, String> {
         }
     }
 
-    if let Some((mut needs, index)) = sections.gnu_verneed(endian, bytes).map_err(malformed)? {
-        let link = sections.section(index).map_err(malformed)?.sh_link(endian);
+    // The section index that comes with the table is its string table's.
+    if let Some((mut needs, strings)) = sections.gnu_verneed(endian, bytes).map_err(malformed)? {
         let strings = sections
-            .strings(endian, bytes, SectionIndex(link as usize))
+            .strings(endian, bytes, strings)
             .map_err(malformed)?;
         while let Some((need, mut versions)) = needs.next().map_err(malformed)? {
             let file = text(need.file(endian, strings).map_err(malformed)?);
