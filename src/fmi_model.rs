@@ -5,7 +5,7 @@
 use fmi2_export::snapshot::{Reader, SnapshotError, Writer};
 use fmi2_export::Fmi2Model;
 
-use crate::generated::GUID;
+use crate::generated::{GUID, INSTANTIATION_TOKEN};
 use crate::model::{EVENT_INDICATOR_COUNT, STATE_COUNT};
 use crate::snapshot::FORMAT_VERSION;
 use crate::variables::{self as var, ValueReference, Variable};
@@ -18,6 +18,7 @@ fn message(e: SimError) -> String {
 
 impl Fmi2Model for Simulation {
     const GUID: &'static str = GUID;
+    const INSTANTIATION_TOKEN: &'static str = INSTANTIATION_TOKEN;
     const VARIABLES: &'static [Variable] = var::VARIABLES;
     const VALUE_REFERENCE_INDEX: &'static [u16] = var::VALUE_REFERENCE_INDEX;
     const STATE_MAGIC: &'static [u8; 8] = b"BRFMU2ST";

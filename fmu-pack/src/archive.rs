@@ -1,5 +1,6 @@
 //! Writes the `.fmu`: a deflate zip with the layout of FMI 2.0 section 2.3
-//! (FMU distribution).
+//! (FMU distribution), or of FMI 3.0 section 2.5 for the 3.0 FMU (another
+//! platform folder), holding the same library.
 
 use std::fs::File;
 use std::io::Write;
@@ -19,12 +20,54 @@ pub fn binary_entry(spec: &FmuSpec) -> String {
     )
 }
 
+/// Where the FMI 3.0 standard puts the x86-64 Linux binary (section 2.5.1.1,
+/// platform tuple `x86_64-linux`).
+pub fn binary_entry3(spec: &FmuSpec) -> String {
+    format!(
+        "binaries/x86_64-linux/{}{}",
+        spec.model_identifier,
+        std::env::consts::DLL_SUFFIX
+    )
+}
+
 pub const MODEL_DESCRIPTION_ENTRY: &str = "modelDescription.xml";
 pub const DOCUMENTATION_ENTRY: &str = "documentation/index.html";
 
 /// Writes the archive next to `fmu` and renames it into place, so that a
 /// failed run never leaves a half-written FMU behind.
 pub fn write_fmu(spec: &FmuSpec, fmu: &Path, shared_library: &Path) -> Result<(), String> {
+    write_archive(
+        fmu,
+        spec.model_description_xml,
+        &binary_entry(spec),
+        shared_library,
+        spec.documentation_html,
+    )
+}
+
+/// Writes the FMI 3.0 FMU of `spec` (which must have one) like
+/// [`write_fmu`].
+pub fn write_fmu3(spec: &FmuSpec, fmu: &Path, shared_library: &Path) -> Result<(), String> {
+    let fmi3 = spec
+        .fmi3
+        .as_ref()
+        .expect("an FMU with an FMI 3.0 description");
+    write_archive(
+        fmu,
+        fmi3.model_description_xml,
+        &binary_entry3(spec),
+        shared_library,
+        spec.documentation_html,
+    )
+}
+
+fn write_archive(
+    fmu: &Path,
+    model_description_xml: &str,
+    binary: &str,
+    shared_library: &Path,
+    documentation_html: &str,
+) -> Result<(), String> {
     let library = std::fs::read(shared_library)
         .map_err(|e| format!("cannot read {}: {e}", shared_library.display()))?;
     let dir = fmu.parent().expect("the FMU path has a directory");
@@ -40,13 +83,13 @@ pub fn write_fmu(spec: &FmuSpec, fmu: &Path, shared_library: &Path) -> Result<()
     let entries: [(String, &[u8], SimpleFileOptions); 3] = [
         (
             MODEL_DESCRIPTION_ENTRY.to_string(),
-            spec.model_description_xml.as_bytes(),
+            model_description_xml.as_bytes(),
             text,
         ),
-        (binary_entry(spec), &library, executable),
+        (binary.to_string(), &library, executable),
         (
             DOCUMENTATION_ENTRY.to_string(),
-            spec.documentation_html.as_bytes(),
+            documentation_html.as_bytes(),
             text,
         ),
     ];

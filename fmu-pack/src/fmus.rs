@@ -10,9 +10,18 @@ pub struct FmuSpec {
     pub model_identifier: &'static str,
     pub guid: &'static str,
     pub model_description_xml: &'static str,
+    /// The FMI 3.0 model description, for a library that exports the
+    /// `fmi3…` functions too; `None` packs no 3.0 FMU.
+    pub fmi3: Option<Fmi3Spec>,
     pub documentation_html: &'static str,
     /// How many ScalarVariables the table has.
     pub variable_count: usize,
+}
+
+/// What the FMI 3.0 FMU of a model has apart from the 2.0 one.
+pub struct Fmi3Spec {
+    pub instantiation_token: &'static str,
+    pub model_description_xml: &'static str,
 }
 
 impl FmuSpec {
@@ -28,6 +37,10 @@ pub const BEARING_ROTOR: FmuSpec = FmuSpec {
     model_identifier: bearing_rotor::variables::MODEL_IDENTIFIER,
     guid: bearing_rotor::generated::GUID,
     model_description_xml: bearing_rotor::generated::MODEL_DESCRIPTION_XML,
+    fmi3: Some(Fmi3Spec {
+        instantiation_token: bearing_rotor::generated::INSTANTIATION_TOKEN,
+        model_description_xml: bearing_rotor::generated::MODEL_DESCRIPTION3_XML,
+    }),
     documentation_html: bearing_rotor::generated::DOCUMENTATION_HTML,
     variable_count: bearing_rotor::variables::VARIABLES.len(),
 };
@@ -38,6 +51,7 @@ pub const DRIVETRAIN: FmuSpec = FmuSpec {
     model_identifier: drivetrain::variables::MODEL_IDENTIFIER,
     guid: drivetrain::generated::GUID,
     model_description_xml: drivetrain::generated::MODEL_DESCRIPTION_XML,
+    fmi3: None,
     documentation_html: drivetrain::generated::DOCUMENTATION_HTML,
     variable_count: drivetrain::variables::VARIABLES.len(),
 };

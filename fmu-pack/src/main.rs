@@ -2,7 +2,8 @@
 //! cdylibs for glibc 2.17 (with the pinned cargo-zigbuild and zig, which it
 //! installs into `target/build-env` when missing; see `library`), checks
 //! what each needs from the system (`elf`), packs
-//! `target/fmu/BearingRotor.fmu` and `target/fmu/Drivetrain.fmu`, reopens and checks them, writes the run-up
+//! `target/fmu/BearingRotor.fmu` and `target/fmu/Drivetrain.fmu` (FMI 2.0)
+//! and `target/fmu/fmi3/BearingRotor.fmu` (FMI 3.0, the same library), reopens and checks them, writes the run-up
 //! example's `examples/runup/SystemStructure.ssd` and packs it with both
 //! FMUs into `target/fmu/RunUp.ssp`, and prints the paths. With `--write-docs` it also refreshes `docs/VARIABLES.md` and
 //! `crates/drivetrain/VARIABLES.md` from the variable tables.
@@ -77,6 +78,13 @@ fn run(write_docs: bool) -> Result<Vec<PathBuf>, String> {
         archive::write_fmu(spec, &fmu, shared_library)?;
         verify::check_fmu(spec, &fmu)?;
         written.push(fmu);
+        if spec.fmi3.is_some() {
+            // The same library, which exports the fmi3 functions too.
+            let fmu3 = target.join("fmu").join("fmi3").join(spec.file_name());
+            archive::write_fmu3(spec, &fmu3, shared_library)?;
+            verify::check_fmu3(spec, &fmu3)?;
+            written.push(fmu3);
+        }
     }
     let ssd = ssp::runup_ssd()?;
     write_doc(&root, ssp::SSD_IN_REPOSITORY, &ssd)?;

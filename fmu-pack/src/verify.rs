@@ -6,7 +6,7 @@ use std::path::Path;
 
 use zip::{CompressionMethod, ZipArchive};
 
-use crate::archive::{binary_entry, DOCUMENTATION_ENTRY, MODEL_DESCRIPTION_ENTRY};
+use crate::archive::{binary_entry, binary_entry3, DOCUMENTATION_ENTRY, MODEL_DESCRIPTION_ENTRY};
 use crate::fmus::FmuSpec;
 
 fn read_entry(archive: &mut ZipArchive<File>, name: &str) -> Result<Vec<u8>, String> {
@@ -83,6 +83,75 @@ pub fn check_fmu(spec: &FmuSpec, fmu: &Path) -> Result<(), String> {
             "{DOCUMENTATION_ENTRY} does not describe this build"
         ));
     }
+    Ok(())
+}
+
+/// The FMI 3.0 FMU: its model description parses, is 3.0, names this FMU
+/// in both interfaces and carries the instantiation token compiled into
+/// the library; one variable element per table row, plus `time` and the
+/// event-indicator array.
+pub fn check_fmu3(spec: &FmuSpec, fmu: &Path) -> Result<(), String> {
+    let fmi3 = spec.fmi3.as_ref().ok_or("no FMI 3.0 description")?;
+    let token = fmi3.instantiation_token;
+    let file = File::open(fmu).map_err(|e| format!("cannot reopen {}: {e}", fmu.display()))?;
+    let mut archive =
+        ZipArchive::new(file).map_err(|e| format!("{} is not a zip: {e}", fmu.display()))?;
+    let xml = read_entry(&mut archive, MODEL_DESCRIPTION_ENTRY)?;
+    let xml = String::from_utf8(xml)
+        .map_err(|e| format!("{MODEL_DESCRIPTION_ENTRY} is not UTF-8: {e}"))?;
+    let document =
+        roxmltree::Document::parse(&xml).map_err(|e| format!("{MODEL_DESCRIPTION_ENTRY}: {e}"))?;
+    let root = document.root_element();
+    let attribute = |name: &str| root.attribute(name).unwrap_or("");
+    if root.tag_name().name() != "fmiModelDescription" || attribute("fmiVersion") != "3.0" {
+        return Err(format!(
+            "{MODEL_DESCRIPTION_ENTRY} of {} is not an FMI 3.0 model description",
+            fmu.display()
+        ));
+    }
+    if attribute("instantiationToken") != token {
+        return Err(format!(
+            "{MODEL_DESCRIPTION_ENTRY} has instantiationToken {}, the library {token}",
+            attribute("instantiationToken")
+        ));
+    }
+    for interface in ["CoSimulation", "ModelExchange"] {
+        if let Some(element) = root.children().find(|n| n.has_tag_name(interface)) {
+            if element.attribute("modelIdentifier") != Some(spec.model_identifier) {
+                return Err(format!(
+                    "{interface} modelIdentifier is not {}",
+                    spec.model_identifier
+                ));
+            }
+        }
+    }
+    let variables = root
+        .children()
+        .find(|n| n.has_tag_name("ModelVariables"))
+        .ok_or("no ModelVariables element")?
+        .children()
+        .filter(|n| n.is_element())
+        .count();
+    let has_indicators = xml.contains("<EventIndicator ");
+    let expected = spec.variable_count + 1 + usize::from(has_indicators);
+    if variables != expected {
+        return Err(format!(
+            "{variables} variables in the 3.0 description, expected {expected} (the table, time{})",
+            if has_indicators {
+                ", eventIndicators"
+            } else {
+                ""
+            }
+        ));
+    }
+    let library = read_entry(&mut archive, &binary_entry3(spec))?;
+    if !library.windows(token.len()).any(|w| w == token.as_bytes()) {
+        return Err(format!(
+            "{} does not contain the instantiation token {token}",
+            binary_entry3(spec)
+        ));
+    }
+    read_entry(&mut archive, DOCUMENTATION_ENTRY)?;
     Ok(())
 }
 

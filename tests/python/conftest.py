@@ -12,6 +12,8 @@ import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU = ROOT / "target" / "fmu" / "BearingRotor.fmu"
+#: The FMI 3.0 FMU of the same model, packed by the same fmu-pack run.
+FMU3 = ROOT / "target" / "fmu" / "fmi3" / "BearingRotor.fmu"
 #: The command line to compare with: $BEARING_ROTOR_CLI when set (the test
 #: command points it at the binary `cargo test` built), else the release
 #: build, built here if needed.
@@ -26,6 +28,12 @@ OUTPUT_INTERVAL = 2e-5
 def fmu_path():
     assert FMU.is_file(), f"{FMU} is missing: run `cargo run --release -p fmu-pack` first"
     return str(FMU)
+
+
+@pytest.fixture(scope="session")
+def fmu3_path():
+    assert FMU3.is_file(), f"{FMU3} is missing: run `cargo run --release -p fmu-pack` first"
+    return str(FMU3)
 
 
 @pytest.fixture(scope="session")

@@ -7,6 +7,10 @@ include!(concat!(env!("OUT_DIR"), "/guid.rs"));
 pub const MODEL_DESCRIPTION_XML: &str =
     include_str!(concat!(env!("OUT_DIR"), "/modelDescription.xml"));
 
+/// The FMI 3.0 FMU's `modelDescription.xml`, from the same table.
+pub const MODEL_DESCRIPTION3_XML: &str =
+    include_str!(concat!(env!("OUT_DIR"), "/modelDescription3.xml"));
+
 /// The FMU's `documentation/index.html`.
 pub const DOCUMENTATION_HTML: &str = include_str!(concat!(env!("OUT_DIR"), "/index.html"));
 

@@ -49,12 +49,15 @@ pub unsafe fn with_instance<M: Fmi2Model>(
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         instance.log_call(|| format!("{function}({})", describe_call()));
         if !allowed.contains(instance.state) {
-            let section = match instance.interface {
-                crate::instance::Interface::ModelExchange => "3.2.3",
-                crate::instance::Interface::CoSimulation => "4.2.4",
+            use crate::instance::{Interface, Standard};
+            let section = match (instance.standard, instance.interface) {
+                (Standard::Fmi2, Interface::ModelExchange) => "FMI 2.0 section 3.2.3",
+                (Standard::Fmi2, Interface::CoSimulation) => "FMI 2.0 section 4.2.4",
+                (Standard::Fmi3, Interface::ModelExchange) => "FMI 3.0 section 3.2",
+                (Standard::Fmi3, Interface::CoSimulation) => "FMI 3.0 section 4.2",
             };
             return Err(CallError::Error(format!(
-                "not allowed in state {:?} (FMI 2.0 section {section})",
+                "not allowed in state {:?} ({section})",
                 instance.state
             )));
         }

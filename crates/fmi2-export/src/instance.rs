@@ -23,10 +23,20 @@ pub enum Interface {
     CoSimulation,
 }
 
-/// The instance behind an `fmi2Component`.
+/// The version of the standard an instance was made through: the calls
+/// and their states are the same where the versions agree, the messages
+/// cite the version's own sections.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Standard {
+    Fmi2,
+    Fmi3,
+}
+
+/// The instance behind an `fmi2Component` or an `fmi3Instance`.
 pub struct Instance<M: Fmi2Model> {
     pub state: FmiState,
     pub interface: Interface,
+    pub standard: Standard,
     pub logger: Logger,
     model: M,
     start_time: f64,
@@ -51,9 +61,20 @@ fn communication_point_tolerance(time: f64) -> f64 {
 
 impl<M: Fmi2Model> Instance<M> {
     pub fn new(logger: Logger, interface: Interface) -> Instance<M> {
+        Instance::of_standard(logger, interface, Standard::Fmi2)
+    }
+
+    /// An instance made by `fmi3InstantiateCoSimulation` or
+    /// `fmi3InstantiateModelExchange`.
+    pub fn new_fmi3(logger: Logger, interface: Interface) -> Instance<M> {
+        Instance::of_standard(logger, interface, Standard::Fmi3)
+    }
+
+    fn of_standard(logger: Logger, interface: Interface, standard: Standard) -> Instance<M> {
         Instance {
             state: FmiState::Instantiated,
             interface,
+            standard,
             logger,
             model: M::instantiate(),
             start_time: 0.0,
@@ -366,6 +387,16 @@ impl<M: Fmi2Model> Instance<M> {
             Interface::CoSimulation => Ok(()),
             Interface::ModelExchange => {
                 Err("a Co-Simulation function, and this is a Model Exchange instance".to_string())
+            }
+        }
+    }
+
+    /// Refuses a Model Exchange function on a co-simulation instance.
+    pub fn require_model_exchange(&self) -> Result<(), String> {
+        match self.interface {
+            Interface::ModelExchange => Ok(()),
+            Interface::CoSimulation => {
+                Err("a Model Exchange function, and this is a Co-Simulation instance".to_string())
             }
         }
     }

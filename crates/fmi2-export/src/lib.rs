@@ -33,6 +33,7 @@
 
 pub mod c_args;
 pub mod call_result;
+pub mod fmi3;
 pub mod fmu_states;
 pub mod guard;
 pub mod instance;

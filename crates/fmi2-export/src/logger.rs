@@ -1,14 +1,26 @@
 //! Log messages to the master through its `fmi2CallbackLogger` (FMI 2.0
-//! section 2.1.5), filtered by the categories `fmi2SetDebugLogging` enabled.
+//! section 2.1.5) or `fmi3LogMessageCallback` (FMI 3.0 section 2.3.1),
+//! filtered by the categories `fmi2SetDebugLogging`/`fmi3SetDebugLogging`
+//! enabled. The two versions differ only in the callback's signature.
 
 use std::ffi::CString;
 
+use crate::fmi3::types::{fmi3LogMessageCallback, fmi3Status};
 use crate::log_category::LogCategory;
 use crate::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
 
+/// The master's callback, as the instance's version of the standard has it.
+#[derive(Clone, Copy)]
+enum Callback {
+    /// printf-like, with the instance name.
+    Fmi2(fmi2CallbackLogger),
+    /// The message as it is, without the instance name.
+    Fmi3(fmi3LogMessageCallback),
+}
+
 /// The master's logger, bound to one instance.
 pub struct Logger {
-    callback: fmi2CallbackLogger,
+    callback: Callback,
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
     enabled: [bool; LogCategory::ALL.len()],
@@ -32,7 +44,23 @@ impl Logger {
         logging_on: bool,
     ) -> Logger {
         Logger {
-            callback,
+            callback: Callback::Fmi2(callback),
+            environment,
+            instance_name: as_format_string(instance_name),
+            enabled: LogCategory::ALL.map(|c| c.on_at_instantiation(logging_on)),
+        }
+    }
+
+    /// A logger of an FMI 3.0 instance: `callback` may be `None` (the
+    /// master gave none), in which case messages go nowhere.
+    pub fn new_fmi3(
+        callback: fmi3LogMessageCallback,
+        environment: fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Logger {
+        Logger {
+            callback: Callback::Fmi3(callback),
             environment,
             instance_name: as_format_string(instance_name),
             enabled: LogCategory::ALL.map(|c| c.on_at_instantiation(logging_on)),
@@ -78,26 +106,50 @@ impl Logger {
         if !self.is_enabled(category) {
             return;
         }
-        let Some(callback) = self.callback else {
-            return;
-        };
-        let category_name = as_format_string(category.name());
-        let message = as_format_string(message);
-        // SAFETY: `callback` is the master's logger, given to fmi2Instantiate
-        // and valid until fmi2FreeInstance (FMI 2.0 section 2.1.5); every
-        // string is NUL-terminated and outlives the call, and the message
-        // has no conversion specifications left, so no variadic argument
-        // is read.
-        unsafe {
-            callback(
-                self.environment,
-                self.instance_name.as_ptr(),
-                status,
-                category_name.as_ptr(),
-                message.as_ptr(),
-            )
+        match self.callback {
+            Callback::Fmi2(Some(callback)) => {
+                let category_name = as_format_string(category.name());
+                let message = as_format_string(message);
+                // SAFETY: `callback` is the master's logger, given to
+                // fmi2Instantiate and valid until fmi2FreeInstance (FMI 2.0
+                // section 2.1.5); every string is NUL-terminated and
+                // outlives the call, and the message has no conversion
+                // specifications left, so no variadic argument is read.
+                unsafe {
+                    callback(
+                        self.environment,
+                        self.instance_name.as_ptr(),
+                        status,
+                        category_name.as_ptr(),
+                        message.as_ptr(),
+                    )
+                }
+            }
+            Callback::Fmi3(Some(callback)) => {
+                let category_name = plain_string(category.name());
+                let message = plain_string(message);
+                // SAFETY: `callback` is the master's logMessage, given to
+                // fmi3Instantiate… and valid until fmi3FreeInstance (FMI 3.0
+                // section 2.3.1); both strings are NUL-terminated and
+                // outlive the call.
+                unsafe {
+                    callback(
+                        self.environment,
+                        status as fmi3Status,
+                        category_name.as_ptr(),
+                        message.as_ptr(),
+                    )
+                }
+            }
+            Callback::Fmi2(None) | Callback::Fmi3(None) => {}
         }
     }
+}
+
+/// The message as a C string for FMI 3.0's logger, which formats nothing:
+/// only a NUL byte, which would cut it short, is written as `\0`.
+fn plain_string(message: &str) -> CString {
+    CString::new(message.replace('\0', "\\0")).expect("NUL bytes were replaced")
 }
 
 #[cfg(test)]

@@ -31,6 +31,11 @@ pub trait Fmi2Model: Clone + Sized + 'static {
     /// The `guid` of the generated modelDescription.xml, checked by
     /// `fmi2Instantiate` and written into every serialized FMU state.
     const GUID: &'static str;
+    /// The `instantiationToken` of the generated FMI 3.0
+    /// modelDescription.xml, checked by `fmi3Instantiate…`. A serialized
+    /// FMU state names the model by [`Fmi2Model::GUID`] in both versions,
+    /// so a state saved through one version restores through the other.
+    const INSTANTIATION_TOKEN: &'static str = Self::GUID;
     /// The variable table, generated from the model's `variables.json`.
     const VARIABLES: &'static [Variable];
     /// The position in `VARIABLES` of each value reference (u16::MAX for

@@ -90,6 +90,20 @@ impl Variable {
     }
 }
 
+/// The value reference of `time`, the independent variable that FMI 3.0
+/// requires (section 2.4.7) and the table does not hold: 0, which no table
+/// row may use.
+pub const FMI3_TIME_VALUE_REFERENCE: ValueReference = 0;
+
+/// The value reference of the Float64 array `eventIndicators` that FMI 3.0
+/// declares the event indicators with (section 2.4.8, `EventIndicator`):
+/// the one after the table's highest.
+pub fn fmi3_event_indicators_value_reference(
+    table_value_references: impl IntoIterator<Item = ValueReference>,
+) -> ValueReference {
+    table_value_references.into_iter().max().unwrap_or(0) + 1
+}
+
 /// The variable of `vr` in `table`, if any.
 pub fn by_value_reference(
     table: &'static [Variable],

@@ -7,6 +7,9 @@
 //!   (to `include!` where the `fmi2_export::variables` types are in scope);
 //! * `modelDescription.xml` and `guid.rs` with its GUID (the FMU checks it in
 //!   `fmi2Instantiate`);
+//! * `modelDescription3.xml`, the FMI 3.0 model description of the same
+//!   table, and in `guid.rs` its `instantiationToken` (checked by
+//!   `fmi3Instantiate…`);
 //! * `index.html` (the FMU's documentation) and `VARIABLES.md`;
 //! * with [`FieldAccess`], `fields.rs`: where the model keeps each Real
 //!   parameter, input and output (the rows' `field`), so that the model's
@@ -20,6 +23,7 @@ mod documentation;
 mod field_access;
 mod guid;
 mod model_description;
+mod model_description3;
 mod rust_constants;
 mod table;
 
@@ -94,9 +98,11 @@ pub fn generate(table_path: &str, settings: &Settings) {
     let write = |name: &str, text: String| {
         fs::write(out.join(name), text).unwrap_or_else(|e| panic!("write {name}: {e}"))
     };
+    let (xml3, token) = model_description3::model_description(&table, &version, &tool, settings);
     write("variables.rs", rust_constants::variables_rs(&table));
-    write("guid.rs", rust_constants::guid_rs(&guid));
+    write("guid.rs", rust_constants::guid_rs(&guid, &token));
     write("modelDescription.xml", xml);
+    write("modelDescription3.xml", xml3);
     write(
         "index.html",
         documentation::index_html(&table, &guid, &tool),

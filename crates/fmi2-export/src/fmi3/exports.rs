@@ -1,0 +1,1468 @@
+//! The FMI 3.0 functions, generic over the model; `export_fmi3!` exports
+//! them under the standard's names. Each one turns its C arguments into
+//! slices and calls the instance logic that FMI 2.0 uses too, through the
+//! same guard (`crate::guard::with_instance`: NULL check, call logging,
+//! state check, panic containment, error state). What differs from 2.0 is
+//! here: the instantiation functions, the array sizes `nValues`, the
+//! independent variable and the event-indicator array of the 3.0
+//! modelDescription.xml, the results of `fmi3DoStep` and
+//! `fmi3UpdateDiscreteStates`, and the functions 3.0 adds, each of which
+//! works or returns fmi3Error with the reason.
+
+use std::os::raw::c_char;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr::null_mut;
+
+use super::allowed;
+use super::types::*;
+use super::values::Float64;
+use crate::c_args::{input_slice, optional_string, output_slice};
+use crate::call_result::{CallResult, Completed};
+use crate::fmu_states::Handle;
+use crate::guard::{panic_message, with_instance};
+use crate::instance::{Instance, Interface};
+use crate::log_category::LogCategory;
+use crate::logger::Logger;
+use crate::model::Fmi2Model;
+use crate::state_machine::Allowed;
+use crate::types::fmi2Error;
+use crate::values::ValueKind;
+use crate::variable_access::lookup;
+use crate::variables::{
+    fmi3_event_indicators_value_reference, ValueReference, FMI3_TIME_VALUE_REFERENCE,
+};
+
+/// Runs `body` on the instance behind `instance`, as `with_instance` does
+/// for FMI 2.0; the status values of the two versions are the same.
+///
+/// # Safety
+/// `instance` is NULL or a live instance of `M` made by this module, used
+/// by one thread at a time.
+unsafe fn call<M: Fmi2Model>(
+    instance: fmi3Instance,
+    function: &'static str,
+    allowed: Allowed,
+    describe_call: impl FnOnce() -> String,
+    body: impl FnOnce(&mut Instance<M>) -> CallResult,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantee is with_instance's contract.
+    unsafe { with_instance::<M>(instance, function, allowed, describe_call, body) }
+}
+
+/// The value reference of the `eventIndicators` array of model `M`.
+fn event_indicators_vr<M: Fmi2Model>() -> ValueReference {
+    fmi3_event_indicators_value_reference(M::VARIABLES.iter().map(|v| v.value_reference))
+}
+
+/// How many values the variable of `vr` holds, for the `nValues` checks:
+/// 1 for a scalar, the event-indicator count for `eventIndicators`.
+fn value_count<M: Fmi2Model>(vr: ValueReference) -> usize {
+    if vr == event_indicators_vr::<M>() && M::EVENT_INDICATORS > 0 {
+        M::EVENT_INDICATORS
+    } else {
+        1
+    }
+}
+
+/// Checks `nValues` against the sizes of the variables `vrs` name.
+fn check_value_count<M: Fmi2Model>(vrs: &[ValueReference], n_values: usize) -> Result<(), String> {
+    let expected: usize = vrs.iter().map(|&vr| value_count::<M>(vr)).sum();
+    if n_values != expected {
+        return Err(format!(
+            "nValues = {n_values}, but the {} value references hold {expected} values",
+            vrs.len()
+        ));
+    }
+    Ok(())
+}
+
+/// The message for a value reference that is not a variable of the type
+/// the call is for.
+fn not_of_type<M: Fmi2Model>(vr: ValueReference, type_name: &str) -> String {
+    if vr == FMI3_TIME_VALUE_REFERENCE {
+        return format!("time (value reference {vr}) is of type Float64, not {type_name}");
+    }
+    if vr == event_indicators_vr::<M>() && M::EVENT_INDICATORS > 0 {
+        return format!(
+            "eventIndicators (value reference {vr}) is of type Float64, not {type_name}"
+        );
+    }
+    match lookup::<M>(vr) {
+        Ok(v) => format!(
+            "{} (value reference {vr}) is of type {}, not {type_name}",
+            v.name,
+            fmi3_type_name(v.value_type)
+        ),
+        Err(e) => e,
+    }
+}
+
+/// The FMI 3.0 name of a table type.
+fn fmi3_type_name(t: crate::variables::ValueType) -> &'static str {
+    use crate::variables::ValueType;
+    match t {
+        ValueType::Real => "Float64",
+        ValueType::Integer => "Int32",
+        ValueType::Boolean => "Boolean",
+        ValueType::String => "String",
+    }
+}
+
+fn describe(vr: *const fmi3ValueReference, nvr: usize) -> String {
+    // SAFETY: called only from the functions below, whose callers pass
+    // `nvr` valid references or NULL; a NULL is reported by the body.
+    match unsafe { input_slice(vr, nvr, "valueReferences") } {
+        Ok(vrs) => format!("valueReferences = {vrs:?}"),
+        Err(_) => format!("valueReferences = NULL, nValueReferences = {nvr}"),
+    }
+}
+
+// ---------------------------------------------------------------------
+// Inquire version, logging (section 2.3.1)
+
+/// `fmi3GetVersion`.
+pub const fn fmi3GetVersion() -> *const c_char {
+    c"3.0".as_ptr()
+}
+
+/// `fmi3SetDebugLogging`: no categories means all.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `categories` NULL or
+/// `nCategories` strings.
+pub unsafe fn fmi3SetDebugLogging<M: Fmi2Model>(
+    instance: fmi3Instance,
+    loggingOn: fmi3Boolean,
+    nCategories: usize,
+    categories: *const fmi3String,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        call::<M>(
+            instance,
+            "fmi3SetDebugLogging",
+            allowed::ANY_STATE,
+            || format!("loggingOn = {loggingOn}, nCategories = {nCategories}"),
+            |i| {
+                let pointers = input_slice(categories, nCategories, "categories")?;
+                let mut names = Vec::with_capacity(pointers.len());
+                for (k, &p) in pointers.iter().enumerate() {
+                    names.push(
+                        optional_string(p).ok_or_else(|| format!("categories[{k}] is NULL"))?,
+                    );
+                }
+                i.logger.set_debug_logging(loggingOn, &names)?;
+                Ok(Completed::Ok)
+            },
+        )
+    }
+}
+
+// ---------------------------------------------------------------------
+// Creation and destruction (section 2.3.1)
+
+/// The common part of the instantiation functions: NULL with a logged
+/// reason (where a logger was given) for a missing instance name, a token
+/// of another modelDescription.xml, or `refusal`.
+///
+/// # Safety
+/// The strings are NULL or NUL-terminated.
+unsafe fn instantiate<M: Fmi2Model>(
+    function: &'static str,
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    loggingOn: fmi3Boolean,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+    interface: Interface,
+    refusal: Option<String>,
+) -> fmi3Instance {
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: NULL or NUL-terminated strings, per the standard.
+        let name = unsafe { optional_string(instanceName) };
+        // SAFETY: as above.
+        let token = unsafe { optional_string(instantiationToken) };
+        let logger = Logger::new_fmi3(
+            logMessage,
+            instanceEnvironment,
+            name.as_deref().unwrap_or("(NULL instance name)"),
+            loggingOn,
+        );
+        let refusal = refusal.or_else(|| {
+            if name.as_deref().is_none_or(|n| n.trim().is_empty()) {
+                return Some(
+                    "instanceName must be a string with a non-blank character".to_string(),
+                );
+            }
+            match token.as_deref() {
+                None => Some(format!(
+                    "instantiationToken is NULL; this FMU has {}",
+                    M::INSTANTIATION_TOKEN
+                )),
+                Some(t) if t != M::INSTANTIATION_TOKEN => Some(format!(
+                    "instantiationToken {t} does not match this FMU's modelDescription.xml ({})",
+                    M::INSTANTIATION_TOKEN
+                )),
+                Some(_) => None,
+            }
+        });
+        if let Some(reason) = refusal {
+            logger.log(
+                fmi2Error,
+                LogCategory::StatusError,
+                &format!("{function}: {reason}"),
+            );
+            return null_mut();
+        }
+        let instance = Box::new(Instance::<M>::new_fmi3(logger, interface));
+        instance.log_call(|| format!("{function}({interface:?})"));
+        Box::into_raw(instance) as fmi3Instance
+    }));
+    outcome.unwrap_or_else(|payload| {
+        // There is no instance to log through; stderr is all that is left.
+        eprintln!(
+            "{function}: internal error: {}",
+            panic_message(payload.as_ref())
+        );
+        null_mut()
+    })
+}
+
+/// `fmi3InstantiateModelExchange`.
+///
+/// # Safety
+/// The strings are NULL or NUL-terminated; `logMessage` NULL or a valid
+/// callback.
+pub unsafe fn fmi3InstantiateModelExchange<M: Fmi2Model>(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    _resourcePath: fmi3String,
+    _visible: fmi3Boolean,
+    loggingOn: fmi3Boolean,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    let refusal = (!M::MODEL_EXCHANGE)
+        .then(|| "this FMU provides Co-Simulation only; Model Exchange is not offered".to_string());
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        instantiate::<M>(
+            "fmi3InstantiateModelExchange",
+            instanceName,
+            instantiationToken,
+            loggingOn,
+            instanceEnvironment,
+            logMessage,
+            Interface::ModelExchange,
+            refusal,
+        )
+    }
+}
+
+/// `fmi3InstantiateCoSimulation`: event mode and intermediate variables
+/// are refused, as the modelDescription.xml declares `hasEventMode="false"`
+/// and `providesIntermediateUpdate="false"`; early return is never used.
+///
+/// # Safety
+/// The strings are NULL or NUL-terminated; `logMessage` NULL or a valid
+/// callback.
+pub unsafe fn fmi3InstantiateCoSimulation<M: Fmi2Model>(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    _resourcePath: fmi3String,
+    _visible: fmi3Boolean,
+    loggingOn: fmi3Boolean,
+    eventModeUsed: fmi3Boolean,
+    _earlyReturnAllowed: fmi3Boolean,
+    _requiredIntermediateVariables: *const fmi3ValueReference,
+    nRequiredIntermediateVariables: usize,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+    _intermediateUpdate: fmi3IntermediateUpdateCallback,
+) -> fmi3Instance {
+    let refusal = if eventModeUsed {
+        Some("eventModeUsed is true, but this FMU declares hasEventMode=\"false\"".to_string())
+    } else if nRequiredIntermediateVariables != 0 {
+        Some(format!(
+            "nRequiredIntermediateVariables = {nRequiredIntermediateVariables}, but this FMU declares providesIntermediateUpdate=\"false\""
+        ))
+    } else {
+        None
+    };
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        instantiate::<M>(
+            "fmi3InstantiateCoSimulation",
+            instanceName,
+            instantiationToken,
+            loggingOn,
+            instanceEnvironment,
+            logMessage,
+            Interface::CoSimulation,
+            refusal,
+        )
+    }
+}
+
+/// `fmi3InstantiateScheduledExecution`: not offered (the
+/// modelDescription.xml has no `ScheduledExecution` element); NULL with
+/// the reason.
+///
+/// # Safety
+/// The strings are NULL or NUL-terminated; `logMessage` NULL or a valid
+/// callback.
+pub unsafe fn fmi3InstantiateScheduledExecution<M: Fmi2Model>(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    _resourcePath: fmi3String,
+    _visible: fmi3Boolean,
+    loggingOn: fmi3Boolean,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+    _clockUpdate: fmi3ClockUpdateCallback,
+    _lockPreemption: fmi3LockPreemptionCallback,
+    _unlockPreemption: fmi3UnlockPreemptionCallback,
+) -> fmi3Instance {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        instantiate::<M>(
+            "fmi3InstantiateScheduledExecution",
+            instanceName,
+            instantiationToken,
+            loggingOn,
+            instanceEnvironment,
+            logMessage,
+            Interface::CoSimulation,
+            Some("Scheduled Execution is not offered by this FMU".to_string()),
+        )
+    }
+}
+
+/// `fmi3FreeInstance`. NULL is ignored.
+///
+/// # Safety
+/// `instance` is NULL or a live instance, not used again afterwards.
+pub unsafe fn fmi3FreeInstance<M: Fmi2Model>(instance: fmi3Instance) {
+    // SAFETY: the same instance pointers as FMI 2.0's, made by Box::into_raw.
+    unsafe { crate::exports::fmi2FreeInstance::<M>(instance) }
+}
+
+// ---------------------------------------------------------------------
+// Initialization, termination, reset (section 2.3.2 to 2.3.4)
+
+/// `fmi3EnterInitializationMode`: the arguments of 2.0's
+/// `fmi2SetupExperiment`, then initialization mode.
+///
+/// # Safety
+/// `instance` is NULL or a live instance.
+pub unsafe fn fmi3EnterInitializationMode<M: Fmi2Model>(
+    instance: fmi3Instance,
+    toleranceDefined: fmi3Boolean,
+    tolerance: fmi3Float64,
+    startTime: fmi3Float64,
+    stopTimeDefined: fmi3Boolean,
+    stopTime: fmi3Float64,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantee.
+    unsafe {
+        call::<M>(
+            instance,
+            "fmi3EnterInitializationMode",
+            allowed::ENTER_INITIALIZATION,
+            || {
+                format!("toleranceDefined = {toleranceDefined}, tolerance = {tolerance}, startTime = {startTime}, stopTimeDefined = {stopTimeDefined}, stopTime = {stopTime}")
+            },
+            |i| {
+                i.setup_experiment(
+                    toleranceDefined.then_some(tolerance),
+                    startTime,
+                    stopTimeDefined.then_some(stopTime),
+                )?;
+                i.enter_initialization_mode()
+            },
+        )
+    }
+}
+
+/// Defines a function that takes only the instance and calls one method.
+macro_rules! instance_call {
+    ($(#[$doc:meta])* $name:ident, $allowed:expr, |$i:ident| $body:expr) => {
+        $(#[$doc])*
+        ///
+        /// # Safety
+        /// `instance` is NULL or a live instance.
+        pub unsafe fn $name<M: Fmi2Model>(instance: fmi3Instance) -> fmi3Status {
+            // SAFETY: the caller's guarantee.
+            unsafe {
+                call::<M>(instance, stringify!($name), $allowed, String::new, |$i: &mut Instance<M>| $body)
+            }
+        }
+    };
+}
+
+instance_call!(
+    /// `fmi3ExitInitializationMode`: the parameters are checked together.
+    fmi3ExitInitializationMode, allowed::EXIT_INITIALIZATION, |i| i.exit_initialization_mode()
+);
+instance_call!(
+    /// `fmi3EnterEventMode` (Model Exchange).
+    fmi3EnterEventMode, allowed::ENTER_EVENT_MODE, |i| i.enter_event_mode()
+);
+instance_call!(
+    /// `fmi3Terminate`.
+    fmi3Terminate, allowed::TERMINATE, |i| i.terminate()
+);
+instance_call!(
+    /// `fmi3Reset`: back to just instantiated, start values.
+    fmi3Reset, allowed::ANY_STATE, |i| i.reset()
+);
+instance_call!(
+    /// `fmi3EnterContinuousTimeMode`.
+    fmi3EnterContinuousTimeMode, allowed::ENTER_CONTINUOUS_TIME_MODE, |i| i.enter_continuous_time_mode()
+);
+instance_call!(
+    /// `fmi3EnterStepMode`: only after event mode, which a co-simulation
+    /// instance of this FMU never enters.
+    fmi3EnterStepMode, allowed::ENTER_STEP_MODE, |_i| unreachable!()
+);
+instance_call!(
+    /// `fmi3EnterConfigurationMode`: the FMU has no structural parameter.
+    fmi3EnterConfigurationMode, allowed::ENTER_CONFIGURATION_MODE,
+    |_i| Err("not supported: this FMU has no structural parameters (causality=\"structuralParameter\")".into())
+);
+instance_call!(
+    /// `fmi3ExitConfigurationMode`: configuration mode is never entered.
+    fmi3ExitConfigurationMode, allowed::EXIT_CONFIGURATION_MODE, |_i| unreachable!()
+);
+instance_call!(
+    /// `fmi3EvaluateDiscreteStates`: not offered
+    /// (`providesEvaluateDiscreteStates="false"`; the model has no
+    /// discrete states).
+    fmi3EvaluateDiscreteStates, allowed::ANY_STATE,
+    |_i| Err("not supported: the modelDescription.xml declares providesEvaluateDiscreteStates=\"false\"".into())
+);
+
+// ---------------------------------------------------------------------
+// Getting and setting values (section 2.3.5)
+
+/// Reads the `nValues` Float64 values of `vrs` into `values`: the table's
+/// Real variables, `time` and the `eventIndicators` array.
+fn get_float64<M: Fmi2Model>(
+    i: &mut Instance<M>,
+    vrs: &[ValueReference],
+    values: &mut [f64],
+) -> CallResult {
+    check_value_count::<M>(vrs, values.len())?;
+    let indicators = event_indicators_vr::<M>();
+    let mut at = 0;
+    for &vr in vrs {
+        if vr == FMI3_TIME_VALUE_REFERENCE {
+            values[at] = i.time();
+            at += 1;
+        } else if vr == indicators && M::EVENT_INDICATORS > 0 {
+            let n = M::EVENT_INDICATORS;
+            i.get_event_indicators(&mut values[at..at + n])?;
+            at += n;
+        } else {
+            i.get_values::<Float64>(&[vr], &mut values[at..at + 1])?;
+            at += 1;
+        }
+    }
+    Ok(Completed::Ok)
+}
+
+/// `fmi3GetFloat64`.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `valueReferences` holds
+/// `nValueReferences` elements, `values` `nValues`.
+pub unsafe fn fmi3GetFloat64<M: Fmi2Model>(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Float64,
+    nValues: usize,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        call::<M>(
+            instance,
+            "fmi3GetFloat64",
+            allowed::GET_VALUES,
+            || describe(valueReferences, nValueReferences),
+            |i| {
+                let vrs = input_slice(valueReferences, nValueReferences, "valueReferences")?;
+                let out = output_slice(values, nValues, "values")?;
+                get_float64(i, vrs, out)
+            },
+        )
+    }
+}
+
+/// `fmi3SetFloat64`: `time` and `eventIndicators` are not settable (the
+/// time of Model Exchange is set with `fmi3SetTime`).
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `valueReferences` holds
+/// `nValueReferences` elements, `values` `nValues`.
+pub unsafe fn fmi3SetFloat64<M: Fmi2Model>(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Float64,
+    nValues: usize,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        call::<M>(
+            instance,
+            "fmi3SetFloat64",
+            allowed::SET_VALUES,
+            || describe(valueReferences, nValueReferences),
+            |i| {
+                let vrs = input_slice(valueReferences, nValueReferences, "valueReferences")?;
+                check_value_count::<M>(vrs, nValues)?;
+                let values = input_slice(values, nValues, "values")?;
+                for &vr in vrs {
+                    if vr == FMI3_TIME_VALUE_REFERENCE {
+                        return Err(format!("time (value reference {vr}) is the independent variable and cannot be set; Model Exchange sets it with fmi3SetTime").into());
+                    }
+                    if vr == event_indicators_vr::<M>() && M::EVENT_INDICATORS > 0 {
+                        return Err(format!("eventIndicators (value reference {vr}) is calculated by the FMU and cannot be set").into());
+                    }
+                }
+                i.set_values::<Float64>(vrs, values.iter().map(|&v| Ok(v)))
+            },
+        )
+    }
+}
+
+/// `fmi3GetInt32`, `fmi3GetBoolean`, `fmi3GetString`: scalar variables
+/// of the table, one value each.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `valueReferences` holds
+/// `nValueReferences` elements, `values` `nValues`.
+pub unsafe fn get_scalars<M: Fmi2Model, K: ValueKind>(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut K::C,
+    nValues: usize,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        call::<M>(
+            instance,
+            K::GET,
+            allowed::GET_VALUES,
+            || describe(valueReferences, nValueReferences),
+            |i| {
+                let vrs = input_slice(valueReferences, nValueReferences, "valueReferences")?;
+                check_value_count::<M>(vrs, nValues)?;
+                let out = output_slice(values, nValues, "values")?;
+                for &vr in vrs {
+                    if lookup::<M>(vr).is_err() {
+                        return Err(not_of_type::<M>(vr, &K::GET["fmi3Get".len()..]).into());
+                    }
+                }
+                i.get_values::<K>(vrs, out)
+            },
+        )
+    }
+}
+
+/// `fmi3SetInt32`, `fmi3SetBoolean`, `fmi3SetString`.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `valueReferences` holds
+/// `nValueReferences` elements, `values` `nValues` (strings NULL or
+/// NUL-terminated).
+pub unsafe fn set_scalars<M: Fmi2Model, K: ValueKind>(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const K::C,
+    nValues: usize,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        call::<M>(
+            instance,
+            K::SET,
+            allowed::SET_VALUES,
+            || describe(valueReferences, nValueReferences),
+            |i| {
+                let vrs = input_slice(valueReferences, nValueReferences, "valueReferences")?;
+                check_value_count::<M>(vrs, nValues)?;
+                let values = input_slice(values, nValues, "values")?;
+                for &vr in vrs {
+                    if lookup::<M>(vr).is_err() {
+                        return Err(not_of_type::<M>(vr, &K::SET["fmi3Set".len()..]).into());
+                    }
+                }
+                // SAFETY (of the enclosing block): the elements are what
+                // the caller guarantees.
+                let converted = values.iter().map(|&v| K::from_c(v));
+                i.set_values::<K>(vrs, converted)
+            },
+        )
+    }
+}
+
+/// A getter or setter of a type no variable of this FMU has (`Float32`,
+/// `Int8` … `UInt64`, `Binary`, `Clock`): with no value reference it does
+/// nothing, otherwise it names the first reference and its real type.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `valueReferences` holds
+/// `nValueReferences` elements.
+pub unsafe fn no_variable_of_type<M: Fmi2Model>(
+    instance: fmi3Instance,
+    function: &'static str,
+    allowed: Allowed,
+    type_name: &'static str,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        call::<M>(
+            instance,
+            function,
+            allowed,
+            || describe(valueReferences, nValueReferences),
+            |_| {
+                let vrs = input_slice(valueReferences, nValueReferences, "valueReferences")?;
+                match vrs.first() {
+                    None => Ok(Completed::Ok),
+                    Some(&vr) => Err(not_of_type::<M>(vr, type_name).into()),
+                }
+            },
+        )
+    }
+}
+
+/// The getters of the types a variable of this FMU does not have.
+pub const GET_VALUES: Allowed = allowed::GET_VALUES;
+/// The setters of the types a variable of this FMU does not have.
+pub const SET_VALUES: Allowed = allowed::SET_VALUES;
+
+/// A function of a capability the modelDescription.xml does not declare:
+/// checks the state like any other and returns fmi3Error with the reason.
+///
+/// # Safety
+/// `instance` is NULL or a live instance.
+pub unsafe fn not_offered<M: Fmi2Model>(
+    instance: fmi3Instance,
+    function: &'static str,
+    allowed: Allowed,
+    capability: &'static str,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantee.
+    unsafe {
+        call::<M>(instance, function, allowed, String::new, |_| {
+            Err(format!("not supported: {capability}").into())
+        })
+    }
+}
+
+// ---------------------------------------------------------------------
+// FMU state (section 2.3.6)
+
+/// Reads `*FMUState` of an in/out argument.
+///
+/// # Safety
+/// `state` is NULL or points to a readable `fmi3FMUState`.
+unsafe fn read_handle(state: *mut fmi3FMUState) -> Result<Handle, String> {
+    // SAFETY: the caller's guarantee.
+    let slot = unsafe { output_slice(state, 1, "FMUState") }?;
+    Ok(slot[0] as Handle)
+}
+
+/// Writes `handle` to `*FMUState`.
+///
+/// # Safety
+/// `state` is NULL or points to a writable `fmi3FMUState`.
+unsafe fn write_handle(state: *mut fmi3FMUState, handle: Handle) -> Result<(), String> {
+    // SAFETY: the caller's guarantee.
+    let slot = unsafe { output_slice(state, 1, "FMUState") }?;
+    slot[0] = handle as fmi3FMUState;
+    Ok(())
+}
+
+/// `fmi3GetFMUState`: a NULL `*FMUState` gets a new state; a state of this
+/// instance is overwritten.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `FMUState` NULL or valid.
+pub unsafe fn fmi3GetFMUState<M: Fmi2Model>(
+    instance: fmi3Instance,
+    FMUState: *mut fmi3FMUState,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        call::<M>(
+            instance,
+            "fmi3GetFMUState",
+            allowed::ANY_STATE,
+            String::new,
+            |i| {
+                let existing = read_handle(FMUState)?;
+                let handle = i.get_fmu_state(existing)?;
+                write_handle(FMUState, handle)?;
+                Ok(Completed::Ok)
+            },
+        )
+    }
+}
+
+/// `fmi3SetFMUState`: the instance continues bit for bit from the state.
+///
+/// # Safety
+/// `instance` is NULL or a live instance.
+pub unsafe fn fmi3SetFMUState<M: Fmi2Model>(
+    instance: fmi3Instance,
+    FMUState: fmi3FMUState,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantee; the handle is compared, never read.
+    unsafe {
+        call::<M>(
+            instance,
+            "fmi3SetFMUState",
+            allowed::ANY_STATE,
+            || format!("FMUState = {FMUState:p}"),
+            |i| i.set_fmu_state(FMUState as Handle),
+        )
+    }
+}
+
+/// `fmi3FreeFMUState`: frees `*FMUState` and sets it to NULL.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `FMUState` NULL or valid.
+pub unsafe fn fmi3FreeFMUState<M: Fmi2Model>(
+    instance: fmi3Instance,
+    FMUState: *mut fmi3FMUState,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        call::<M>(
+            instance,
+            "fmi3FreeFMUState",
+            allowed::ANY_STATE,
+            String::new,
+            |i| {
+                let handle = read_handle(FMUState)?;
+                i.free_fmu_state(handle)?;
+                write_handle(FMUState, 0)?;
+                Ok(Completed::Ok)
+            },
+        )
+    }
+}
+
+/// `fmi3SerializedFMUStateSize`.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `size` NULL or writable.
+pub unsafe fn fmi3SerializedFMUStateSize<M: Fmi2Model>(
+    instance: fmi3Instance,
+    FMUState: fmi3FMUState,
+    size: *mut usize,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        call::<M>(
+            instance,
+            "fmi3SerializedFMUStateSize",
+            allowed::ANY_STATE,
+            || format!("FMUState = {FMUState:p}"),
+            |i| {
+                let bytes = i.serialize_fmu_state(FMUState as Handle)?;
+                output_slice(size, 1, "size")?[0] = bytes.len();
+                Ok(Completed::Ok)
+            },
+        )
+    }
+}
+
+/// `fmi3SerializeFMUState`: `size` must be what
+/// `fmi3SerializedFMUStateSize` returned.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `serializedState` NULL or `size`
+/// writable bytes.
+pub unsafe fn fmi3SerializeFMUState<M: Fmi2Model>(
+    instance: fmi3Instance,
+    FMUState: fmi3FMUState,
+    serializedState: *mut fmi3Byte,
+    size: usize,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        call::<M>(
+            instance,
+            "fmi3SerializeFMUState",
+            allowed::ANY_STATE,
+            || format!("FMUState = {FMUState:p}, size = {size}"),
+            |i| {
+                let bytes = i.serialize_fmu_state(FMUState as Handle)?;
+                if size != bytes.len() {
+                    return Err(format!(
+                        "size is {size}, but the serialized state has {} bytes (fmi3SerializedFMUStateSize)",
+                        bytes.len()
+                    )
+                    .into());
+                }
+                output_slice(serializedState, size, "serializedState")?.copy_from_slice(&bytes);
+                Ok(Completed::Ok)
+            },
+        )
+    }
+}
+
+/// `fmi3DeserializeFMUState`: checks the bytes (format, model, checksum,
+/// every value) and makes them a state of this instance.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `serializedState` NULL or `size`
+/// readable bytes; `FMUState` NULL or valid.
+pub unsafe fn fmi3DeserializeFMUState<M: Fmi2Model>(
+    instance: fmi3Instance,
+    serializedState: *const fmi3Byte,
+    size: usize,
+    FMUState: *mut fmi3FMUState,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        call::<M>(
+            instance,
+            "fmi3DeserializeFMUState",
+            allowed::ANY_STATE,
+            || format!("size = {size}"),
+            |i| {
+                let bytes = input_slice(serializedState, size, "serializedState")?;
+                let existing = read_handle(FMUState)?;
+                let handle = i.deserialize_fmu_state(bytes, existing)?;
+                write_handle(FMUState, handle)?;
+                Ok(Completed::Ok)
+            },
+        )
+    }
+}
+
+// ---------------------------------------------------------------------
+// Partial derivatives (section 2.3.7)
+
+/// `fmi3GetDirectionalDerivative`: Model Exchange only, as the
+/// modelDescription.xml declares; the arrays' sizes must match.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; the arrays NULL or of the sizes
+/// given.
+pub unsafe fn fmi3GetDirectionalDerivative<M: Fmi2Model>(
+    instance: fmi3Instance,
+    unknowns: *const fmi3ValueReference,
+    nUnknowns: usize,
+    knowns: *const fmi3ValueReference,
+    nKnowns: usize,
+    seed: *const fmi3Float64,
+    nSeed: usize,
+    sensitivity: *mut fmi3Float64,
+    nSensitivity: usize,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        call::<M>(
+            instance,
+            "fmi3GetDirectionalDerivative",
+            allowed::GET_DIRECTIONAL_DERIVATIVE,
+            || format!("nUnknowns = {nUnknowns}, nKnowns = {nKnowns}"),
+            |i| {
+                if nSeed != nKnowns {
+                    return Err(format!("nSeed = {nSeed}, but nKnowns = {nKnowns}").into());
+                }
+                if nSensitivity != nUnknowns {
+                    return Err(format!(
+                        "nSensitivity = {nSensitivity}, but nUnknowns = {nUnknowns}"
+                    )
+                    .into());
+                }
+                let unknowns = input_slice(unknowns, nUnknowns, "unknowns")?;
+                let knowns = input_slice(knowns, nKnowns, "knowns")?;
+                let seed = input_slice(seed, nSeed, "seed")?;
+                let result = output_slice(sensitivity, nSensitivity, "sensitivity")?;
+                i.directional_derivative(unknowns, knowns, seed, result)
+            },
+        )
+    }
+}
+
+// ---------------------------------------------------------------------
+// Model Exchange (section 3.2)
+
+/// `fmi3UpdateDiscreteStates`: the model has no discrete states and no
+/// time events, so one call completes the event iteration.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; every pointer NULL or writable.
+pub unsafe fn fmi3UpdateDiscreteStates<M: Fmi2Model>(
+    instance: fmi3Instance,
+    discreteStatesNeedUpdate: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+    nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
+    valuesOfContinuousStatesChanged: *mut fmi3Boolean,
+    nextEventTimeDefined: *mut fmi3Boolean,
+    nextEventTime: *mut fmi3Float64,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        call::<M>(
+            instance,
+            "fmi3UpdateDiscreteStates",
+            allowed::UPDATE_DISCRETE_STATES,
+            String::new,
+            |_| {
+                for (flag, name) in [
+                    (discreteStatesNeedUpdate, "discreteStatesNeedUpdate"),
+                    (terminateSimulation, "terminateSimulation"),
+                    (
+                        nominalsOfContinuousStatesChanged,
+                        "nominalsOfContinuousStatesChanged",
+                    ),
+                    (
+                        valuesOfContinuousStatesChanged,
+                        "valuesOfContinuousStatesChanged",
+                    ),
+                    (nextEventTimeDefined, "nextEventTimeDefined"),
+                ] {
+                    output_slice(flag, 1, name)?[0] = false;
+                }
+                output_slice(nextEventTime, 1, "nextEventTime")?[0] = 0.0;
+                Ok(Completed::Ok)
+            },
+        )
+    }
+}
+
+/// `fmi3CompletedIntegratorStep`: never asks for event mode or to stop.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; the flags NULL or writable.
+pub unsafe fn fmi3CompletedIntegratorStep<M: Fmi2Model>(
+    instance: fmi3Instance,
+    noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+    enterEventMode: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        call::<M>(
+            instance,
+            "fmi3CompletedIntegratorStep",
+            allowed::COMPLETED_INTEGRATOR_STEP,
+            || format!("noSetFMUStatePriorToCurrentPoint = {noSetFMUStatePriorToCurrentPoint}"),
+            |_| {
+                output_slice(enterEventMode, 1, "enterEventMode")?[0] = false;
+                output_slice(terminateSimulation, 1, "terminateSimulation")?[0] = false;
+                Ok(Completed::Ok)
+            },
+        )
+    }
+}
+
+/// `fmi3SetTime`.
+///
+/// # Safety
+/// `instance` is NULL or a live instance.
+pub unsafe fn fmi3SetTime<M: Fmi2Model>(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
+    // SAFETY: the caller's guarantee.
+    unsafe {
+        call::<M>(
+            instance,
+            "fmi3SetTime",
+            allowed::SET_TIME,
+            || format!("time = {time}"),
+            |i| i.set_time(time),
+        )
+    }
+}
+
+/// `fmi3SetContinuousStates`.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `continuousStates` NULL or
+/// `nContinuousStates` values.
+pub unsafe fn fmi3SetContinuousStates<M: Fmi2Model>(
+    instance: fmi3Instance,
+    continuousStates: *const fmi3Float64,
+    nContinuousStates: usize,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        call::<M>(
+            instance,
+            "fmi3SetContinuousStates",
+            allowed::SET_CONTINUOUS_STATES,
+            || format!("nContinuousStates = {nContinuousStates}"),
+            |i| {
+                Instance::<M>::check_count(
+                    "nContinuousStates",
+                    nContinuousStates,
+                    M::CONTINUOUS_STATES,
+                )?;
+                let x = input_slice(continuousStates, nContinuousStates, "continuousStates")?;
+                i.set_continuous_states(x)
+            },
+        )
+    }
+}
+
+/// One getter of a vector of reals of Model Exchange.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `values` NULL or `n` writable.
+unsafe fn get_vector<M: Fmi2Model>(
+    instance: fmi3Instance,
+    function: &'static str,
+    allowed: Allowed,
+    (what, expected): (&'static str, usize),
+    (values, n, argument): (*mut fmi3Float64, usize, &'static str),
+    get: impl FnOnce(&mut Instance<M>, &mut [f64]) -> CallResult,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        call::<M>(
+            instance,
+            function,
+            allowed,
+            || format!("{what} = {n}"),
+            |i| {
+                i.require_model_exchange()?;
+                Instance::<M>::check_count(what, n, expected)?;
+                let out = output_slice(values, n, argument)?;
+                get(i, out)
+            },
+        )
+    }
+}
+
+/// `fmi3GetContinuousStateDerivatives`.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `derivatives` NULL or
+/// `nContinuousStates` writable.
+pub unsafe fn fmi3GetContinuousStateDerivatives<M: Fmi2Model>(
+    instance: fmi3Instance,
+    derivatives: *mut fmi3Float64,
+    nContinuousStates: usize,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        get_vector::<M>(
+            instance,
+            "fmi3GetContinuousStateDerivatives",
+            allowed::GET_DERIVATIVES,
+            ("nContinuousStates", M::CONTINUOUS_STATES),
+            (derivatives, nContinuousStates, "derivatives"),
+            |i, out| i.get_derivatives(out),
+        )
+    }
+}
+
+/// `fmi3GetEventIndicators`.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `eventIndicators` NULL or
+/// `nEventIndicators` writable.
+pub unsafe fn fmi3GetEventIndicators<M: Fmi2Model>(
+    instance: fmi3Instance,
+    eventIndicators: *mut fmi3Float64,
+    nEventIndicators: usize,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        get_vector::<M>(
+            instance,
+            "fmi3GetEventIndicators",
+            allowed::GET_DERIVATIVES,
+            ("nEventIndicators", M::EVENT_INDICATORS),
+            (eventIndicators, nEventIndicators, "eventIndicators"),
+            |i, out| i.get_event_indicators(out),
+        )
+    }
+}
+
+/// `fmi3GetContinuousStates`.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `continuousStates` NULL or
+/// `nContinuousStates` writable.
+pub unsafe fn fmi3GetContinuousStates<M: Fmi2Model>(
+    instance: fmi3Instance,
+    continuousStates: *mut fmi3Float64,
+    nContinuousStates: usize,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        get_vector::<M>(
+            instance,
+            "fmi3GetContinuousStates",
+            allowed::GET_DERIVATIVES,
+            ("nContinuousStates", M::CONTINUOUS_STATES),
+            (continuousStates, nContinuousStates, "continuousStates"),
+            |i, out| i.get_continuous_states(out),
+        )
+    }
+}
+
+/// `fmi3GetNominalsOfContinuousStates`.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `nominals` NULL or
+/// `nContinuousStates` writable.
+pub unsafe fn fmi3GetNominalsOfContinuousStates<M: Fmi2Model>(
+    instance: fmi3Instance,
+    nominals: *mut fmi3Float64,
+    nContinuousStates: usize,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        get_vector::<M>(
+            instance,
+            "fmi3GetNominalsOfContinuousStates",
+            allowed::GET_NOMINALS,
+            ("nContinuousStates", M::CONTINUOUS_STATES),
+            (nominals, nContinuousStates, "nominals"),
+            |i, out| i.get_nominals(out),
+        )
+    }
+}
+
+/// `fmi3GetNumberOfEventIndicators`, `fmi3GetNumberOfContinuousStates`.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `count` NULL or writable.
+unsafe fn get_number<M: Fmi2Model>(
+    instance: fmi3Instance,
+    function: &'static str,
+    (count, argument): (*mut usize, &'static str),
+    number: usize,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        call::<M>(instance, function, allowed::GET_NUMBERS, String::new, |i| {
+            i.require_model_exchange()?;
+            output_slice(count, 1, argument)?[0] = number;
+            Ok(Completed::Ok)
+        })
+    }
+}
+
+/// `fmi3GetNumberOfEventIndicators`.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `nEventIndicators` NULL or
+/// writable.
+pub unsafe fn fmi3GetNumberOfEventIndicators<M: Fmi2Model>(
+    instance: fmi3Instance,
+    nEventIndicators: *mut usize,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        get_number::<M>(
+            instance,
+            "fmi3GetNumberOfEventIndicators",
+            (nEventIndicators, "nEventIndicators"),
+            M::EVENT_INDICATORS,
+        )
+    }
+}
+
+/// `fmi3GetNumberOfContinuousStates`.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; `nContinuousStates` NULL or
+/// writable.
+pub unsafe fn fmi3GetNumberOfContinuousStates<M: Fmi2Model>(
+    instance: fmi3Instance,
+    nContinuousStates: *mut usize,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        get_number::<M>(
+            instance,
+            "fmi3GetNumberOfContinuousStates",
+            (nContinuousStates, "nContinuousStates"),
+            M::CONTINUOUS_STATES,
+        )
+    }
+}
+
+// ---------------------------------------------------------------------
+// Co-Simulation (section 4.2)
+
+/// `fmi3DoStep`: advances [currentCommunicationPoint, + h] as
+/// `fmi2DoStep` does. The FMU has no event mode and never returns early,
+/// so `eventHandlingNeeded`, `terminateSimulation` and `earlyReturn` are
+/// false; `lastSuccessfulTime` is the instance time, also after a failed
+/// step.
+///
+/// # Safety
+/// `instance` is NULL or a live instance; the four results NULL or
+/// writable.
+pub unsafe fn fmi3DoStep<M: Fmi2Model>(
+    instance: fmi3Instance,
+    currentCommunicationPoint: fmi3Float64,
+    communicationStepSize: fmi3Float64,
+    noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+    eventHandlingNeeded: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+    earlyReturn: *mut fmi3Boolean,
+    lastSuccessfulTime: *mut fmi3Float64,
+) -> fmi3Status {
+    // SAFETY: the caller's guarantees.
+    unsafe {
+        call::<M>(
+            instance,
+            "fmi3DoStep",
+            allowed::DO_STEP,
+            || {
+                format!("currentCommunicationPoint = {currentCommunicationPoint}, communicationStepSize = {communicationStepSize}, noSetFMUStatePriorToCurrentPoint = {noSetFMUStatePriorToCurrentPoint}")
+            },
+            |i| {
+                i.require_co_simulation()?;
+                let event = output_slice(eventHandlingNeeded, 1, "eventHandlingNeeded")?;
+                let terminate = output_slice(terminateSimulation, 1, "terminateSimulation")?;
+                let early = output_slice(earlyReturn, 1, "earlyReturn")?;
+                let last = output_slice(lastSuccessfulTime, 1, "lastSuccessfulTime")?;
+                let outcome = i.do_step(currentCommunicationPoint, communicationStepSize);
+                event[0] = false;
+                terminate[0] = false;
+                early[0] = false;
+                last[0] = i.time();
+                outcome
+            },
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::ffi::CStr;
+    use std::sync::Mutex;
+
+    use super::*;
+    use crate::test_model::{Counter, N, RATE, U, Y};
+
+    /// The messages of every instance of these tests, by environment.
+    static MESSAGES: Mutex<Vec<(usize, String)>> = Mutex::new(Vec::new());
+
+    unsafe extern "C" fn keep(
+        environment: fmi3InstanceEnvironment,
+        _status: fmi3Status,
+        _category: fmi3String,
+        message: fmi3String,
+    ) {
+        // SAFETY: the layer passes a NUL-terminated message.
+        let text = unsafe { CStr::from_ptr(message) }
+            .to_string_lossy()
+            .into_owned();
+        MESSAGES.lock().unwrap().push((environment as usize, text));
+    }
+
+    fn logged(environment: usize, needle: &str) -> bool {
+        MESSAGES
+            .lock()
+            .unwrap()
+            .iter()
+            .any(|(e, m)| *e == environment && m.contains(needle))
+    }
+
+    fn instantiate(environment: usize) -> fmi3Instance {
+        // SAFETY: valid strings and callback.
+        unsafe {
+            fmi3InstantiateCoSimulation::<Counter>(
+                c"counter".as_ptr(),
+                c"{counter}".as_ptr(),
+                std::ptr::null(),
+                false,
+                false,
+                false,
+                false,
+                std::ptr::null(),
+                0,
+                environment as fmi3InstanceEnvironment,
+                Some(keep),
+                None,
+            )
+        }
+    }
+
+    #[test]
+    fn a_co_simulation_instance_steps_and_reports_its_results() {
+        let c = instantiate(1);
+        assert!(!c.is_null());
+        // SAFETY: a live instance, valid arrays, one thread.
+        unsafe {
+            assert_eq!(
+                fmi3SetFloat64::<Counter>(c, [RATE].as_ptr(), 1, [2.0].as_ptr(), 1),
+                fmi3OK
+            );
+            assert_eq!(
+                fmi3EnterInitializationMode::<Counter>(c, false, 0.0, 0.0, false, 0.0),
+                fmi3OK
+            );
+            assert_eq!(fmi3ExitInitializationMode::<Counter>(c), fmi3OK);
+            assert_eq!(
+                fmi3SetFloat64::<Counter>(c, [U].as_ptr(), 1, [1.0].as_ptr(), 1),
+                fmi3OK
+            );
+            let (mut event, mut terminate, mut early, mut last) = (true, true, true, f64::NAN);
+            let status = fmi3DoStep::<Counter>(
+                c,
+                0.0,
+                0.5,
+                false,
+                &mut event,
+                &mut terminate,
+                &mut early,
+                &mut last,
+            );
+            assert_eq!(status, fmi3OK);
+            assert_eq!((event, terminate, early, last), (false, false, false, 0.5));
+            let mut values = [f64::NAN; 2];
+            let vrs = [FMI3_TIME_VALUE_REFERENCE, Y];
+            assert_eq!(
+                fmi3GetFloat64::<Counter>(c, vrs.as_ptr(), 2, values.as_mut_ptr(), 2),
+                fmi3OK
+            );
+            assert_eq!(values, [0.5, 1.5]);
+            let mut n = [0];
+            assert_eq!(
+                get_scalars::<Counter, super::super::values::Int32>(
+                    c,
+                    [N].as_ptr(),
+                    1,
+                    n.as_mut_ptr(),
+                    1
+                ),
+                fmi3OK
+            );
+            assert_eq!(n, [1]);
+            fmi3FreeInstance::<Counter>(c);
+        }
+    }
+
+    #[test]
+    fn wrong_sizes_types_and_states_are_errors_with_a_message() {
+        let c = instantiate(2);
+        // SAFETY: a live instance, valid arrays, one thread.
+        unsafe {
+            let mut values = [0.0; 3];
+            assert_eq!(
+                fmi3GetFloat64::<Counter>(c, [Y].as_ptr(), 1, values.as_mut_ptr(), 1),
+                fmi3Error
+            );
+            assert!(logged(
+                2,
+                "fmi3GetFloat64: not allowed in state Instantiated"
+            ));
+            assert_eq!(fmi3Reset::<Counter>(c), fmi3OK);
+            assert_eq!(
+                fmi3SetFloat64::<Counter>(c, [RATE, U].as_ptr(), 2, [1.0; 3].as_ptr(), 3),
+                fmi3Error
+            );
+            assert!(logged(
+                2,
+                "nValues = 3, but the 2 value references hold 2 values"
+            ));
+            assert_eq!(fmi3Reset::<Counter>(c), fmi3OK);
+            assert_eq!(
+                no_variable_of_type::<Counter>(
+                    c,
+                    "fmi3SetInt8",
+                    SET_VALUES,
+                    "Int8",
+                    [N].as_ptr(),
+                    1
+                ),
+                fmi3Error
+            );
+            assert!(logged(
+                2,
+                "n (value reference 5) is of type Int32, not Int8"
+            ));
+            assert_eq!(fmi3Reset::<Counter>(c), fmi3OK);
+            assert_eq!(
+                fmi3SetFloat64::<Counter>(c, [77].as_ptr(), 1, [1.0].as_ptr(), 1),
+                fmi3Error
+            );
+            assert!(logged(2, "unknown value reference 77"));
+            assert_eq!(fmi3Reset::<Counter>(c), fmi3OK);
+            let mut count = 0;
+            assert_eq!(
+                fmi3GetNumberOfContinuousStates::<Counter>(c, &mut count),
+                fmi3Error
+            );
+            assert!(logged(
+                2,
+                "a Model Exchange function, and this is a Co-Simulation instance"
+            ));
+            // A NULL instance has nobody to log to: the status says it.
+            assert_eq!(fmi3Terminate::<Counter>(std::ptr::null_mut()), fmi3Error);
+            fmi3FreeInstance::<Counter>(c);
+        }
+    }
+
+    #[test]
+    fn instantiation_refuses_what_the_fmu_does_not_offer() {
+        // SAFETY: valid strings and callback.
+        let refused = unsafe {
+            [
+                fmi3InstantiateModelExchange::<Counter>(
+                    c"me".as_ptr(),
+                    c"{counter}".as_ptr(),
+                    std::ptr::null(),
+                    false,
+                    false,
+                    3 as fmi3InstanceEnvironment,
+                    Some(keep),
+                ),
+                fmi3InstantiateCoSimulation::<Counter>(
+                    c"token".as_ptr(),
+                    c"{other}".as_ptr(),
+                    std::ptr::null(),
+                    false,
+                    false,
+                    false,
+                    false,
+                    std::ptr::null(),
+                    0,
+                    3 as fmi3InstanceEnvironment,
+                    Some(keep),
+                    None,
+                ),
+                fmi3InstantiateCoSimulation::<Counter>(
+                    c"event".as_ptr(),
+                    c"{counter}".as_ptr(),
+                    std::ptr::null(),
+                    false,
+                    false,
+                    true,
+                    false,
+                    std::ptr::null(),
+                    0,
+                    3 as fmi3InstanceEnvironment,
+                    Some(keep),
+                    None,
+                ),
+            ]
+        };
+        assert!(refused.iter().all(|c| c.is_null()));
+        assert!(logged(3, "Model Exchange is not offered"));
+        assert!(logged(3, "instantiationToken {other} does not match"));
+        assert!(logged(3, "hasEventMode=\"false\""));
+    }
+}
