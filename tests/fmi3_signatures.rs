@@ -3,6 +3,8 @@
 //! `fmi3`). The checks are coercions in constants: a mismatch fails to
 //! compile this test.
 
+mod fmu_support;
+
 /// The FMU's 3.0 exports, expanded here as in the `bearing-rotor-fmu`
 /// cdylib (which a Rust test cannot link).
 mod fmu {
@@ -100,11 +102,12 @@ same_type! {
     fmi3ActivateModelPartition => fmi3ActivateModelPartitionTYPE,
 }
 
-/// The 75 functions of `fmi3FunctionTypes.h` (FMI 3.0.2), each once.
+/// Every function of `fmi3FunctionTypes.h` is checked, once.
 #[test]
 fn every_function_of_the_standard_is_checked_once() {
-    assert_eq!(CHECKED.len(), 75);
-    let unique: std::collections::BTreeSet<_> = CHECKED.iter().collect();
-    assert_eq!(unique.len(), CHECKED.len());
-    assert!(CHECKED.iter().all(|name| name.starts_with("fmi3")));
+    let mut checked = CHECKED.to_vec();
+    checked.sort_unstable();
+    let mut standard = fmu_support::FMI3_FUNCTIONS.to_vec();
+    standard.sort_unstable();
+    assert_eq!(checked, standard);
 }

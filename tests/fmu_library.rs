@@ -1,5 +1,6 @@
 //! The FMU's shared library, as packed: it needs nothing beyond glibc and
-//! exports exactly the FMI 2.0 co-simulation functions.
+//! exports exactly the functions of FMI 2.0 and FMI 3.0 (it serves both
+//! FMUs).
 
 mod fmu_support;
 
@@ -57,6 +58,7 @@ fn exports_exactly_the_fmi_functions() {
     exported.sort_unstable();
     let mut expected = fmu_support::FMI2_CO_SIMULATION_FUNCTIONS.to_vec();
     expected.extend(fmu_support::FMI2_MODEL_EXCHANGE_FUNCTIONS);
+    expected.extend(fmu_support::FMI3_FUNCTIONS);
     expected.sort_unstable();
     assert_eq!(exported, expected);
 }

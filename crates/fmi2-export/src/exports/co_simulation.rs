@@ -21,6 +21,7 @@ pub unsafe fn fmi2DoStep<M: Fmi2Model>(
     communicationStepSize: fmi2Real,
     noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -48,6 +49,7 @@ pub unsafe fn fmi2SetRealInputDerivatives<M: Fmi2Model>(
     order: *const fmi2Integer,
     value: *const fmi2Real,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -80,6 +82,7 @@ pub unsafe fn fmi2SetRealInputDerivatives<M: Fmi2Model>(
 /// # Safety
 /// `c` is NULL or a live instance.
 pub unsafe fn fmi2CancelStep<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -96,6 +99,7 @@ pub unsafe fn fmi2CancelStep<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
 /// # Safety
 /// `value` is NULL or writable.
 unsafe fn answer<T>(value: *mut T, answer: T) -> CallResult {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     let out = unsafe { output_slice(value, 1, "value") }?;
     out[0] = answer;
     Ok(Completed::Ok)
@@ -111,6 +115,7 @@ pub unsafe fn fmi2GetStatus<M: Fmi2Model>(
     s: fmi2StatusKind,
     value: *mut fmi2Status,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -137,6 +142,7 @@ pub unsafe fn fmi2GetRealStatus<M: Fmi2Model>(
     s: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -163,6 +169,7 @@ pub unsafe fn fmi2GetIntegerStatus<M: Fmi2Model>(
     s: fmi2StatusKind,
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -187,6 +194,7 @@ pub unsafe fn fmi2GetBooleanStatus<M: Fmi2Model>(
     s: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -214,6 +222,7 @@ pub unsafe fn fmi2GetStringStatus<M: Fmi2Model>(
     s: fmi2StatusKind,
     _value: *mut fmi2String,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,

@@ -78,6 +78,7 @@ pub unsafe fn fmi2Instantiate<M: Fmi2Model>(
         }
         // SAFETY: NULL or NUL-terminated strings, per the standard.
         let name = unsafe { optional_string(instanceName) };
+        // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
         let guid = unsafe { optional_string(fmuGUID) };
         let logger = Logger::new(
             callbacks.logger,
@@ -158,6 +159,7 @@ pub unsafe fn fmi2SetDebugLogging<M: Fmi2Model>(
     nCategories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -193,6 +195,7 @@ pub unsafe fn fmi2SetupExperiment<M: Fmi2Model>(
     stopTimeDefined: fmi2Boolean,
     stopTime: fmi2Real,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -217,6 +220,7 @@ pub unsafe fn fmi2SetupExperiment<M: Fmi2Model>(
 /// # Safety
 /// `c` is NULL or a live instance.
 pub unsafe fn fmi2EnterInitializationMode<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -234,6 +238,7 @@ pub unsafe fn fmi2EnterInitializationMode<M: Fmi2Model>(c: fmi2Component) -> fmi
 /// # Safety
 /// `c` is NULL or a live instance.
 pub unsafe fn fmi2ExitInitializationMode<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -250,6 +255,7 @@ pub unsafe fn fmi2ExitInitializationMode<M: Fmi2Model>(c: fmi2Component) -> fmi2
 /// # Safety
 /// `c` is NULL or a live instance.
 pub unsafe fn fmi2Terminate<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(c, "fmi2Terminate", allowed::TERMINATE, String::new, |i| {
             i.terminate()
@@ -262,6 +268,7 @@ pub unsafe fn fmi2Terminate<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
 /// # Safety
 /// `c` is NULL or a live instance.
 pub unsafe fn fmi2Reset<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(c, "fmi2Reset", allowed::ANY_STATE, String::new, |i| {
             i.reset()

@@ -18,6 +18,7 @@ use crate::types::*;
 /// # Safety
 /// `state` is NULL or points to a readable `fmi2FMUstate`.
 unsafe fn read_handle(state: *mut fmi2FMUstate) -> Result<Handle, String> {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     let slot = unsafe { output_slice(state, 1, "FMUstate") }?;
     Ok(slot[0] as Handle)
 }
@@ -27,6 +28,7 @@ unsafe fn read_handle(state: *mut fmi2FMUstate) -> Result<Handle, String> {
 /// # Safety
 /// `state` is NULL or points to a writable `fmi2FMUstate`.
 unsafe fn write_handle(state: *mut fmi2FMUstate, handle: Handle) -> Result<(), String> {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     let slot = unsafe { output_slice(state, 1, "FMUstate") }?;
     slot[0] = handle as fmi2FMUstate;
     Ok(())
@@ -41,6 +43,7 @@ pub unsafe fn fmi2GetFMUstate<M: Fmi2Model>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -66,6 +69,7 @@ pub unsafe fn fmi2SetFMUstate<M: Fmi2Model>(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -86,6 +90,7 @@ pub unsafe fn fmi2FreeFMUstate<M: Fmi2Model>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -111,6 +116,7 @@ pub unsafe fn fmi2SerializedFMUstateSize<M: Fmi2Model>(
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -138,6 +144,7 @@ pub unsafe fn fmi2SerializeFMUstate<M: Fmi2Model>(
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -175,6 +182,7 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: Fmi2Model>(
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,

@@ -17,6 +17,7 @@ use crate::types::*;
 /// # Safety
 /// `c` is NULL or a live instance.
 pub unsafe fn fmi2EnterEventMode<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -33,6 +34,7 @@ pub unsafe fn fmi2EnterEventMode<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
 /// # Safety
 /// `c` is NULL or a live instance.
 pub unsafe fn fmi2EnterContinuousTimeMode<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -53,6 +55,7 @@ pub unsafe fn fmi2NewDiscreteStates<M: Fmi2Model>(
     c: fmi2Component,
     eventInfo: *mut fmi2EventInfo,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -85,6 +88,7 @@ pub unsafe fn fmi2CompletedIntegratorStep<M: Fmi2Model>(
     enterEventMode: *mut fmi2Boolean,
     terminateSimulation: *mut fmi2Boolean,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -105,6 +109,7 @@ pub unsafe fn fmi2CompletedIntegratorStep<M: Fmi2Model>(
 /// # Safety
 /// `c` is NULL or a live instance.
 pub unsafe fn fmi2SetTime<M: Fmi2Model>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -125,6 +130,7 @@ pub unsafe fn fmi2SetContinuousStates<M: Fmi2Model>(
     x: *const fmi2Real,
     nx: usize,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -158,6 +164,7 @@ unsafe fn get_vector<M: Fmi2Model>(
     n: usize,
     get: impl FnOnce(&mut Instance<M>, &mut [f64]) -> crate::call_result::CallResult,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -192,6 +199,7 @@ pub unsafe fn fmi2GetDerivatives<M: Fmi2Model>(
     derivatives: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         get_vector::<M>(
             c,
@@ -214,6 +222,7 @@ pub unsafe fn fmi2GetEventIndicators<M: Fmi2Model>(
     eventIndicators: *mut fmi2Real,
     ni: usize,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         get_vector::<M>(
             c,
@@ -236,6 +245,7 @@ pub unsafe fn fmi2GetContinuousStates<M: Fmi2Model>(
     x: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         get_vector::<M>(
             c,
@@ -258,6 +268,7 @@ pub unsafe fn fmi2GetNominalsOfContinuousStates<M: Fmi2Model>(
     x_nominal: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         get_vector::<M>(
             c,
@@ -286,6 +297,7 @@ pub unsafe fn fmi2GetDirectionalDerivative<M: Fmi2Model>(
     dvKnown: *const fmi2Real,
     dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,

@@ -19,6 +19,7 @@ unsafe fn not_offered<M: Fmi2Model>(
     allowed: Allowed,
     capability: &str,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(c, function, allowed, String::new, |_| {
             Err(format!("not supported: the modelDescription.xml declares {capability}").into())
@@ -37,6 +38,7 @@ pub unsafe fn fmi2GetRealOutputDerivatives<M: Fmi2Model>(
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         not_offered::<M>(
             c,

@@ -30,6 +30,7 @@ pub unsafe fn get_values<M: Fmi2Model, K: ValueKind>(
     nvr: usize,
     value: *mut K::C,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,
@@ -56,6 +57,7 @@ pub unsafe fn set_values<M: Fmi2Model, K: ValueKind>(
     nvr: usize,
     value: *const K::C,
 ) -> fmi2Status {
+    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(
             c,

@@ -22,7 +22,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3SetDebugLogging(
             instance: $crate::fmi3::types::fmi3Instance,
             loggingOn: $crate::fmi3::types::fmi3Boolean,
@@ -42,7 +42,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3InstantiateModelExchange(
             instanceName: $crate::fmi3::types::fmi3String,
             instantiationToken: $crate::fmi3::types::fmi3String,
@@ -71,7 +71,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
             instanceName: $crate::fmi3::types::fmi3String,
             instantiationToken: $crate::fmi3::types::fmi3String,
@@ -110,7 +110,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
             instanceName: $crate::fmi3::types::fmi3String,
             instantiationToken: $crate::fmi3::types::fmi3String,
@@ -155,7 +155,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3EnterInitializationMode(
             instance: $crate::fmi3::types::fmi3Instance,
             toleranceDefined: $crate::fmi3::types::fmi3Boolean,
@@ -194,7 +194,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3GetFloat64(
             instance: $crate::fmi3::types::fmi3Instance,
             valueReferences: *const $crate::fmi3::types::fmi3ValueReference,
@@ -215,7 +215,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3SetFloat64(
             instance: $crate::fmi3::types::fmi3Instance,
             valueReferences: *const $crate::fmi3::types::fmi3ValueReference,
@@ -253,7 +253,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3GetBinary(
             instance: $crate::fmi3::types::fmi3Instance,
             valueReferences: *const $crate::fmi3::types::fmi3ValueReference,
@@ -276,7 +276,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3SetBinary(
             instance: $crate::fmi3::types::fmi3Instance,
             valueReferences: *const $crate::fmi3::types::fmi3ValueReference,
@@ -299,7 +299,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3GetClock(
             instance: $crate::fmi3::types::fmi3Instance,
             valueReferences: *const $crate::fmi3::types::fmi3ValueReference,
@@ -320,7 +320,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3SetClock(
             instance: $crate::fmi3::types::fmi3Instance,
             valueReferences: *const $crate::fmi3::types::fmi3ValueReference,
@@ -352,7 +352,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
             instance: $crate::fmi3::types::fmi3Instance,
             _valueReference: $crate::fmi3::types::fmi3ValueReference,
@@ -372,7 +372,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3GetVariableDependencies(
             instance: $crate::fmi3::types::fmi3Instance,
             _dependent: $crate::fmi3::types::fmi3ValueReference,
@@ -396,7 +396,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3GetFMUState(
             instance: $crate::fmi3::types::fmi3Instance,
             FMUState: *mut $crate::fmi3::types::fmi3FMUState,
@@ -410,7 +410,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3SetFMUState(
             instance: $crate::fmi3::types::fmi3Instance,
             FMUState: $crate::fmi3::types::fmi3FMUState,
@@ -424,7 +424,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3FreeFMUState(
             instance: $crate::fmi3::types::fmi3Instance,
             FMUState: *mut $crate::fmi3::types::fmi3FMUState,
@@ -438,7 +438,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
             instance: $crate::fmi3::types::fmi3Instance,
             FMUState: $crate::fmi3::types::fmi3FMUState,
@@ -453,7 +453,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3SerializeFMUState(
             instance: $crate::fmi3::types::fmi3Instance,
             FMUState: $crate::fmi3::types::fmi3FMUState,
@@ -471,7 +471,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3DeserializeFMUState(
             instance: $crate::fmi3::types::fmi3Instance,
             serializedState: *const $crate::fmi3::types::fmi3Byte,
@@ -489,7 +489,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
             instance: $crate::fmi3::types::fmi3Instance,
             unknowns: *const $crate::fmi3::types::fmi3ValueReference,
@@ -514,7 +514,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3GetAdjointDerivative(
             instance: $crate::fmi3::types::fmi3Instance,
             _unknowns: *const $crate::fmi3::types::fmi3ValueReference,
@@ -540,7 +540,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
             instance: $crate::fmi3::types::fmi3Instance,
             discreteStatesNeedUpdate: *mut bool,
@@ -569,7 +569,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
             instance: $crate::fmi3::types::fmi3Instance,
             noSetFMUStatePriorToCurrentPoint: bool,
@@ -602,7 +602,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3SetContinuousStates(
             instance: $crate::fmi3::types::fmi3Instance,
             continuousStates: *const f64,
@@ -626,7 +626,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
             instance: $crate::fmi3::types::fmi3Instance,
             nEventIndicators: *mut usize,
@@ -640,7 +640,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
             instance: $crate::fmi3::types::fmi3Instance,
             nContinuousStates: *mut usize,
@@ -654,7 +654,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3GetOutputDerivatives(
             instance: $crate::fmi3::types::fmi3Instance,
             _valueReferences: *const $crate::fmi3::types::fmi3ValueReference,
@@ -677,7 +677,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3DoStep(
             instance: $crate::fmi3::types::fmi3Instance,
             currentCommunicationPoint: f64,
@@ -708,7 +708,7 @@ macro_rules! export_fmi3 {
         /// # Safety
         /// See the standard.
         #[no_mangle]
-        #[allow(non_snake_case)]
+        #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn fmi3ActivateModelPartition(
             instance: $crate::fmi3::types::fmi3Instance,
             _clockReference: $crate::fmi3::types::fmi3ValueReference,
@@ -749,7 +749,7 @@ macro_rules! export_fmi3 {
             /// # Safety
             /// See the standard.
             #[no_mangle]
-            #[allow(non_snake_case)]
+            #[allow(non_snake_case, clippy::too_many_arguments)]
             pub unsafe extern "C" fn $get(
                 instance: $crate::fmi3::types::fmi3Instance,
                 valueReferences: *const $crate::fmi3::types::fmi3ValueReference,
@@ -770,7 +770,7 @@ macro_rules! export_fmi3 {
             /// # Safety
             /// See the standard.
             #[no_mangle]
-            #[allow(non_snake_case)]
+            #[allow(non_snake_case, clippy::too_many_arguments)]
             pub unsafe extern "C" fn $set(
                 instance: $crate::fmi3::types::fmi3Instance,
                 valueReferences: *const $crate::fmi3::types::fmi3ValueReference,
@@ -796,7 +796,7 @@ macro_rules! export_fmi3 {
             /// # Safety
             /// See the standard.
             #[no_mangle]
-            #[allow(non_snake_case)]
+            #[allow(non_snake_case, clippy::too_many_arguments)]
             pub unsafe extern "C" fn $get(
                 instance: $crate::fmi3::types::fmi3Instance,
                 valueReferences: *const $crate::fmi3::types::fmi3ValueReference,
@@ -818,7 +818,7 @@ macro_rules! export_fmi3 {
             /// # Safety
             /// See the standard.
             #[no_mangle]
-            #[allow(non_snake_case)]
+            #[allow(non_snake_case, clippy::too_many_arguments)]
             pub unsafe extern "C" fn $set(
                 instance: $crate::fmi3::types::fmi3Instance,
                 valueReferences: *const $crate::fmi3::types::fmi3ValueReference,

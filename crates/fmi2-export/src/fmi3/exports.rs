@@ -9,6 +9,9 @@
 //! `fmi3UpdateDiscreteStates`, and the functions 3.0 adds, each of which
 //! works or returns fmi3Error with the reason.
 
+// The functions take the arguments of the standard's C signatures.
+#![allow(clippy::too_many_arguments)]
+
 use std::os::raw::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr::null_mut;
