@@ -160,7 +160,7 @@ impl Fmi2Model for Simulation {
 
 #[cfg(test)]
 mod tests {
-    use fmi2_export::state_machine::FmiState;
+    use fmi2_export::state_machine::{FmiState, Standard};
     use fmi2_export::variable_access::{check_settable, lookup_typed};
     use fmi2_export::variables::ValueType;
 
@@ -173,17 +173,17 @@ mod tests {
         let input = var::by_name("shaft.speed").unwrap();
         let output = var::by_name("resonator1.ay").unwrap();
         for state in [FmiState::Instantiated, FmiState::InitializationMode] {
-            assert!(check_settable(fixed, state).is_ok());
-            assert!(check_settable(tunable, state).is_ok());
-            assert!(check_settable(input, state).is_ok());
-            assert!(check_settable(output, state)
+            assert!(check_settable(fixed, state, Standard::Fmi2).is_ok());
+            assert!(check_settable(tunable, state, Standard::Fmi2).is_ok());
+            assert!(check_settable(input, state, Standard::Fmi2).is_ok());
+            assert!(check_settable(output, state, Standard::Fmi2)
                 .unwrap_err()
                 .contains("resonator1.ay"));
         }
-        let e = check_settable(fixed, FmiState::StepComplete).unwrap_err();
+        let e = check_settable(fixed, FmiState::StepComplete, Standard::Fmi2).unwrap_err();
         assert!(e.contains("rotor.mass") && e.contains("fixed"), "{e}");
-        assert!(check_settable(tunable, FmiState::StepComplete).is_ok());
-        assert!(check_settable(input, FmiState::StepComplete).is_ok());
+        assert!(check_settable(tunable, FmiState::StepComplete, Standard::Fmi2).is_ok());
+        assert!(check_settable(input, FmiState::StepComplete, Standard::Fmi2).is_ok());
     }
 
     #[test]

@@ -51,7 +51,10 @@ pub const DRIVETRAIN: FmuSpec = FmuSpec {
     model_identifier: drivetrain::variables::MODEL_IDENTIFIER,
     guid: drivetrain::generated::GUID,
     model_description_xml: drivetrain::generated::MODEL_DESCRIPTION_XML,
-    fmi3: None,
+    fmi3: Some(Fmi3Spec {
+        instantiation_token: drivetrain::generated::INSTANTIATION_TOKEN,
+        model_description_xml: drivetrain::generated::MODEL_DESCRIPTION3_XML,
+    }),
     documentation_html: drivetrain::generated::DOCUMENTATION_HTML,
     variable_count: drivetrain::variables::VARIABLES.len(),
 };

@@ -3,7 +3,8 @@
 //! installs into `target/build-env` when missing; see `library`), checks
 //! what each needs from the system (`elf`), packs
 //! `target/fmu/BearingRotor.fmu` and `target/fmu/Drivetrain.fmu` (FMI 2.0)
-//! and `target/fmu/fmi3/BearingRotor.fmu` (FMI 3.0, the same library), reopens and checks them, writes the run-up
+//! and `target/fmu/fmi3/BearingRotor.fmu`, `target/fmu/fmi3/Drivetrain.fmu`
+//! (FMI 3.0, the same libraries), reopens and checks them, writes the run-up
 //! example's `examples/runup/SystemStructure.ssd` and packs it with both
 //! FMUs into `target/fmu/RunUp.ssp`, and prints the paths. With `--write-docs` it also refreshes `docs/VARIABLES.md` and
 //! `crates/drivetrain/VARIABLES.md` from the variable tables.

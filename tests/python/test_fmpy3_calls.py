@@ -38,8 +38,9 @@ def run(instance, steps, h=2e-5, t=0.0):
     for _ in range(steps):
         event, terminate, early, last = instance.fmu.doStep(t, h)
         assert (event, terminate, early) == (False, False, False)
-        t += h
-        assert last == t
+        # lastSuccessfulTime is the FMU's time, where the next step starts.
+        assert last == instance.fmu.getFloat64([0])[0] and abs(last - (t + h)) < 1e-12
+        t = last
         rows.append(instance.get(PROBES))
     return np.array(rows)
 
@@ -92,7 +93,7 @@ def test_bad_values_and_references_are_named(fmu):
     cs.fmu.reset()
     expect_error(cs, lambda: cs.fmu.setInt32([cs.vr("rotor.mass")], [1]), "rotor.mass (value reference", "is of type Float64, not Int32")
     cs.fmu.reset()
-    expect_error(cs, lambda: cs.fmu.setFloat64([cs.vr("bearing.ballCount")], [8.0]), "bearing.ballCount", "Int32")
+    expect_error(cs, lambda: cs.fmu.setFloat64([cs.vr("bearing.ballCount")], [8.0]), "bearing.ballCount", "is of type Int32, not Float64")
     cs.fmu.reset()
     expect_error(cs, lambda: cs.fmu.setUInt8([cs.vr("rotor.mass")], [1]), "is of type Float64, not UInt8")
     cs.fmu.reset()
@@ -103,7 +104,8 @@ def test_bad_values_and_references_are_named(fmu):
     expect_error(cs, lambda: cs.fmu.getFloat64(vrs, nValues=3), "nValues = 3, but the 2 value references hold 2 values")
     cs.fmu.reset()
     cs.initialize()
-    expect_error(cs, lambda: cs.set({"bearing.pitchDiameter": 0.05}), "bearing.pitchDiameter is a fixed parameter")
+    expect_error(cs, lambda: cs.set({"bearing.pitchDiameter": 0.05}),
+                 "bearing.pitchDiameter is a fixed parameter and can only be set before fmi3ExitInitializationMode")
     # Readable after the error, and a reset starts over.
     assert np.all(np.isfinite(cs.get(["rotor.x", "resonator1.ay"])))
     cs.fmu.reset()

@@ -75,3 +75,19 @@ def test_the_command_line_runs_both_interfaces(fmu3_path, fmi_type):
                           output=["shaft.angle"])
     # The shaft turned at the default 20 rad/s.
     assert result["shaft.angle"][-1] == pytest.approx(0.2, rel=1e-9)
+
+
+def test_drivetrain_3_0_is_valid_and_bit_identical_to_its_2_0_fmu():
+    """The second FMU of the workspace, Co-Simulation only, from its own
+    table: 1 s of the speed ramp and gear mesh at 1 kHz."""
+    from conftest import ROOT
+
+    fmu2 = ROOT / "target" / "fmu" / "Drivetrain.fmu"
+    fmu3 = ROOT / "target" / "fmu" / "fmi3" / "Drivetrain.fmu"
+    assert fmu3.is_file(), f"{fmu3} is missing: run `cargo run --release -p fmu-pack` first"
+    assert validate_fmu(str(fmu3)) == []
+    md3 = read_model_description(str(fmu3))
+    assert md3.fmiVersion == "3.0" and md3.modelExchange is None
+    runs = [simulate_fmu(str(path), stop_time=1.0, output_interval=1e-3) for path in (fmu2, fmu3)]
+    results_equal(*runs)
+    assert runs[1]["shaft.speed"][-1] > 0

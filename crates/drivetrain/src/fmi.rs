@@ -6,7 +6,7 @@
 use fmi2_export::snapshot::{Reader, SnapshotError, Writer};
 use fmi2_export::Fmi2Model;
 
-use crate::generated::GUID;
+use crate::generated::{GUID, INSTANTIATION_TOKEN};
 use crate::variables::{self as var, Causality, ValueType, Variable};
 use crate::Drivetrain;
 
@@ -27,6 +27,7 @@ fn invalid(message: String) -> SnapshotError {
 
 impl Fmi2Model for Drivetrain {
     const GUID: &'static str = GUID;
+    const INSTANTIATION_TOKEN: &'static str = INSTANTIATION_TOKEN;
     const VARIABLES: &'static [Variable] = var::VARIABLES;
     const VALUE_REFERENCE_INDEX: &'static [u16] = var::VALUE_REFERENCE_INDEX;
     const STATE_MAGIC: &'static [u8; 8] = b"DTFMU2ST";

@@ -192,14 +192,15 @@ fn the_library_needs_glibc_only_and_exports_the_fmi_functions() {
         .filter_map(|l| l.split_whitespace().nth(2))
         .collect();
     // The shared FMI layer exports the whole FMI 2.0 API, Model Exchange
-    // functions included (44); a Co-Simulation-only model refuses
-    // fmi2ModelExchange when instantiated.
-    assert_eq!(exported.len(), 44, "{exported:?}");
-    assert!(
-        exported.iter().all(|s| s.starts_with("fmi2")),
-        "{exported:?}"
-    );
+    // functions included (44), and the 75 functions of FMI 3.0 for the 3.0
+    // FMU, which holds the same library; a Co-Simulation-only model
+    // refuses Model Exchange when instantiated.
+    let fmi2 = exported.iter().filter(|s| s.starts_with("fmi2")).count();
+    let fmi3 = exported.iter().filter(|s| s.starts_with("fmi3")).count();
+    assert_eq!((fmi2, fmi3, exported.len()), (44, 75, 119), "{exported:?}");
     for name in [
+        "fmi3InstantiateCoSimulation",
+        "fmi3DoStep",
         "fmi2Instantiate",
         "fmi2DoStep",
         "fmi2SerializeFMUstate",

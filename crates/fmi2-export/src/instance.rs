@@ -23,14 +23,7 @@ pub enum Interface {
     CoSimulation,
 }
 
-/// The version of the standard an instance was made through: the calls
-/// and their states are the same where the versions agree, the messages
-/// cite the version's own sections.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Standard {
-    Fmi2,
-    Fmi3,
-}
+pub use crate::state_machine::Standard;
 
 /// The instance behind an `fmi2Component` or an `fmi3Instance`.
 pub struct Instance<M: Fmi2Model> {
@@ -208,7 +201,7 @@ impl<M: Fmi2Model> Instance<M> {
         let mut parameters_changed = false;
         for (&vr, value) in vrs.iter().zip(values) {
             let v = lookup_typed::<M>(vr, K::TYPE)?;
-            check_settable(v, self.state)?;
+            check_settable(v, self.state, self.standard)?;
             K::write(&mut self.model, v, value?)?;
             parameters_changed |= v.causality == Causality::Parameter;
         }
@@ -243,7 +236,7 @@ impl<M: Fmi2Model> Instance<M> {
                 )
                 .into());
             }
-            check_settable(v, self.state)?;
+            check_settable(v, self.state, self.standard)?;
             if !(1..=M::MAX_INPUT_DERIVATIVE_ORDER).contains(&order) {
                 return Err(CallError::Error(match M::MAX_INPUT_DERIVATIVE_ORDER {
                     0 => format!(
@@ -289,8 +282,9 @@ impl<M: Fmi2Model> Instance<M> {
             // Section 2.1.6: computing past a defined stopTime is an error.
             if time + step_size > stop + communication_point_tolerance(stop) {
                 return Err(format!(
-                    "the step to {} would pass the stopTime {stop} of fmi2SetupExperiment",
-                    time + step_size
+                    "the step to {} would pass the stopTime {stop} of {}",
+                    time + step_size,
+                    self.standard.setup_function()
                 )
                 .into());
             }
@@ -420,8 +414,9 @@ impl<M: Fmi2Model> Instance<M> {
         }
         if time < self.start_time {
             return Err(format!(
-                "time {time} is before the startTime {} of fmi2SetupExperiment",
-                self.start_time
+                "time {time} is before the startTime {} of {}",
+                self.start_time,
+                self.standard.setup_function()
             )
             .into());
         }

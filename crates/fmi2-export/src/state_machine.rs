@@ -10,6 +10,41 @@
 //! [`FmiState::Error`] (section 2.1.3: "the simulation cannot be continued
 //! with this FMU instance"); `fmi2Reset` or `fmi2FreeInstance` leave it.
 
+/// The version of the standard an instance was made through: the calls
+/// and their states are the same where the versions agree, the messages
+/// name the version's own functions and sections.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Standard {
+    Fmi2,
+    Fmi3,
+}
+
+impl Standard {
+    /// The function that sets start and stop time.
+    pub const fn setup_function(self) -> &'static str {
+        match self {
+            Standard::Fmi2 => "fmi2SetupExperiment",
+            Standard::Fmi3 => "fmi3EnterInitializationMode",
+        }
+    }
+
+    /// The function that ends initialization mode.
+    pub const fn exit_initialization_function(self) -> &'static str {
+        match self {
+            Standard::Fmi2 => "fmi2ExitInitializationMode",
+            Standard::Fmi3 => "fmi3ExitInitializationMode",
+        }
+    }
+
+    /// The setter of real numbers.
+    pub const fn set_real_function(self) -> &'static str {
+        match self {
+            Standard::Fmi2 => "fmi2SetReal",
+            Standard::Fmi3 => "fmi3SetFloat64",
+        }
+    }
+}
+
 /// The state of one instance.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum FmiState {

@@ -3,7 +3,7 @@
 //! section 2.2.7 on causality and variability).
 
 use crate::model::Fmi2Model;
-use crate::state_machine::FmiState;
+use crate::state_machine::{FmiState, Standard};
 use crate::variables::{
     by_value_reference_indexed, Causality, ValueReference, ValueType, Variability, Variable,
 };
@@ -35,12 +35,15 @@ pub fn lookup_typed<M: Fmi2Model>(
 /// * before and during initialization: parameters and inputs (the table
 ///   gives all of them `initial="exact"`);
 /// * between steps: inputs and tunable parameters only.
-pub fn check_settable(v: &Variable, state: FmiState) -> Result<(), String> {
+///
+/// The messages name the functions of `standard`.
+pub fn check_settable(v: &Variable, state: FmiState, standard: Standard) -> Result<(), String> {
     match (v.causality, state) {
         (Causality::Output, _) => Err(format!("{} is an output and cannot be set", v.name)),
         (Causality::Local, _) => Err(format!(
-            "{} is a continuous state or state derivative and cannot be set with fmi2SetReal",
-            v.name
+            "{} is a continuous state or state derivative and cannot be set with {}",
+            v.name,
+            standard.set_real_function()
         )),
         (_, FmiState::Instantiated | FmiState::InitializationMode) => Ok(()),
         (
@@ -53,8 +56,9 @@ pub fn check_settable(v: &Variable, state: FmiState) -> Result<(), String> {
             Ok(())
         }
         (Causality::Parameter, FmiState::StepComplete | FmiState::EventMode) => Err(format!(
-            "{} is a fixed parameter and can only be set before fmi2ExitInitializationMode",
-            v.name
+            "{} is a fixed parameter and can only be set before {}",
+            v.name,
+            standard.exit_initialization_function()
         )),
         // FMI 2.0 section 3.2.3: tunable parameters change in event mode.
         (Causality::Parameter, FmiState::ContinuousTimeMode) => Err(format!(
@@ -78,19 +82,19 @@ mod tests {
     fn settability_follows_causality_and_variability() {
         let (fixed, tunable, input, output) = (v(RATE), v(GAIN), v(U), v(Y));
         for state in [FmiState::Instantiated, FmiState::InitializationMode] {
-            assert!(check_settable(fixed, state).is_ok());
-            assert!(check_settable(tunable, state).is_ok());
-            assert!(check_settable(input, state).is_ok());
-            assert!(check_settable(output, state)
+            assert!(check_settable(fixed, state, Standard::Fmi2).is_ok());
+            assert!(check_settable(tunable, state, Standard::Fmi2).is_ok());
+            assert!(check_settable(input, state, Standard::Fmi2).is_ok());
+            assert!(check_settable(output, state, Standard::Fmi2)
                 .unwrap_err()
                 .contains("y is an output"));
         }
-        let e = check_settable(fixed, FmiState::StepComplete).unwrap_err();
+        let e = check_settable(fixed, FmiState::StepComplete, Standard::Fmi2).unwrap_err();
         assert!(e.contains("rate") && e.contains("fixed"), "{e}");
-        assert!(check_settable(tunable, FmiState::StepComplete).is_ok());
-        assert!(check_settable(input, FmiState::StepComplete).is_ok());
+        assert!(check_settable(tunable, FmiState::StepComplete, Standard::Fmi2).is_ok());
+        assert!(check_settable(input, FmiState::StepComplete, Standard::Fmi2).is_ok());
         for state in [FmiState::Terminated, FmiState::Error] {
-            assert!(check_settable(input, state).is_err());
+            assert!(check_settable(input, state, Standard::Fmi2).is_err());
         }
     }
 

@@ -32,7 +32,7 @@ use crate::types::fmi2Error;
 use crate::values::ValueKind;
 use crate::variable_access::lookup;
 use crate::variables::{
-    fmi3_event_indicators_value_reference, ValueReference, FMI3_TIME_VALUE_REFERENCE,
+    fmi3_event_indicators_value_reference, ValueReference, ValueType, FMI3_TIME_VALUE_REFERENCE,
 };
 
 /// Runs `body` on the instance behind `instance`, as `with_instance` does
@@ -100,9 +100,18 @@ fn not_of_type<M: Fmi2Model>(vr: ValueReference, type_name: &str) -> String {
     }
 }
 
+/// The variable of `vr` is in the table and of the call's type: the
+/// message otherwise names its 3.0 type (the instance's own check would
+/// name the 2.0 one).
+fn check_type<M: Fmi2Model>(vr: ValueReference, kind: ValueType) -> Result<(), String> {
+    match lookup::<M>(vr) {
+        Ok(v) if v.value_type == kind => Ok(()),
+        _ => Err(not_of_type::<M>(vr, fmi3_type_name(kind))),
+    }
+}
+
 /// The FMI 3.0 name of a table type.
-fn fmi3_type_name(t: crate::variables::ValueType) -> &'static str {
-    use crate::variables::ValueType;
+fn fmi3_type_name(t: ValueType) -> &'static str {
     match t {
         ValueType::Real => "Float64",
         ValueType::Integer => "Int32",
@@ -467,6 +476,7 @@ fn get_float64<M: Fmi2Model>(
             i.get_event_indicators(&mut values[at..at + n])?;
             at += n;
         } else {
+            check_type::<M>(vr, ValueType::Real)?;
             i.get_values::<Float64>(&[vr], &mut values[at..at + 1])?;
             at += 1;
         }
@@ -533,6 +543,7 @@ pub unsafe fn fmi3SetFloat64<M: Fmi2Model>(
                     if vr == event_indicators_vr::<M>() && M::EVENT_INDICATORS > 0 {
                         return Err(format!("eventIndicators (value reference {vr}) is calculated by the FMU and cannot be set").into());
                     }
+                    check_type::<M>(vr, ValueType::Real)?;
                 }
                 i.set_values::<Float64>(vrs, values.iter().map(|&v| Ok(v)))
             },
@@ -565,9 +576,7 @@ pub unsafe fn get_scalars<M: Fmi2Model, K: ValueKind>(
                 check_value_count::<M>(vrs, nValues)?;
                 let out = output_slice(values, nValues, "values")?;
                 for &vr in vrs {
-                    if lookup::<M>(vr).is_err() {
-                        return Err(not_of_type::<M>(vr, &K::GET["fmi3Get".len()..]).into());
-                    }
+                    check_type::<M>(vr, K::TYPE)?;
                 }
                 i.get_values::<K>(vrs, out)
             },
@@ -600,9 +609,7 @@ pub unsafe fn set_scalars<M: Fmi2Model, K: ValueKind>(
                 check_value_count::<M>(vrs, nValues)?;
                 let values = input_slice(values, nValues, "values")?;
                 for &vr in vrs {
-                    if lookup::<M>(vr).is_err() {
-                        return Err(not_of_type::<M>(vr, &K::SET["fmi3Set".len()..]).into());
-                    }
+                    check_type::<M>(vr, K::TYPE)?;
                 }
                 // SAFETY (of the enclosing block): the elements are what
                 // the caller guarantees.
