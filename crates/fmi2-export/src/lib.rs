@@ -1,10 +1,13 @@
-//! # fmi2-export: the FMI 2.0 co-simulation boundary, written once
+//! # fmi2-export: the FMI 2.0 and 3.0 boundary, written once
 //!
 //! A model crate implements the safe trait [`Fmi2Model`] and invokes
-//! [`export_fmi2!`] once in its cdylib; the macro defines the 34 exported
-//! `fmi2…` functions of the standard (common and Co-Simulation functions,
-//! sections 2.1 and 4.2), each a one-line call of the generic function of
-//! the same name in [`exports`]. Every `unsafe` of an FMU lives in this
+//! [`export_fmi2!`] once in its cdylib; the macro defines the exported
+//! `fmi2…` functions of the standard (common, Model Exchange and
+//! Co-Simulation functions, sections 2.1, 3.2 and 4.2), each a one-line
+//! call of the generic function of the same name in [`exports`].
+//! [`export_fmi3!`] does the same for every function of FMI 3.0 ([`fmi3`]),
+//! on the same instance logic, so one library can serve an FMU of each
+//! version. Every `unsafe` of an FMU lives in this
 //! crate: turning C arguments into slices and strings ([`c_args`]),
 //! the instance behind the `fmi2Component` ([`guard`]), the master's logger
 //! ([`logger`]).

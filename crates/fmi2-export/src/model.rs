@@ -25,7 +25,7 @@ fn no_variable(v: &Variable, kind: &str) -> String {
     )
 }
 
-/// A co-simulation model behind an FMI 2.0 instance. Errors are messages
+/// A model behind an FMI 2.0 or FMI 3.0 instance. Errors are messages
 /// for the master's log that name the variable and the value.
 pub trait Fmi2Model: Clone + Sized + 'static {
     /// The `guid` of the generated modelDescription.xml, checked by
