@@ -1,5 +1,5 @@
 //! Every shared library that `cargo run --release -p fmu-pack` packed —
-//! in each `target/fmu/<model>.fmu` and in each FMU inside
+//! in each `target/fmu/<model>.fmu`, each `target/fmu/fmi3/<model>.fmu` and in each FMU inside
 //! `target/fmu/RunUp.ssp` — loads on glibc 2.17 and later: it needs no
 //! library beyond glibc's and no symbol version above `GLIBC_2.17`
 //! (`src/elf.rs` reads both from the ELF file).
@@ -53,18 +53,20 @@ fn names<R: Read + Seek>(archive: &ZipArchive<R>) -> Vec<String> {
 }
 
 /// The libraries under `binaries/` of the FMU `archive` (named `what`):
-/// exactly `binaries/linux64/<model>.so`, whose requirements are checked.
-/// Returns the problems found, each naming the library.
+/// exactly `binaries/<platform>/<model>.so` (`linux64` in FMI 2.0,
+/// `x86_64-linux` in 3.0), whose requirements are checked. Returns the
+/// problems found, each naming the library.
 fn check_fmu<R: Read + Seek>(
     what: &str,
     archive: &mut ZipArchive<R>,
     spec: &fmus::FmuSpec,
+    platform: &str,
 ) -> Vec<String> {
     let binaries: Vec<String> = names(archive)
         .into_iter()
         .filter(|n| n.starts_with("binaries/") && !n.ends_with('/'))
         .collect();
-    let expected = format!("binaries/linux64/{}.so", spec.model_identifier);
+    let expected = format!("binaries/{platform}/{}.so", spec.model_identifier);
     assert_eq!(
         binaries,
         std::slice::from_ref(&expected),
@@ -100,8 +102,24 @@ fn every_packed_library_needs_at_most_glibc_2_17() {
     for spec in fmus::ALL {
         let path = dir.join(spec.file_name());
         let mut archive = read_archive(&path);
-        problems.extend(check_fmu(&path.display().to_string(), &mut archive, spec));
+        problems.extend(check_fmu(
+            &path.display().to_string(),
+            &mut archive,
+            spec,
+            "linux64",
+        ));
         checked += 1;
+        if spec.fmi3.is_some() {
+            let path = dir.join("fmi3").join(spec.file_name());
+            let mut archive = read_archive(&path);
+            problems.extend(check_fmu(
+                &path.display().to_string(),
+                &mut archive,
+                spec,
+                "x86_64-linux",
+            ));
+            checked += 1;
+        }
     }
     let ssp = dir.join("RunUp.ssp");
     let mut package = read_archive(&ssp);
@@ -120,10 +138,11 @@ fn every_packed_library_needs_at_most_glibc_2_17() {
         let spec = spec_named(name.strip_prefix("resources/").unwrap());
         let mut archive = ZipArchive::new(Cursor::new(entry(&mut package, name))).unwrap();
         let what = format!("{}!{name}", ssp.display());
-        problems.extend(check_fmu(&what, &mut archive, spec));
+        problems.extend(check_fmu(&what, &mut archive, spec, "linux64"));
         checked += 1;
     }
-    assert_eq!(checked, 2 * fmus::ALL.len());
+    let fmi3 = fmus::ALL.iter().filter(|s| s.fmi3.is_some()).count();
+    assert_eq!(checked, 2 * fmus::ALL.len() + fmi3);
     assert!(problems.is_empty(), "{}", problems.join("\n"));
 }
 
