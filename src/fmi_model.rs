@@ -5,7 +5,7 @@
 use fmi2_export::snapshot::{Reader, SnapshotError, Writer};
 use fmi2_export::Fmi2Model;
 
-use crate::generated::GUID;
+use crate::generated::{GUID, INSTANTIATION_TOKEN};
 use crate::model::{EVENT_INDICATOR_COUNT, STATE_COUNT};
 use crate::snapshot::FORMAT_VERSION;
 use crate::variables::{self as var, ValueReference, Variable};
@@ -18,6 +18,7 @@ fn message(e: SimError) -> String {
 
 impl Fmi2Model for Simulation {
     const GUID: &'static str = GUID;
+    const INSTANTIATION_TOKEN: &'static str = INSTANTIATION_TOKEN;
     const VARIABLES: &'static [Variable] = var::VARIABLES;
     const VALUE_REFERENCE_INDEX: &'static [u16] = var::VALUE_REFERENCE_INDEX;
     const STATE_MAGIC: &'static [u8; 8] = b"BRFMU2ST";
@@ -159,7 +160,7 @@ impl Fmi2Model for Simulation {
 
 #[cfg(test)]
 mod tests {
-    use fmi2_export::state_machine::FmiState;
+    use fmi2_export::state_machine::{FmiState, Standard};
     use fmi2_export::variable_access::{check_settable, lookup_typed};
     use fmi2_export::variables::ValueType;
 
@@ -172,17 +173,17 @@ mod tests {
         let input = var::by_name("shaft.speed").unwrap();
         let output = var::by_name("resonator1.ay").unwrap();
         for state in [FmiState::Instantiated, FmiState::InitializationMode] {
-            assert!(check_settable(fixed, state).is_ok());
-            assert!(check_settable(tunable, state).is_ok());
-            assert!(check_settable(input, state).is_ok());
-            assert!(check_settable(output, state)
+            assert!(check_settable(fixed, state, Standard::Fmi2).is_ok());
+            assert!(check_settable(tunable, state, Standard::Fmi2).is_ok());
+            assert!(check_settable(input, state, Standard::Fmi2).is_ok());
+            assert!(check_settable(output, state, Standard::Fmi2)
                 .unwrap_err()
                 .contains("resonator1.ay"));
         }
-        let e = check_settable(fixed, FmiState::StepComplete).unwrap_err();
+        let e = check_settable(fixed, FmiState::StepComplete, Standard::Fmi2).unwrap_err();
         assert!(e.contains("rotor.mass") && e.contains("fixed"), "{e}");
-        assert!(check_settable(tunable, FmiState::StepComplete).is_ok());
-        assert!(check_settable(input, FmiState::StepComplete).is_ok());
+        assert!(check_settable(tunable, FmiState::StepComplete, Standard::Fmi2).is_ok());
+        assert!(check_settable(input, FmiState::StepComplete, Standard::Fmi2).is_ok());
     }
 
     #[test]

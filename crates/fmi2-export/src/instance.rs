@@ -23,10 +23,13 @@ pub enum Interface {
     CoSimulation,
 }
 
-/// The instance behind an `fmi2Component`.
+pub use crate::state_machine::Standard;
+
+/// The instance behind an `fmi2Component` or an `fmi3Instance`.
 pub struct Instance<M: Fmi2Model> {
     pub state: FmiState,
     pub interface: Interface,
+    pub standard: Standard,
     pub logger: Logger,
     model: M,
     start_time: f64,
@@ -51,9 +54,20 @@ fn communication_point_tolerance(time: f64) -> f64 {
 
 impl<M: Fmi2Model> Instance<M> {
     pub fn new(logger: Logger, interface: Interface) -> Instance<M> {
+        Instance::of_standard(logger, interface, Standard::Fmi2)
+    }
+
+    /// An instance made by `fmi3InstantiateCoSimulation` or
+    /// `fmi3InstantiateModelExchange`.
+    pub fn new_fmi3(logger: Logger, interface: Interface) -> Instance<M> {
+        Instance::of_standard(logger, interface, Standard::Fmi3)
+    }
+
+    fn of_standard(logger: Logger, interface: Interface, standard: Standard) -> Instance<M> {
         Instance {
             state: FmiState::Instantiated,
             interface,
+            standard,
             logger,
             model: M::instantiate(),
             start_time: 0.0,
@@ -187,7 +201,7 @@ impl<M: Fmi2Model> Instance<M> {
         let mut parameters_changed = false;
         for (&vr, value) in vrs.iter().zip(values) {
             let v = lookup_typed::<M>(vr, K::TYPE)?;
-            check_settable(v, self.state)?;
+            check_settable(v, self.state, self.standard)?;
             K::write(&mut self.model, v, value?)?;
             parameters_changed |= v.causality == Causality::Parameter;
         }
@@ -222,7 +236,7 @@ impl<M: Fmi2Model> Instance<M> {
                 )
                 .into());
             }
-            check_settable(v, self.state)?;
+            check_settable(v, self.state, self.standard)?;
             if !(1..=M::MAX_INPUT_DERIVATIVE_ORDER).contains(&order) {
                 return Err(CallError::Error(match M::MAX_INPUT_DERIVATIVE_ORDER {
                     0 => format!(
@@ -268,8 +282,9 @@ impl<M: Fmi2Model> Instance<M> {
             // Section 2.1.6: computing past a defined stopTime is an error.
             if time + step_size > stop + communication_point_tolerance(stop) {
                 return Err(format!(
-                    "the step to {} would pass the stopTime {stop} of fmi2SetupExperiment",
-                    time + step_size
+                    "the step to {} would pass the stopTime {stop} of {}",
+                    time + step_size,
+                    self.standard.setup_function()
                 )
                 .into());
             }
@@ -370,6 +385,16 @@ impl<M: Fmi2Model> Instance<M> {
         }
     }
 
+    /// Refuses a Model Exchange function on a co-simulation instance.
+    pub fn require_model_exchange(&self) -> Result<(), String> {
+        match self.interface {
+            Interface::ModelExchange => Ok(()),
+            Interface::CoSimulation => {
+                Err("a Model Exchange function, and this is a Co-Simulation instance".to_string())
+            }
+        }
+    }
+
     /// `fmi2EnterEventMode`.
     pub fn enter_event_mode(&mut self) -> CallResult {
         self.state = FmiState::EventMode;
@@ -389,8 +414,9 @@ impl<M: Fmi2Model> Instance<M> {
         }
         if time < self.start_time {
             return Err(format!(
-                "time {time} is before the startTime {} of fmi2SetupExperiment",
-                self.start_time
+                "time {time} is before the startTime {} of {}",
+                self.start_time,
+                self.standard.setup_function()
             )
             .into());
         }
