@@ -4,7 +4,7 @@
 # for the fmi crate's bindgen, a Python venv with fmpy and maturin), packs
 # the FMUs, builds the Python package's wheel and installs it into the venv,
 # then runs the Rust tests, the fmpy tests and the Python package's tests
-# (on the installed wheel).
+# (on the installed wheel), with the Python package's ruff and mypy checks.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-build-env.sh
@@ -23,6 +23,9 @@ cargo test --workspace
 # built (the test profile is optimized); a second, release build of it
 # would cost minutes on a fresh clone.
 export BEARING_ROTOR_CLI="$PWD/target/debug/bearing-rotor"
-# Two runs: each folder has a conftest.py of its own.
+# The Python package's lint and type check (its pyproject.toml configures
+# both), then the tests. Two pytest runs: each folder has a conftest.py of
+# its own.
+(cd crates/bearing-rotor-python && ../../.venv/bin/ruff check . && ../../.venv/bin/mypy)
 .venv/bin/python -m pytest -q tests/python
 .venv/bin/python -m pytest -q crates/bearing-rotor-python/tests

@@ -1,7 +1,10 @@
-//! Rolling kinematics and the characteristic fault frequencies (contact angle 0).
+//! Rolling kinematics and the characteristic fault frequencies.
 //!
 //! The cage (ball set) turns at ω_bc = ω_s (1 − d_b/D_b) / 2 (Section 2.1);
-//! ball j sits at θ_j = θ_c + 2π (j − 1)/N_b with θ_c = ∫ω_bc dt.
+//! ball j sits at θ_j = θ_c + 2π (j − 1)/N_b with θ_c = ∫ω_bc dt. The model
+//! has radial contacts (contact angle 0); the fault frequencies also take a
+//! contact angle α, for diagnosing measured angular-contact and spherical
+//! roller bearings: every d_b/D_b becomes d_b cos α / D_b.
 
 use std::f64::consts::PI;
 
@@ -28,18 +31,32 @@ pub struct FaultFrequencies {
 }
 
 impl FaultFrequencies {
-    /// The frequencies at shaft speed `shaft_speed_rad_s` (its magnitude).
+    /// The frequencies at shaft speed `shaft_speed_rad_s` (its magnitude),
+    /// contact angle 0.
     pub fn new(bearing: &BearingGeometry, shaft_speed_rad_s: f64) -> Self {
+        Self::with_contact_angle(bearing, shaft_speed_rad_s, 0.0)
+    }
+
+    /// The frequencies at shaft speed `shaft_speed_rad_s` (its magnitude)
+    /// with contact angle `contact_angle_rad` α:
+    /// FTF = f_s/2 (1 − d/D cos α), BPFO = N_b FTF, BPFI = N_b (f_s − FTF),
+    /// BSF = D/(2d) f_s (1 − (d/D)² cos² α).
+    pub fn with_contact_angle(
+        bearing: &BearingGeometry,
+        shaft_speed_rad_s: f64,
+        contact_angle_rad: f64,
+    ) -> Self {
         let shaft_hz = shaft_speed_rad_s.abs() / (2.0 * PI);
-        let cage_hz = cage_speed_ratio(bearing) * shaft_hz;
-        let n = bearing.ball_count as f64;
         let ratio = bearing.ball_diameter_m / bearing.pitch_diameter_m;
+        let projected = ratio * contact_angle_rad.cos();
+        let cage_hz = 0.5 * (1.0 - projected) * shaft_hz;
+        let n = bearing.ball_count as f64;
         FaultFrequencies {
             shaft_hz,
             cage_hz,
             outer_race_hz: n * cage_hz,
             inner_race_hz: n * (shaft_hz - cage_hz),
-            ball_spin_hz: shaft_hz / (2.0 * ratio) * (1.0 - ratio * ratio),
+            ball_spin_hz: shaft_hz / (2.0 * ratio) * (1.0 - projected * projected),
         }
     }
 }
@@ -68,5 +85,26 @@ mod tests {
         assert!((f.inner_race_hz - 14.774).abs() < 5e-4);
         // f_o + f_i = N_b f_s exactly.
         assert!((f.outer_race_hz + f.inner_race_hz - 8.0 * f.shaft_hz).abs() < 1e-12);
+        assert_eq!(
+            f,
+            FaultFrequencies::with_contact_angle(&table1(), 20.0, 0.0)
+        );
+    }
+
+    #[test]
+    fn a_contact_angle_shortens_the_projected_ball_diameter() {
+        // 40°: d/D cos α = 0.16036 · 0.76604 = 0.12284.
+        let alpha = 40f64.to_radians();
+        let f = FaultFrequencies::with_contact_angle(&table1(), 20.0, alpha);
+        let f_s = 20.0 / (2.0 * PI);
+        let projected = 0.0072 / 0.0449 * alpha.cos();
+        assert!((f.cage_hz - 0.5 * f_s * (1.0 - projected)).abs() < 1e-12);
+        assert!((f.outer_race_hz - 8.0 * f.cage_hz).abs() < 1e-12);
+        assert!((f.inner_race_hz - 8.0 * (f_s - f.cage_hz)).abs() < 1e-12);
+        let bsf = 0.0449 / (2.0 * 0.0072) * f_s * (1.0 - projected * projected);
+        assert!((f.ball_spin_hz - bsf).abs() < 1e-12);
+        // Outer-race passes come faster, inner-race ones slower, than at 0.
+        let radial = FaultFrequencies::new(&table1(), 20.0);
+        assert!(f.outer_race_hz > radial.outer_race_hz && f.inner_race_hz < radial.inner_race_hz);
     }
 }

@@ -61,7 +61,7 @@ fn main() -> ExitCode {
     let name = cli.command.name();
     let result = match cli.command {
         Command::Simulate(args) => commands::simulate::run(args).map_err(Failure::from),
-        Command::Frequencies(args) => commands::frequencies::run(args).map_err(Failure::from),
+        Command::Frequencies(args) => commands::frequencies::run(args),
         Command::Diagnose(args) => commands::diagnose::run(*args),
         Command::Paper(args) => commands::paper::run(args).map_err(Failure::from),
     };

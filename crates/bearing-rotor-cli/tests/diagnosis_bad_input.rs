@@ -28,10 +28,17 @@ fn csv(seconds: f64, edit: impl Fn(usize, &mut f64, &mut f64)) -> String {
 }
 
 fn diagnose(csv_path: &PathBuf, signal: &str) -> (i32, String) {
-    let scenario = support::workspace_root().join("scenarios/weight_outer.json");
+    diagnose_with(
+        &support::workspace_root().join("scenarios/weight_outer.json"),
+        csv_path,
+        signal,
+    )
+}
+
+fn diagnose_with(scenario: &PathBuf, csv_path: &PathBuf, signal: &str) -> (i32, String) {
     let output = Command::new(env!("CARGO_BIN_EXE_bearing-rotor"))
         .args(["diagnose"])
-        .arg(&scenario)
+        .arg(scenario)
         .arg(csv_path)
         .args(["--signal", signal])
         .output()
@@ -92,9 +99,22 @@ fn too_short_a_record_is_refused_with_the_length_needed() {
     // 1.3 s less the 0.114 s start-up transient of the model is 1.186 s;
     // 4/f_s = 1.257 s at 20 rad/s.
     let path = scratch("short.csv", &csv(1.3, |_, _, _| {}));
-    let (code, message) = diagnose(&path, "resonator1.ay");
+    // weight_outer.json simulated for 1.3 s, as the record.
+    let text =
+        std::fs::read_to_string(support::workspace_root().join("scenarios/weight_outer.json"))
+            .unwrap()
+            .replace("\"stop_time\": 2.0", "\"stop_time\": 1.3");
+    let scenario = scratch("short.json", &text);
+    let (code, message) = diagnose_with(&scenario, &path, "resonator1.ay");
     assert_ne!(code, 0);
     assert!(message.contains("needs at least 1.257 s"), "{message}");
+    // With the 2 s scenario the record is not one it can have made.
+    let (code, message) = diagnose(&path, "resonator1.ay");
+    assert_eq!(code, 1);
+    assert!(
+        message.contains("ends at t = 1.300000 s") && message.contains("stop_time 2 s"),
+        "{message}"
+    );
 }
 
 #[test]

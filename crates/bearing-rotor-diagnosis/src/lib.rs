@@ -25,6 +25,12 @@
 //! same scenario simulated without defects; [`measured`] diagnoses a
 //! measured record from the bearing's geometry and the shaft speed.
 //!
+//! [`measurement`] is the one record type every caller builds once (from
+//! a file, or from arrays): samples, rate, unit and the shaft's speed;
+//! [`input_error`] says which input is refused and why, by field, so
+//! that the command line and Python name their own options;
+//! [`shaft_line`] refines a given speed from the signal's shaft line.
+//!
 //! Everything here is computation on slices and simulations: no files, no
 //! printing. Reading result files is `bearing-rotor-scenario`'s job,
 //! pictures are the command line's.
@@ -35,14 +41,17 @@ pub mod decision;
 pub mod envelope;
 pub mod envelope_spectrum;
 pub mod families;
+pub mod input_error;
 pub mod kurtogram;
 pub mod measured;
+pub mod measurement;
 pub mod order_analysis;
 pub mod order_report;
 pub mod order_tracking;
 pub mod peaks;
 pub mod record;
 pub mod report;
+pub mod shaft_line;
 pub mod simulated;
 pub mod skip;
 
@@ -50,6 +59,9 @@ pub use analysis::{
     analyse, analyse_skipping, Analysis, AnalysisError, BandChoice, Baseline, Settings,
 };
 pub use decision::{Decision, Defect, Evidence, Load};
+pub use input_error::{Field, InputError, Problem};
+pub use measured::{Geometry, MeasuredError};
+pub use measurement::{Measurement, Speed, DEFAULT_UNIT};
 pub use order_analysis::{analyse_orders, analyse_orders_skipping, OrderAnalysis};
 pub use record::{Record, RecordError};
 pub use skip::Skip;

@@ -1,17 +1,23 @@
 //! Diagnosis of a measured record: a test rig's signal with no scenario
-//! behind it. The bearing's geometry and the shaft speed come from the
-//! user; the speed as a constant, as a speed signal [rad/s] or as a
-//! tachometer angle [rad] sampled with the signal. Nothing is dropped from
-//! the start unless asked (the machine was running), and there is no
-//! simulated defect-free twin: the decision rests on the envelope evidence
-//! alone, or on a measured healthy `baseline` when one is given.
+//! behind it. The bearing's geometry comes from the caller, the shaft
+//! speed with the record ([`Measurement::speed`]): a constant, a speed
+//! signal [rad/s] or a tachometer angle [rad] sampled with the signal.
+//! Nothing is dropped from the start unless asked (the machine was
+//! running), and there is no simulated defect-free twin: the decision rests
+//! on the envelope evidence alone, or on a measured healthy `baseline`
+//! when one is given.
 
-use std::f64::consts::{PI, TAU};
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 use bearing_rotor::model::{BearingGeometry, FaultFrequencies};
+use thiserror::Error;
 
+use crate::input_error::{Field, InputError, Problem};
+use crate::measurement::{Measurement, Speed};
+use crate::shaft_line::refined_speed;
 use crate::{
-    analyse_orders_skipping, analyse_skipping, Analysis, OrderAnalysis, Record, Settings, Skip,
+    analyse_orders_skipping, analyse_skipping, Analysis, AnalysisError, OrderAnalysis, Record,
+    Settings, Skip,
 };
 
 /// The bearing as far as its fault frequencies go.
@@ -23,38 +29,54 @@ pub struct Geometry {
     pub ball_diameter_m: f64,
     /// D_b [m].
     pub pitch_diameter_m: f64,
+    /// α [rad]: 0 for a deep-groove ball bearing; angular-contact ball
+    /// bearings and spherical roller bearings have one of their own.
+    pub contact_angle_rad: f64,
 }
 
 impl Geometry {
-    /// Checks the geometry, naming the offending value with the command
-    /// line's option names.
-    pub fn checked(self) -> Result<Geometry, String> {
+    /// Checks the geometry, naming the offending field and value.
+    pub fn checked(self) -> Result<Geometry, InputError> {
         if self.balls < 3 {
-            return Err(format!(
-                "--balls {}: a bearing has at least 3 balls",
-                self.balls
+            return Err(InputError::new(
+                Field::Balls,
+                self.balls as f64,
+                Problem::TooFewBalls,
             ));
         }
-        for (name, value) in [
-            ("--ball-diameter", self.ball_diameter_m),
-            ("--pitch-diameter", self.pitch_diameter_m),
+        for (field, value) in [
+            (Field::BallDiameter, self.ball_diameter_m),
+            (Field::PitchDiameter, self.pitch_diameter_m),
         ] {
             if !(value.is_finite() && value > 0.0) {
-                return Err(format!(
-                    "{name} {value}: must be a positive length in metres"
-                ));
+                return Err(InputError::new(field, value, Problem::NotPositiveLength));
             }
         }
         if self.ball_diameter_m >= self.pitch_diameter_m {
-            return Err(format!(
-                "--ball-diameter {} must be smaller than --pitch-diameter {}",
-                self.ball_diameter_m, self.pitch_diameter_m
+            return Err(InputError::new(
+                Field::BallDiameter,
+                self.ball_diameter_m,
+                Problem::BallNotSmallerThanPitch {
+                    pitch_diameter_m: self.pitch_diameter_m,
+                },
             ));
         }
         if self.balls as f64 * self.ball_diameter_m >= PI * self.pitch_diameter_m {
-            return Err(format!(
-                "{} balls of {} m do not fit on a pitch circle of {} m",
-                self.balls, self.ball_diameter_m, self.pitch_diameter_m
+            return Err(InputError::new(
+                Field::PitchDiameter,
+                self.pitch_diameter_m,
+                Problem::BallsDoNotFit {
+                    balls: self.balls,
+                    ball_diameter_m: self.ball_diameter_m,
+                },
+            ));
+        }
+        let alpha = self.contact_angle_rad;
+        if !(alpha.is_finite() && (0.0..FRAC_PI_2).contains(&alpha)) {
+            return Err(InputError::new(
+                Field::ContactAngle,
+                alpha,
+                Problem::ContactAngleOutOfRange,
             ));
         }
         Ok(self)
@@ -71,75 +93,28 @@ impl Geometry {
             clearance_m: f64::NAN,
         }
     }
+
+    /// The fault frequencies at shaft speed `speed_rad_s`, with the
+    /// contact angle.
+    pub fn frequencies(&self, speed_rad_s: f64) -> FaultFrequencies {
+        FaultFrequencies::with_contact_angle(&self.bearing(), speed_rad_s, self.contact_angle_rad)
+    }
 }
 
-/// How the shaft turned during the record.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Speed {
-    /// A constant speed [rad/s].
-    Constant(f64),
-    /// The speed at every sample [rad/s].
-    Signal(Vec<f64>),
-    /// The shaft angle at every sample [rad] (a tachometer).
-    Angle(Vec<f64>),
-}
-
-impl Speed {
-    /// Checks the speed against a record of `samples` samples, naming what
-    /// is wrong.
-    fn check(&self, samples: usize) -> Result<(), String> {
-        let (what, values) = match self {
-            Speed::Constant(w) => {
-                return if w.is_finite() && *w != 0.0 {
-                    Ok(())
-                } else {
-                    Err(format!(
-                        "--speed {w}: the shaft must turn (a finite, non-zero rad/s)"
-                    ))
-                }
-            }
-            Speed::Signal(v) => ("the speed column", v),
-            Speed::Angle(v) => ("the angle column", v),
-        };
-        if values.len() != samples {
-            return Err(format!(
-                "{what} has {} samples, the signal {samples}",
-                values.len()
-            ));
-        }
-        match values.iter().position(|v| !v.is_finite()) {
-            Some(index) => Err(format!("{what} is NaN or infinite at sample {index}")),
-            None => Ok(()),
-        }
-    }
-
-    /// The mean speed over the record [rad/s], sampled at `rate_hz`.
-    pub fn mean_rad_s(&self, rate_hz: f64) -> f64 {
-        match self {
-            Speed::Constant(w) => *w,
-            Speed::Signal(v) => v.iter().sum::<f64>() / v.len() as f64,
-            Speed::Angle(a) => (a[a.len() - 1] - a[0]) * rate_hz / (a.len() - 1).max(1) as f64,
-        }
-    }
-
-    /// The shaft angle at every sample [rad]: the tachometer's, or the
-    /// integral of the speed (trapezoidal), from 0.
-    pub fn angle(&self, samples: usize, rate_hz: f64) -> Vec<f64> {
-        match self {
-            Speed::Constant(w) => (0..samples).map(|k| w * k as f64 / rate_hz).collect(),
-            Speed::Angle(a) => a.clone(),
-            Speed::Signal(v) => {
-                let mut angle = Vec::with_capacity(v.len());
-                let mut phi = 0.0;
-                angle.push(phi);
-                for pair in v.windows(2) {
-                    phi += 0.5 * (pair[0] + pair[1]) / rate_hz;
-                    angle.push(phi);
-                }
-                angle
-            }
-        }
-    }
+/// Why a measured record cannot be diagnosed.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum MeasuredError {
+    /// A field the caller gave is refused.
+    #[error(transparent)]
+    Input(#[from] InputError),
+    /// The record has no speed: neither a constant nor a column.
+    #[error(
+        "the record has no shaft speed: give a constant speed, a speed signal or a shaft angle"
+    )]
+    NoSpeed,
+    /// The analysis could not be done.
+    #[error(transparent)]
+    Analysis(#[from] AnalysisError),
 }
 
 /// What to drop from a measured record's start: the given seconds, or
@@ -148,47 +123,118 @@ fn measured_skip(settings: &Settings) -> Skip {
     settings.skip_s.map_or_else(Skip::measured, Skip::given)
 }
 
-/// The fault frequencies of `geometry` at the record's mean speed.
-pub fn frequencies(geometry: &Geometry, speed: &Speed, rate_hz: f64) -> FaultFrequencies {
-    FaultFrequencies::new(&geometry.bearing(), speed.mean_rad_s(rate_hz))
+/// The record's speed, checked.
+fn speed_of(measurement: &Measurement) -> Result<&Speed, MeasuredError> {
+    let speed = measurement.speed.as_ref().ok_or(MeasuredError::NoSpeed)?;
+    speed.check(measurement.record.samples.len())?;
+    Ok(speed)
 }
 
-/// Diagnoses a measured `record` at the mean speed of `speed` (use
+/// Refuses a speed whose fault frequencies the record cannot show: the
+/// envelope's examined range (`settings.harmonics_examined` times the
+/// larger ball-pass frequency) needs a band twice as wide below the
+/// Nyquist frequency, and the cage frequency must be at least one
+/// frequency bin (1/T). A speed given in rpm or in Hz where rad/s are
+/// expected fails one of the two.
+pub fn check_plausible(
+    frequencies: &FaultFrequencies,
+    speed: &Speed,
+    record: &Record,
+    settings: &Settings,
+) -> Result<(), InputError> {
+    let value = speed.mean_rad_s(record.sample_rate_hz);
+    let nyquist_hz = 0.5 * record.sample_rate_hz;
+    let highest_fault_hz = frequencies.outer_race_hz.max(frequencies.inner_race_hz);
+    if 2.0 * settings.harmonics_examined * highest_fault_hz >= nyquist_hz {
+        return Err(InputError::new(
+            speed.field(),
+            value,
+            Problem::FaultsAboveNyquist {
+                shaft_hz: frequencies.shaft_hz,
+                highest_fault_hz,
+                nyquist_hz,
+            },
+        ));
+    }
+    let resolution_hz = 1.0 / record.duration_s();
+    if frequencies.cage_hz < resolution_hz {
+        return Err(InputError::new(
+            speed.field(),
+            value,
+            Problem::FaultsBelowResolution {
+                shaft_hz: frequencies.shaft_hz,
+                cage_hz: frequencies.cage_hz,
+                resolution_hz,
+            },
+        ));
+    }
+    Ok(())
+}
+
+/// The fault frequencies of `geometry` at the record's speed: its mean, a
+/// constant speed refined from the signal's shaft line when one stands out
+/// close to it ([`refined_speed`]).
+pub fn frequencies(geometry: &Geometry, speed: &Speed, record: &Record) -> FaultFrequencies {
+    let mean = speed.mean_rad_s(record.sample_rate_hz);
+    let speed_rad_s = match speed {
+        Speed::Constant(w) => refined_speed(record, *w).unwrap_or(mean),
+        _ => mean,
+    };
+    geometry.frequencies(speed_rad_s)
+}
+
+/// The baseline cut to the record's length, checked.
+fn baseline_record(
+    measurement: &Measurement,
+    baseline: Option<&Measurement>,
+) -> Result<Option<Record>, InputError> {
+    baseline.map(|b| measurement.baseline_for(b)).transpose()
+}
+
+/// Diagnoses a measured record at the mean of its speed (use
 /// [`diagnose_measured_orders`] when the speed changes during the record).
 pub fn diagnose_measured(
-    record: &Record,
-    speed: &Speed,
+    measurement: &Measurement,
     geometry: &Geometry,
-    baseline: Option<&Record>,
+    baseline: Option<&Measurement>,
     settings: &Settings,
-) -> Result<Analysis, String> {
+) -> Result<Analysis, MeasuredError> {
     let geometry = geometry.checked()?;
-    speed.check(record.samples.len())?;
-    let f = frequencies(&geometry, speed, record.sample_rate_hz);
-    analyse_skipping(record, baseline, &f, settings, measured_skip(settings))
-        .map_err(|e| e.to_string())
-}
-
-/// Order-analyses a measured `record` with the shaft angle of `speed`.
-pub fn diagnose_measured_orders(
-    record: &Record,
-    speed: &Speed,
-    geometry: &Geometry,
-    baseline: Option<&Record>,
-    settings: &Settings,
-) -> Result<OrderAnalysis, String> {
-    let geometry = geometry.checked()?;
-    speed.check(record.samples.len())?;
-    let angle = speed.angle(record.samples.len(), record.sample_rate_hz);
-    analyse_orders_skipping(
+    let speed = speed_of(measurement)?;
+    let record = &measurement.record;
+    let nominal = geometry.frequencies(speed.mean_rad_s(record.sample_rate_hz));
+    check_plausible(&nominal, speed, record, settings)?;
+    let f = frequencies(&geometry, speed, record);
+    let baseline = baseline_record(measurement, baseline)?;
+    Ok(analyse_skipping(
         record,
-        &angle,
-        baseline,
-        &geometry.bearing(),
+        baseline.as_ref(),
+        &f,
         settings,
         measured_skip(settings),
-    )
-    .map_err(|e| e.to_string())
+    )?)
+}
+
+/// Order-analyses a measured record with the shaft angle of its speed.
+pub fn diagnose_measured_orders(
+    measurement: &Measurement,
+    geometry: &Geometry,
+    baseline: Option<&Measurement>,
+    settings: &Settings,
+) -> Result<OrderAnalysis, MeasuredError> {
+    let geometry = geometry.checked()?;
+    let speed = speed_of(measurement)?;
+    let record = &measurement.record;
+    let angle = speed.angle(record.samples.len(), record.sample_rate_hz);
+    let baseline = baseline_record(measurement, baseline)?;
+    Ok(analyse_orders_skipping(
+        record,
+        &angle,
+        baseline.as_ref(),
+        &geometry.frequencies(TAU),
+        settings,
+        measured_skip(settings),
+    )?)
 }
 
 /// The revolutions of `speed` over a record of `samples` samples.
@@ -206,63 +252,92 @@ mod tests {
             balls: 8,
             ball_diameter_m: 0.0072,
             pitch_diameter_m: 0.0449,
+            contact_angle_rad: 0.0,
         }
     }
 
     #[test]
     fn a_bad_geometry_is_named() {
-        for (g, words) in [
+        for (g, field, value) in [
             (
                 Geometry {
                     balls: 2,
                     ..table1()
                 },
-                "--balls 2",
+                Field::Balls,
+                2.0,
             ),
             (
                 Geometry {
                     ball_diameter_m: -1.0,
                     ..table1()
                 },
-                "--ball-diameter -1",
+                Field::BallDiameter,
+                -1.0,
             ),
             (
                 Geometry {
                     ball_diameter_m: 0.05,
                     ..table1()
                 },
-                "smaller than --pitch-diameter",
+                Field::BallDiameter,
+                0.05,
             ),
             (
                 Geometry {
                     balls: 40,
                     ..table1()
                 },
-                "do not fit",
+                Field::PitchDiameter,
+                0.0449,
+            ),
+            (
+                Geometry {
+                    contact_angle_rad: 40.0,
+                    ..table1()
+                },
+                Field::ContactAngle,
+                40.0,
             ),
         ] {
             let e = g.checked().unwrap_err();
-            assert!(e.contains(words), "{e}");
+            assert_eq!((e.field, e.value), (field, value), "{e}");
         }
         assert!(table1().checked().is_ok());
     }
 
     #[test]
-    fn speed_and_angle_agree() {
-        let rate = 1000.0;
-        let speed = Speed::Signal(vec![20.0; 1001]);
-        assert!((speed.mean_rad_s(rate) - 20.0).abs() < 1e-12);
-        let angle = speed.angle(1001, rate);
-        assert!((angle[1000] - 20.0).abs() < 1e-9);
-        let tachometer = Speed::Angle(angle);
-        assert!((tachometer.mean_rad_s(rate) - 20.0).abs() < 1e-9);
-        let f = frequencies(&table1(), &Speed::Constant(20.0), rate);
-        // At 20 rad/s: f_s = 3.183, f_o = 10.691, f_i = 14.774 Hz.
-        assert!((f.outer_race_hz - 10.691).abs() < 5e-4);
-        assert!(Speed::Constant(0.0).check(10).is_err());
-        assert!(Speed::Signal(vec![1.0; 9])
-            .check(10)
-            .unwrap_err()
-            .contains("9 samples"));
+    fn an_implausible_speed_is_refused_naming_what_it_implies() {
+        let record = Record::from_samples(vec![0.0; 120_000], 12_000.0, 0.0).unwrap();
+        let settings = Settings::default();
+        let check = |w: f64| {
+            check_plausible(
+                &table1().frequencies(w),
+                &Speed::Constant(w),
+                &record,
+                &settings,
+            )
+        };
+        assert!(check(188.0).is_ok());
+        // rpm given as rad/s: BPFI 1.4 kHz, its harmonics beyond 6 kHz.
+        let e = check(1796.0).unwrap_err();
+        assert!(
+            matches!(e.problem, Problem::FaultsAboveNyquist { .. }),
+            "{e}"
+        );
+        assert_eq!((e.field, e.value), (Field::Speed, 1796.0));
+        // Hz given as rad/s over a 0.1 s record: the cage below one bin.
+        let short = Record::from_samples(vec![0.0; 1200], 12_000.0, 0.0).unwrap();
+        let e = check_plausible(
+            &table1().frequencies(3.0),
+            &Speed::Constant(3.0),
+            &short,
+            &settings,
+        )
+        .unwrap_err();
+        assert!(
+            matches!(e.problem, Problem::FaultsBelowResolution { .. }),
+            "{e}"
+        );
     }
 }

@@ -25,7 +25,7 @@ use crate::order_tracking::{check_angle, low_pass, resample_to_angle, samples_pe
 use crate::peaks::find_peaks;
 use crate::record::{fast_fft_length, Record, RecordError};
 use crate::skip::Skip;
-use bearing_rotor::model::{BearingGeometry, FaultFrequencies};
+use bearing_rotor::model::FaultFrequencies;
 
 /// The anti-alias cutoff keeps orders up to this multiple of the highest
 /// order examined at the highest speed.
@@ -77,17 +77,19 @@ fn speed_range(angle: &[f64], sample_rate_hz: f64) -> (f64, f64) {
 }
 
 /// Runs the envelope order analysis of `record` with its shaft angle
-/// `angle` [rad] (same samples), for a bearing of `geometry`. `baseline`
-/// as in [`super::analysis::analyse`].
+/// `angle` [rad] (same samples), for a bearing whose fault orders are
+/// `orders` (its fault frequencies at one revolution per second, e.g.
+/// `FaultFrequencies::new(&geometry, TAU)`). `baseline` as in
+/// [`super::analysis::analyse`].
 pub fn analyse_orders(
     record: &Record,
     angle: &[f64],
     baseline: Option<&Record>,
-    geometry: &BearingGeometry,
+    orders: &FaultFrequencies,
     settings: &Settings,
 ) -> Result<OrderAnalysis, AnalysisError> {
     let skip = settings.skip_s.map_or_else(Skip::measured, Skip::given);
-    analyse_orders_skipping(record, angle, baseline, geometry, settings, skip)
+    analyse_orders_skipping(record, angle, baseline, orders, settings, skip)
 }
 
 /// [`analyse_orders`] dropping `skip` from the start (see
@@ -96,7 +98,7 @@ pub fn analyse_orders_skipping(
     record: &Record,
     angle: &[f64],
     baseline: Option<&Record>,
-    geometry: &BearingGeometry,
+    orders: &FaultFrequencies,
     settings: &Settings,
     skip: Skip,
 ) -> Result<OrderAnalysis, AnalysisError> {
@@ -107,7 +109,7 @@ pub fn analyse_orders_skipping(
     let analysed = analysed.truncated(fast_fft_length(record.samples.len() - skipped_samples));
     let angle = &angle[skipped_samples..skipped_samples + analysed.samples.len()];
     let fs = analysed.sample_rate_hz;
-    let orders = FaultFrequencies::new(geometry, TAU);
+    let orders = *orders;
     let revolutions = (angle[angle.len() - 1] - angle[0]) / TAU;
     // The sidebands at ±1 order must lie 4 order bins from their carrier.
     if revolutions < 4.0 {

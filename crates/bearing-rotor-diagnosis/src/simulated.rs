@@ -5,12 +5,16 @@
 //! grid.
 
 use std::borrow::Cow;
+use std::f64::consts::TAU;
 
 use bearing_rotor::model::{BearingGeometry, FaultFrequencies};
 use bearing_rotor::variables::{self, Causality};
 use bearing_rotor_scenario::Scenario;
 
+use thiserror::Error;
+
 use crate::analysis::Baseline;
+use crate::measurement::Measurement;
 use crate::{
     analyse_orders_skipping, analyse_skipping, Analysis, OrderAnalysis, Record, Settings, Skip,
 };
@@ -220,9 +224,151 @@ pub fn diagnose_orders(
     let geometry = scenario_geometry(scenario)?;
     let baseline = baseline_or_twin(scenario, record, baseline, signal)?;
     let skip = scenario_skip(scenario, settings);
-    let mut analysis =
-        analyse_orders_skipping(record, angle, Some(&baseline), &geometry, settings, skip)
-            .map_err(|e| e.to_string())?;
+    let mut analysis = analyse_orders_skipping(
+        record,
+        angle,
+        Some(&baseline),
+        &FaultFrequencies::new(&geometry, TAU),
+        settings,
+        skip,
+    )
+    .map_err(|e| e.to_string())?;
     analysis.baseline = source(record, baseline, &skip);
     Ok(analysis)
+}
+
+/// Why a record is not of the scenario it is diagnosed with.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum MismatchError {
+    #[error(
+        "the record is sampled at {record_hz:.3} Hz, the scenario records at {scenario_hz:.3} Hz \
+         (output_interval {output_interval_s} s)"
+    )]
+    SampleRate {
+        record_hz: f64,
+        scenario_hz: f64,
+        output_interval_s: f64,
+    },
+    #[error(
+        "the record ends at t = {record_end_s:.6} s, the scenario at stop_time {stop_time_s} s"
+    )]
+    Duration { record_end_s: f64, stop_time_s: f64 },
+    #[error(
+        "the record's shaft turns at {record_rad_s:.4} rad/s (its shaft.angle), the \
+         scenario's at shaft.speed {scenario_rad_s} rad/s"
+    )]
+    Speed {
+        record_rad_s: f64,
+        scenario_rad_s: f64,
+    },
+    #[error(
+        "the record was simulated from another scenario (the one its file carries): \
+         {what} is {record} there, {given} in the scenario given"
+    )]
+    OtherScenario {
+        what: String,
+        record: String,
+        given: String,
+    },
+}
+
+/// Relative tolerance of the sample-rate and speed comparisons: above the
+/// rounding of a six-digit time column, far below any real mismatch.
+const MATCH_TOLERANCE: f64 = 1e-4;
+
+/// Refuses a record that `scenario` cannot have produced: another sample
+/// rate, another end time (by more than one output interval), or, when
+/// the record carries its shaft angle and the speed is constant, another
+/// speed.
+pub fn check_record_matches(
+    scenario: &Scenario,
+    measurement: &Measurement,
+) -> Result<(), MismatchError> {
+    let record = &measurement.record;
+    let scenario_hz = 1.0 / scenario.output_interval;
+    if (record.sample_rate_hz - scenario_hz).abs() > MATCH_TOLERANCE * scenario_hz {
+        return Err(MismatchError::SampleRate {
+            record_hz: record.sample_rate_hz,
+            scenario_hz,
+            output_interval_s: scenario.output_interval,
+        });
+    }
+    let record_end_s =
+        record.start_time_s + (record.samples.len() - 1) as f64 / record.sample_rate_hz;
+    if (record_end_s - scenario.stop_time).abs() > 1.5 * scenario.output_interval {
+        return Err(MismatchError::Duration {
+            record_end_s,
+            stop_time_s: scenario.stop_time,
+        });
+    }
+    let constant_speed = scenario
+        .inputs
+        .as_ref()
+        .is_none_or(|table| !table.columns.iter().any(|(name, _)| name == "shaft.speed"));
+    if let (Some(speed), Some(scenario_rad_s), true) = (
+        &measurement.speed,
+        scenario.value_of("shaft.speed"),
+        constant_speed,
+    ) {
+        let record_rad_s = speed.mean_rad_s(record.sample_rate_hz);
+        if (record_rad_s - scenario_rad_s).abs() > MATCH_TOLERANCE * scenario_rad_s.abs().max(1.0) {
+            return Err(MismatchError::Speed {
+                record_rad_s,
+                scenario_rad_s,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Refuses `given` when the scenario a result file carries (`recorded`)
+/// differs from it: in a parameter, the stop time or the output interval.
+pub fn check_same_scenario(recorded: &Scenario, given: &Scenario) -> Result<(), MismatchError> {
+    let differ = |what: &str, record: String, given: String| {
+        Err(MismatchError::OtherScenario {
+            what: what.to_string(),
+            record,
+            given,
+        })
+    };
+    for (name, value) in &given.parameters {
+        let there = recorded.value_of(name);
+        if there != Some(*value) {
+            let there = there.map_or("not set".to_string(), |v| v.to_string());
+            return differ(name, there, value.to_string());
+        }
+    }
+    for (name, value) in &recorded.parameters {
+        if given.value_of(name) != Some(*value) {
+            let here = given
+                .value_of(name)
+                .map_or("not set".into(), |v| v.to_string());
+            return differ(name, value.to_string(), here);
+        }
+    }
+    if recorded.stop_time != given.stop_time {
+        return differ(
+            "stop_time",
+            recorded.stop_time.to_string(),
+            given.stop_time.to_string(),
+        );
+    }
+    if recorded.output_interval != given.output_interval {
+        return differ(
+            "output_interval",
+            recorded.output_interval.to_string(),
+            given.output_interval.to_string(),
+        );
+    }
+    if recorded.inputs != given.inputs {
+        return differ("the input table", "one table".into(), "another".into());
+    }
+    if recorded.gear_mesh != given.gear_mesh {
+        return differ(
+            "the gear mesh",
+            format!("{:?}", recorded.gear_mesh),
+            format!("{:?}", given.gear_mesh),
+        );
+    }
+    Ok(())
 }

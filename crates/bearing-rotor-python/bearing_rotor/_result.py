@@ -91,7 +91,7 @@ class Result:
         data.update(self._columns)
         return pd.DataFrame(data, columns=["time", *self.outputs])
 
-    def to_parquet(self, path: Union[str, "os.PathLike[str]"]) -> None:
+    def to_parquet(self, path: Union[str, os.PathLike[str]]) -> None:
         """Writes the result as Apache Parquet, the format and metadata of
         ``bearing-rotor simulate -o FILE.parquet``: a ``time`` column [s] and one
         float64 column per output (snappy), the scenario JSON, the model's GUID
@@ -101,9 +101,9 @@ class Result:
         looks complete."""
         columns = [np.ascontiguousarray(self._columns[n], dtype=np.float64) for n in self.outputs]
         _native.write_parquet(
-            os.fspath(path),
-            list(self.outputs),
-            np.ascontiguousarray(self.time, dtype=np.float64),
-            columns,
-            self.scenario_json,
+            path=os.fspath(path),
+            names=list(self.outputs),
+            time=np.ascontiguousarray(self.time, dtype=np.float64),
+            columns=columns,
+            scenario_json=self.scenario_json,
         )

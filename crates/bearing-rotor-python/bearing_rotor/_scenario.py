@@ -69,7 +69,7 @@ def source(scenario: Any, argument: str = "scenario") -> Tuple[str, Optional[str
         path = os.fspath(scenario)
         if isinstance(path, bytes):
             path = os.fsdecode(path)
-        return _native.read_scenario_file(path), path
+        return _native.read_scenario_file(path=path), path
     raise TypeError(
         f"{argument} must be a dict (the scenario file's schema) or a path to a "
         f"scenario JSON file, got {type(scenario).__name__}"

@@ -52,7 +52,7 @@ class Dataset:
             ``wall_time_s`` [s], ``task_time_s`` [s], ``steps``.
     """
 
-    def __init__(self, path: Union[str, "os.PathLike[str]"]):
+    def __init__(self, path: Union[str, os.PathLike[str]]):
         self.path: str = os.path.abspath(os.fspath(path))
         info_path = os.path.join(self.path, _manifest.DATASET_JSON)
         if not os.path.isdir(self.path):
@@ -140,7 +140,7 @@ class Dataset:
         return spec.scenario(i, values)
 
 
-def open(path: Union[str, "os.PathLike[str]"]) -> Dataset:  # noqa: A001 -- the module's reader
+def open(path: Union[str, os.PathLike[str]]) -> Dataset:  # noqa: A001 -- the module's reader
     """Opens a dataset folder made by :mod:`bearing_rotor.sweep` (see
     :class:`Dataset`). FileNotFoundError for a folder that is no dataset."""
     return Dataset(path)

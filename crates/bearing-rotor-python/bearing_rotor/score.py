@@ -167,7 +167,7 @@ def _score_rows(ds, manifest, results: Dict[str, Dict[str, Any]]) -> List[Dict[s
         exp_defect = m["defect"] if m["defect"] in DEFECTS else None
         exp_load = expected_load(m["load"])
         row["expected_defect"], row["expected_load"] = exp_defect, exp_load
-        report = r.get("report")
+        report: Any = r.get("report")
         if r["status"] == "scored":
             row["predicted_defect"], row["predicted_load"] = report["defect"], report["load"]
             row["grounds"] = report.get("grounds")
@@ -391,8 +391,8 @@ def _pct(x: float) -> str:
 
 
 def score(
-    dataset_dir: Union[str, "os.PathLike[str]"],
-    report_dir: Optional[Union[str, "os.PathLike[str]"]] = None,
+    dataset_dir: Union[str, os.PathLike[str]],
+    report_dir: Optional[Union[str, os.PathLike[str]]] = None,
     signal: Optional[str] = None,
     workers: Optional[int] = None,
     scheduler: Any = None,

@@ -35,7 +35,6 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
-import math
 import os
 import sys
 import tempfile
@@ -66,7 +65,7 @@ class SweepFailed(RuntimeError):
     that cannot be reached). ``summary`` is the :class:`SweepSummary` so far,
     or None if nothing ran."""
 
-    def __init__(self, message: str, summary: Optional["SweepSummary"] = None):
+    def __init__(self, message: str, summary: Optional[SweepSummary] = None):
         super().__init__(message)
         self.summary = summary
 
@@ -167,7 +166,7 @@ def _check_case(spec: Spec, i: int) -> Tuple[Dict[str, Any], Optional[str]]:
     """The case's scenario and, if the package's checks refuse it, why."""
     scenario = spec.scenario(i)
     try:
-        _native.check_scenario(_scenario.source(scenario)[0])
+        _native.check_scenario(json=_scenario.source(scenario)[0])
     except (KeyError, TypeError, ValueError) as e:
         return scenario, f"refused before running: {_message(e)}"
     return scenario, None
@@ -194,7 +193,7 @@ def _identities(client: Any, remote: bool) -> None:
 
 def run(
     spec_or_path: SpecLike,
-    dataset_dir: Union[str, "os.PathLike[str]"],
+    dataset_dir: Union[str, os.PathLike[str]],
     workers: Optional[int] = None,
     scheduler: Any = None,
     progress: bool = True,
@@ -410,7 +409,7 @@ def estimate(spec_or_path: SpecLike, dataset_dir: Optional[str] = None, workers:
             valid.append(i)
     stop_time = float(spec.base["stop_time"])
     interval = float(spec.base["output_interval"])
-    samples = _native.check_scenario(_scenario.source(spec.base)[0])
+    samples = _native.check_scenario(json=_scenario.source(spec.base)[0])
     columns = len(spec.outputs) + 1
     k = min(calibration_cases, len(valid))
     picks = sorted({valid[round(j * (len(valid) - 1) / max(k - 1, 1))] for j in range(k)}) if k else []

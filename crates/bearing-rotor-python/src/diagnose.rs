@@ -1,19 +1,26 @@
 //! `diagnose`: envelope diagnosis of a sampled signal, of a simulated
 //! scenario or of a measured bearing (its geometry and shaft speed): the
 //! CLI's `diagnose --json` object (or `--orders`), run with the GIL
-//! released.
+//! released. The arrays become the diagnosis's one record type
+//! ([`Measurement`]) as a file does on the command line; every argument
+//! is checked here, once.
 
-use bearing_rotor_diagnosis::measured::{
-    diagnose_measured, diagnose_measured_orders, Geometry, Speed,
-};
+use std::f64::consts::TAU;
+
+use bearing_rotor_diagnosis::measured::{diagnose_measured, diagnose_measured_orders};
 use bearing_rotor_diagnosis::order_report::orders_json;
 use bearing_rotor_diagnosis::report::diagnosis_json;
-use bearing_rotor_diagnosis::simulated::{check_signal_name, diagnose_orders, diagnose_record};
-use bearing_rotor_diagnosis::{Record, Settings};
+use bearing_rotor_diagnosis::simulated::{
+    check_record_matches, check_signal_name, diagnose_orders, diagnose_record,
+};
+use bearing_rotor_diagnosis::{
+    Field, Geometry, MeasuredError, Measurement, Record, Settings, Speed, DEFAULT_UNIT,
+};
 use numpy::PyReadonlyArray1;
 use pyo3::exceptions::{PyKeyError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 
+use crate::input_errors::{input_error, SpeedGiven};
 use crate::{json_py, scenario_input};
 
 /// The samples of a 1-D float64 array, copied (the record owns them).
@@ -26,21 +33,14 @@ fn samples(name: &str, array: &PyReadonlyArray1<'_, f64>) -> PyResult<Vec<f64>> 
 
 /// A checked record of `name`'s samples.
 fn checked_record(name: &str, samples: Vec<f64>, rate: f64, start: f64) -> PyResult<Record> {
-    Record::from_samples(samples, rate, start)
-        .map_err(|e| PyValueError::new_err(format!("{name}: {e}")))
-}
-
-/// The machine a signal comes from: a simulated scenario, or a measured
-/// bearing given by its geometry and shaft speed.
-enum Machine {
-    Simulated {
-        scenario: bearing_rotor_scenario::Scenario,
-        signal_name: String,
-    },
-    Measured {
-        geometry: Geometry,
-        speed: Speed,
-    },
+    Record::from_samples(samples, rate, start).map_err(|e| {
+        let what = match e {
+            bearing_rotor_diagnosis::RecordError::InvalidSampleRate { .. } => "sample_rate",
+            bearing_rotor_diagnosis::RecordError::InvalidStartTime { .. } => "start_time",
+            _ => name,
+        };
+        PyValueError::new_err(format!("{what}: {e}"))
+    })
 }
 
 /// The shaft speed of a measured record: a constant [rad/s], or one value
@@ -51,167 +51,222 @@ pub enum SpeedArgument<'py> {
     Samples(PyReadonlyArray1<'py, f64>),
 }
 
+/// The machine a signal comes from: a simulated scenario, or a measured
+/// bearing given by its geometry.
+enum Machine {
+    Simulated {
+        scenario: bearing_rotor_scenario::Scenario,
+    },
+    Measured {
+        geometry: Geometry,
+    },
+}
+
 /// Diagnoses `signal`, sampled at `sample_rate` Hz from `start_time` s:
-/// of the scenario `json` (output `signal_name`), or, without a scenario,
-/// of a measured bearing of `geometry` (balls, ball and pitch diameter)
-/// turning at `speed` or with the tachometer `shaft_angle`.
+/// of the scenario `scenario_json` (output `signal_name`), or, without a
+/// scenario, of a measured bearing of `balls` balls of `ball_diameter` [m]
+/// on `pitch_diameter` [m] with `contact_angle` [degrees], turning at
+/// `speed` [rad/s] or `rpm`, or with the tachometer `shaft_angle` [rad].
 #[pyfunction]
-#[pyo3(signature = (signal, sample_rate, json, origin, signal_name, baseline, band, start_time, shaft_angle, skip, orders, geometry, speed))]
+#[pyo3(signature = (
+    *, signal, sample_rate, signal_name, scenario_json=None, origin=None, baseline=None,
+    band=None, start_time=0.0, shaft_angle=None, skip=None, orders=None, balls=None,
+    ball_diameter=None, pitch_diameter=None, contact_angle=None, speed=None, rpm=None,
+    unit=None,
+))]
 #[allow(clippy::too_many_arguments)]
 pub fn diagnose<'py>(
     py: Python<'py>,
     signal: PyReadonlyArray1<'py, f64>,
     sample_rate: f64,
-    json: Option<&str>,
-    origin: Option<&str>,
     signal_name: &str,
+    scenario_json: Option<&str>,
+    origin: Option<&str>,
     baseline: Option<PyReadonlyArray1<'py, f64>>,
     band: Option<(f64, f64)>,
     start_time: f64,
     shaft_angle: Option<PyReadonlyArray1<'py, f64>>,
     skip: Option<f64>,
     orders: Option<bool>,
-    geometry: Option<(usize, f64, f64)>,
+    balls: Option<f64>,
+    ball_diameter: Option<f64>,
+    pitch_diameter: Option<f64>,
+    contact_angle: Option<f64>,
     speed: Option<SpeedArgument<'py>>,
+    rpm: Option<f64>,
+    unit: Option<&str>,
 ) -> PyResult<Bound<'py, PyAny>> {
+    let geometry_given = [balls, ball_diameter, pitch_diameter, contact_angle]
+        .iter()
+        .any(Option::is_some)
+        || speed.is_some()
+        || rpm.is_some();
+    let machine = match scenario_json {
+        Some(_) if geometry_given => {
+            return Err(PyTypeError::new_err(
+                "give scenario= for a simulated signal, or balls=, ball_diameter=, \
+                 pitch_diameter= and speed= (or rpm= or shaft_angle=) for a measured one, not both",
+            ))
+        }
+        Some(json) => {
+            check_signal_name(signal_name)
+                .map_err(|e| PyKeyError::new_err(format!("signal_name: {e}")))?;
+            Machine::Simulated {
+                scenario: scenario_input::parse(json, origin)?,
+            }
+        }
+        None => Machine::Measured {
+            geometry: measured_geometry(balls, ball_diameter, pitch_diameter, contact_angle)?,
+        },
+    };
     let record = checked_record(
         "signal",
         samples("signal", &signal)?,
         sample_rate,
         start_time,
     )?;
+    let unit = unit.unwrap_or(DEFAULT_UNIT);
+    let given = match (&speed, rpm) {
+        (Some(_), Some(_)) => return Err(PyTypeError::new_err("give speed= or rpm=, not both")),
+        (_, Some(rpm)) => SpeedGiven::Rpm(rpm),
+        _ => SpeedGiven::RadPerSecond,
+    };
+    let shaft = match (speed, rpm, &shaft_angle) {
+        (Some(_), _, Some(_)) | (_, Some(_), Some(_)) => {
+            return Err(PyTypeError::new_err(
+                "give the shaft speed (speed= or rpm=) or the shaft angle, not both",
+            ))
+        }
+        (Some(SpeedArgument::Constant(w)), _, None) => Some(Speed::Constant(w)),
+        (Some(SpeedArgument::Samples(v)), _, None) => Some(Speed::Signal(samples("speed", &v)?)),
+        (None, Some(rpm), None) => Some(Speed::Constant(rpm * TAU / 60.0)),
+        (None, None, Some(a)) => Some(Speed::Angle(samples("shaft_angle", a)?)),
+        (None, None, None) => None,
+    };
+    if shaft.is_none() && matches!(machine, Machine::Measured { .. }) {
+        return Err(PyTypeError::new_err(
+            "a measured signal needs speed= (rad/s, a number or one value per sample), rpm= or \
+             shaft_angle= (rad per sample)",
+        ));
+    }
+    let measurement = Measurement::new(record, unit, shaft).map_err(|e| input_error(&e, given))?;
     let baseline = match &baseline {
-        Some(b) => Some(checked_record(
+        Some(b) => Some(Measurement::of(checked_record(
             "baseline",
             samples("baseline", b)?,
             sample_rate,
             start_time,
-        )?),
+        )?)),
         None => None,
-    };
-    let angle = match &shaft_angle {
-        Some(a) => Some(per_sample("shaft_angle", a, record.samples.len())?),
-        None => None,
-    };
-    let machine = match (json, geometry) {
-        (Some(json), _) => {
-            check_signal_name(signal_name)
-                .map_err(|e| PyKeyError::new_err(format!("signal_name: {e}")))?;
-            Machine::Simulated {
-                scenario: scenario_input::parse(json, origin)?,
-                signal_name: signal_name.to_string(),
-            }
-        }
-        (None, Some((balls, ball_diameter_m, pitch_diameter_m))) => {
-            let geometry = Geometry {
-                balls,
-                ball_diameter_m,
-                pitch_diameter_m,
-            }
-            .checked()
-            .map_err(|e| PyValueError::new_err(python_names(&e)))?;
-            let speed = match (speed, &angle) {
-                (Some(SpeedArgument::Constant(w)), None) => Speed::Constant(w),
-                (Some(SpeedArgument::Samples(v)), None) => {
-                    Speed::Signal(per_sample("speed", &v, record.samples.len())?)
-                }
-                (None, Some(angle)) => Speed::Angle(angle.clone()),
-                (Some(_), Some(_)) => {
-                    return Err(PyTypeError::new_err(
-                        "give the shaft speed or the shaft angle, not both",
-                    ))
-                }
-                (None, None) => {
-                    return Err(PyTypeError::new_err(
-                        "a measured signal needs speed= (rad/s, a number or one value per sample) or shaft_angle= (rad per sample)",
-                    ))
-                }
-            };
-            Machine::Measured { geometry, speed }
-        }
-        (None, None) => unreachable!("the Python layer asks for a scenario or the geometry"),
     };
     let settings = Settings {
         band_hz: band,
         skip_s: skip,
         ..Settings::default()
     };
+    let has_angle = matches!(measurement.speed, Some(Speed::Angle(_)));
     let orders = match &machine {
         // A simulated record with its shaft.angle: order tracking, unless
         // asked otherwise.
-        Machine::Simulated { .. } => orders.unwrap_or(angle.is_some()),
+        Machine::Simulated { .. } => orders.unwrap_or(has_angle),
         Machine::Measured { .. } => orders.unwrap_or(false),
     };
-    if orders && angle.is_none() && matches!(machine, Machine::Simulated { .. }) {
-        return Err(PyTypeError::new_err(
-            "orders=True needs shaft_angle= (the record's shaft.angle)",
-        ));
+    if let Machine::Simulated { scenario } = &machine {
+        if orders && !has_angle {
+            return Err(PyTypeError::new_err(
+                "orders=True needs shaft_angle= (the record's shaft.angle)",
+            ));
+        }
+        check_record_matches(scenario, &measurement)
+            .map_err(|e| PyValueError::new_err(format!("signal: {e}")))?;
     }
     let name = signal_name.to_string();
     let report = py.detach(|| match machine {
-        Machine::Simulated {
-            scenario,
-            signal_name,
-        } => match angle.as_ref().filter(|_| orders) {
-            Some(angle) => diagnose_orders(
-                &scenario,
-                &record,
-                angle,
-                baseline.as_ref(),
-                &settings,
-                &signal_name,
-            )
-            .map(|a| orders_json(&a, &signal_name)),
-            None => diagnose_record(
-                &scenario,
-                &record,
-                baseline.as_ref(),
-                &settings,
-                &signal_name,
-            )
-            .map(|a| diagnosis_json(&a, &signal_name)),
-        },
-        Machine::Measured { geometry, speed } => {
+        Machine::Simulated { scenario } => {
+            let baseline = match &baseline {
+                Some(b) => Some(
+                    measurement
+                        .baseline_for(b)
+                        .map_err(|e| input_error(&e, given))?,
+                ),
+                None => None,
+            };
+            let record = &measurement.record;
+            match measurement.speed.as_ref().filter(|_| orders) {
+                Some(Speed::Angle(angle)) => diagnose_orders(
+                    &scenario,
+                    record,
+                    angle,
+                    baseline.as_ref(),
+                    &settings,
+                    &name,
+                )
+                .map(|a| orders_json(&a, &name)),
+                _ => diagnose_record(&scenario, record, baseline.as_ref(), &settings, &name)
+                    .map(|a| diagnosis_json(&a, &name)),
+            }
+            .map_err(PyValueError::new_err)
+        }
+        Machine::Measured { geometry } => {
+            let baseline = baseline.as_ref();
             if orders {
-                diagnose_measured_orders(&record, &speed, &geometry, baseline.as_ref(), &settings)
+                diagnose_measured_orders(&measurement, &geometry, baseline, &settings)
                     .map(|a| orders_json(&a, &name))
             } else {
-                diagnose_measured(&record, &speed, &geometry, baseline.as_ref(), &settings)
+                diagnose_measured(&measurement, &geometry, baseline, &settings)
                     .map(|a| diagnosis_json(&a, &name))
             }
+            .map_err(|e| match e {
+                MeasuredError::Input(e) => input_error(&e, given),
+                other => PyValueError::new_err(other.to_string()),
+            })
         }
-    });
-    let report = report.map_err(|e| PyValueError::new_err(python_names(&e)))?;
+    })?;
     json_py::to_python(py, &report)
 }
 
-/// One finite value per sample of the signal.
-fn per_sample(
-    name: &str,
-    array: &PyReadonlyArray1<'_, f64>,
-    samples_len: usize,
-) -> PyResult<Vec<f64>> {
-    let values = samples(name, array)?;
-    if values.len() != samples_len {
+/// The geometry of a measured bearing, every part given and checked.
+pub fn measured_geometry(
+    balls: Option<f64>,
+    ball_diameter: Option<f64>,
+    pitch_diameter: Option<f64>,
+    contact_angle: Option<f64>,
+) -> PyResult<Geometry> {
+    let (Some(balls), Some(ball_diameter_m), Some(pitch_diameter_m)) =
+        (balls, ball_diameter, pitch_diameter)
+    else {
+        let missing: Vec<&str> = [
+            ("balls", balls.is_none()),
+            ("ball_diameter", ball_diameter.is_none()),
+            ("pitch_diameter", pitch_diameter.is_none()),
+        ]
+        .into_iter()
+        .filter_map(|(name, absent)| absent.then_some(name))
+        .collect();
+        return Err(PyTypeError::new_err(format!(
+            "without scenario=... (a dict or a path) the bearing is needed: missing {}",
+            missing.join(", ")
+        )));
+    };
+    if !(balls.is_finite() && balls.fract() == 0.0 && balls >= 0.0) {
         return Err(PyValueError::new_err(format!(
-            "{name} has {} samples but signal has {samples_len}",
-            values.len()
+            "balls={balls}: must be a whole number"
         )));
     }
-    if let Some(index) = values.iter().position(|a| !a.is_finite()) {
-        return Err(PyValueError::new_err(format!(
-            "{name}: sample {index} (counting from 0) is NaN or infinite"
-        )));
+    Geometry {
+        balls: balls as usize,
+        ball_diameter_m,
+        pitch_diameter_m,
+        contact_angle_rad: contact_angle.unwrap_or(0.0).to_radians(),
     }
-    Ok(values)
-}
-
-/// The diagnosis names the command line's options; Python has keywords.
-fn python_names(message: &str) -> String {
-    message
-        .replace("--balls", "balls")
-        .replace("--ball-diameter", "ball_diameter")
-        .replace("--pitch-diameter", "pitch_diameter")
-        .replace("--speed", "speed")
-        .replace("--skip", "skip")
+    .checked()
+    .map_err(|e| match e.field {
+        // As given, in degrees.
+        Field::ContactAngle => PyValueError::new_err(format!(
+            "contact_angle={}: {}",
+            contact_angle.unwrap_or(0.0),
+            e.problem
+        )),
+        _ => input_error(&e, SpeedGiven::RadPerSecond),
+    })
 }

@@ -18,6 +18,7 @@ use pyo3::prelude::*;
 mod diagnose;
 mod errors;
 mod frequencies;
+mod input_errors;
 mod interrupt;
 mod json_py;
 mod outputs;

@@ -11,7 +11,7 @@ use crate::pool;
 /// panic happens in a thread of the `simulate_many` pool and comes back
 /// through its join, as a failed batch would.
 #[pyfunction]
-#[pyo3(signature = (in_worker=false))]
+#[pyo3(signature = (*, in_worker=false))]
 pub fn _panic_for_test(py: Python<'_>, in_worker: bool) -> PyResult<()> {
     if !in_worker {
         panic!("bearing_rotor._native._panic_for_test: a deliberate panic");

@@ -13,6 +13,7 @@ use pyo3::prelude::*;
 /// Writes `time` and `columns` (named `names`) with the scenario's JSON in
 /// the key-value metadata. The GIL is held: the arrays are Python's.
 #[pyfunction]
+#[pyo3(signature = (*, path, names, time, columns, scenario_json))]
 pub fn write_parquet(
     path: PathBuf,
     names: Vec<String>,

@@ -14,6 +14,7 @@ use crate::errors::scenario_error;
 /// The text of a scenario file; the error as `Scenario::load` words it
 /// ("cannot read PATH: …"), a FileNotFoundError for a missing file.
 #[pyfunction]
+#[pyo3(signature = (*, path))]
 pub fn read_scenario_file(path: PathBuf) -> PyResult<String> {
     std::fs::read_to_string(&path).map_err(|e| {
         let message = format!("cannot read {}: {e}", path.display());
@@ -38,7 +39,7 @@ pub fn parse(json: &str, origin: Option<&str>) -> PyResult<Scenario> {
 
 /// Checks scenario JSON without running it (raises what `simulate` would).
 #[pyfunction]
-#[pyo3(signature = (json, origin=None))]
+#[pyo3(signature = (*, json, origin=None))]
 pub fn check_scenario(json: &str, origin: Option<&str>) -> PyResult<usize> {
     Ok(parse(json, origin)?.sample_count())
 }

@@ -57,7 +57,7 @@ fn to_python<'py>(
 
 /// Runs one scenario (JSON text; `origin` names its file in errors).
 #[pyfunction]
-#[pyo3(signature = (json, origin=None, outputs=None))]
+#[pyo3(signature = (*, json, origin=None, outputs=None))]
 pub fn simulate<'py>(
     py: Python<'py>,
     json: &str,
@@ -82,7 +82,7 @@ pub fn simulate<'py>(
 /// `threads` OS threads; all are checked before any runs. The results in
 /// input order, or the error of the first scenario (by index) that failed.
 #[pyfunction]
-#[pyo3(signature = (scenarios, outputs=None, threads=1))]
+#[pyo3(signature = (*, scenarios, outputs=None, threads=1))]
 pub fn simulate_many<'py>(
     py: Python<'py>,
     scenarios: Vec<(String, Option<String>)>,

@@ -4,7 +4,6 @@ number printed so that it parses back to the same f64) and its Parquet file."""
 import subprocess
 
 import numpy as np
-import pytest
 
 import bearing_rotor
 from conftest import bits

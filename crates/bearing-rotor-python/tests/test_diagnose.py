@@ -75,9 +75,9 @@ def test_a_bad_shaft_angle_is_refused(weight_outer):
     rate = 1 / weight_outer.scenario["output_interval"]
     angle = weight_outer["shaft.angle"].copy()
     angle[77] = np.nan
-    with pytest.raises(ValueError, match="shaft_angle: sample 77"):
+    with pytest.raises(ValueError, match="shaft_angle: is NaN or infinite at sample 77"):
         bearing_rotor.diagnose(weight_outer["resonator1.ay"], rate, scenario=SCENARIO, shaft_angle=angle)
-    with pytest.raises(ValueError, match="shaft_angle has 10 samples"):
+    with pytest.raises(ValueError, match="shaft_angle: has 10 samples"):
         bearing_rotor.diagnose(weight_outer["resonator1.ay"], rate, scenario=SCENARIO, shaft_angle=np.zeros(10))
 
 
@@ -105,7 +105,10 @@ def test_bad_signals_are_refused():
 
 def test_too_short_a_record_is_the_diagnosis_message():
     signal = np.random.default_rng(1).normal(size=50_000)  # 1 s at 50 kHz
+    one_second = {**json.loads(SCENARIO.read_text()), "stop_time": 1.0}
     with pytest.raises(ValueError, match="the decision needs at least .* simulate or measure longer"):
+        bearing_rotor.diagnose(signal, 50_000.0, scenario=one_second, baseline=signal)
+    with pytest.raises(ValueError, match="signal: the record ends at t = 0.99998"):
         bearing_rotor.diagnose(signal, 50_000.0, scenario=SCENARIO, baseline=signal)
     with pytest.raises(ValueError, match="at least 64 are needed"):
         bearing_rotor.diagnose(np.zeros(10), 50_000.0, scenario=SCENARIO)
@@ -174,13 +177,13 @@ def test_a_measured_inner_race_signal_under_a_fixed_load():
 
 def test_a_measured_bearing_is_checked():
     x = np.zeros(70_000)
-    with pytest.raises(ValueError, match="balls 2"):
+    with pytest.raises(ValueError, match="balls=2: a bearing has at least 3 balls"):
         bearing_rotor.diagnose(x, RATE, speed=20.0, balls=2, ball_diameter=0.0072, pitch_diameter=0.0449)
-    with pytest.raises(ValueError, match="ball_diameter .* smaller than pitch_diameter"):
+    with pytest.raises(ValueError, match="ball_diameter=0.05: must be smaller than the pitch diameter"):
         bearing_rotor.diagnose(x, RATE, speed=20.0, balls=8, ball_diameter=0.05, pitch_diameter=0.0449)
     with pytest.raises(TypeError, match="speed="):
         bearing_rotor.diagnose(x, RATE, **GEOMETRY)
-    with pytest.raises(ValueError, match="speed has 3 samples"):
+    with pytest.raises(ValueError, match="speed: has 3 samples"):
         bearing_rotor.diagnose(x, RATE, speed=[20.0, 20.0, 20.0], **GEOMETRY)
 
 

@@ -35,7 +35,7 @@ def test_bad_geometry_is_refused():
             bearing_rotor.frequencies(**{**good, name: 0})
         with pytest.raises(ValueError, match=name):
             bearing_rotor.frequencies(**{**good, name: -1})
-    with pytest.raises(ValueError, match="below pitch_diameter"):
+    with pytest.raises(ValueError, match="ball_diameter=0.05: must be smaller than the pitch diameter"):
         bearing_rotor.frequencies(**{**good, "ball_diameter": 0.05})
     with pytest.raises(ValueError, match="whole number"):
         bearing_rotor.frequencies(**{**good, "balls": 8.5})

@@ -2,13 +2,11 @@
 labels against the diagnosis, the signal of the defective bearing, refused
 and several-defect cases, the report and its figures, the command line."""
 
-import json
 import subprocess
 import sys
 
 import pytest
 
-import bearing_rotor
 from bearing_rotor import score, sweep
 
 LOAD_ZONE = 4.812388980384689

@@ -9,7 +9,6 @@ import threading
 import time
 
 import numpy as np
-import pytest
 
 import bearing_rotor
 import bearing_rotor.dataset

@@ -191,7 +191,7 @@ def test_the_case_scenario_is_the_base_with_the_values():
     assert scenario["stop_time"] == 0.05 and scenario["parameters"]["unbalance.mass"] == 0
     assert {k: scenario["parameters"][k] for k in spec.swept} == spec.values(5)
     assert "c000005" in scenario["description"] and spec.sha256[:16] in scenario["description"]
-    assert bearing_rotor._native.check_scenario(spec.scenario_json(5)) == 1001
+    assert bearing_rotor._native.check_scenario(json=spec.scenario_json(5)) == 1001
 
 
 def test_values_at_zero_are_what_the_run_reports():

@@ -8,26 +8,34 @@
 //!   energy is compared with (unless `--baseline` gives one); the model's
 //!   start-up transient is dropped.
 //! * `diagnose RECORD --signal NAME --balls N --ball-diameter M
-//!   --pitch-diameter M (--speed RAD_S | --speed-column NAME |
-//!   --angle-column NAME)`: a measured record. There is no simulated
-//!   baseline: the decision rests on the envelope evidence, or on a
-//!   measured healthy `--baseline`; nothing is dropped unless `--skip`.
+//!   --pitch-diameter M [--contact-angle DEG] (--speed RAD_S | --rpm RPM |
+//!   --speed-column NAME | --angle-column NAME)`: a measured record (CSV,
+//!   Parquet or MATLAB `.mat`; `--sample-rate` for a file without time).
+//!   There is no simulated baseline: the decision rests on the envelope
+//!   evidence, or on a measured healthy `--baseline`; nothing is dropped
+//!   unless `--skip`.
 //!
-//! `--orders` tracks the shaft (`shaft.angle` of a simulation, or the
-//! measured angle or speed) and reports the envelope order spectrum.
+//! The record is read once, at the start, into the diagnosis's
+//! `Measurement` (samples, rate, unit, shaft speed or angle) and handed
+//! down. `--orders` tracks the shaft (`shaft.angle` of a simulation, or
+//! the measured angle or speed) and reports the envelope order spectrum.
 
+use std::f64::consts::TAU;
 use std::path::{Path, PathBuf};
 
-use bearing_rotor_diagnosis::measured::{
-    diagnose_measured, diagnose_measured_orders, Geometry, Speed,
-};
-use bearing_rotor_diagnosis::order_report::{orders_json, orders_summary};
+use bearing_rotor_diagnosis::measured::{diagnose_measured, diagnose_measured_orders};
+use bearing_rotor_diagnosis::order_report::{orders_json, orders_summary, ANGLE_COLUMN};
 use bearing_rotor_diagnosis::report::{diagnosis_json, summary};
-use bearing_rotor_diagnosis::simulated::{check_signal_name, diagnose_orders, diagnose_record};
-use bearing_rotor_diagnosis::{Analysis, OrderAnalysis, Record, Settings};
+use bearing_rotor_diagnosis::simulated::{
+    check_record_matches, check_same_scenario, check_signal_name, diagnose_orders, diagnose_record,
+};
+use bearing_rotor_diagnosis::{
+    Analysis, Field, Geometry, InputError, MeasuredError, Measurement, OrderAnalysis, Problem,
+    Settings, Speed, DEFAULT_UNIT,
+};
 use bearing_rotor_scenario::Scenario;
 
-use super::record_files::{read_column, read_record, read_with_angle};
+use super::record_files::{flag, read_record, RecordFile, RecordOptions, ShaftColumn};
 use crate::plot;
 use crate::Failure;
 
@@ -43,11 +51,13 @@ use crate::Failure;
 pub struct Args {
     /// [SCENARIO.json] RECORD: the scenario the record was simulated from
     /// (omit it for a measured record), then the record (CSV or Parquet
-    /// with a time column).
+    /// with a time column or --sample-rate; MATLAB level-5 .mat with
+    /// --sample-rate).
     #[arg(value_name = "FILES", num_args = 1..=2, required = true)]
     pub files: Vec<PathBuf>,
     /// The column to diagnose (for a simulation, an output of the model,
-    /// e.g. resonator1.ay).
+    /// e.g. resonator1.ay; for a .mat file, the variable, e.g.
+    /// X105_DE_time).
     #[arg(long, value_name = "NAME")]
     pub signal: String,
     /// Print one JSON object instead of the text report.
@@ -60,7 +70,8 @@ pub struct Args {
     /// Analyse this band [Hz] instead of the kurtogram's choice.
     #[arg(long, value_name = "LOW_HZ:HIGH_HZ", value_parser = band)]
     pub band: Option<(f64, f64)>,
-    /// A record of the healthy machine (same columns and sample rate) to
+    /// A record of the healthy machine (same columns and sample rate, at
+    /// least as long; a longer one is cut to the record's length) to
     /// compare the band energy with, instead of the simulated defect-free
     /// baseline; for a measured record the only baseline there is.
     #[arg(long, value_name = "HEALTHY")]
@@ -82,10 +93,39 @@ pub struct Args {
     /// Measured record: the pitch diameter [m].
     #[arg(long, value_name = "M", help_heading = "Measured records")]
     pub pitch_diameter: Option<f64>,
-    /// Measured record: a constant shaft speed [rad/s].
+    /// The sample rate [Hz] of a record without a time column (a
+    /// one-column CSV, a .mat file).
+    #[arg(
+        long,
+        value_name = "HZ",
+        conflicts_with = "time_column",
+        allow_negative_numbers = true
+    )]
+    pub sample_rate: Option<f64>,
+    /// The unit of the signal, for the figure's axes (e.g. g, m/s^2, V).
+    #[arg(long, value_name = "UNIT", default_value = DEFAULT_UNIT)]
+    pub unit: String,
+    /// Measured record: the contact angle [degrees] (0 for deep-groove
+    /// ball bearings; angular-contact and spherical roller bearings have
+    /// their own), used in every fault frequency.
+    #[arg(
+        long,
+        value_name = "DEG",
+        help_heading = "Measured records",
+        allow_negative_numbers = true
+    )]
+    pub contact_angle: Option<f64>,
+    /// Measured record: a constant shaft speed [rad/s] (refined from the
+    /// signal's shaft line when one stands out within 2 %).
     #[arg(long, value_name = "RAD_S", help_heading = "Measured records",
-          conflicts_with_all = ["speed_column", "angle_column"])]
+          allow_negative_numbers = true,
+          conflicts_with_all = ["speed_column", "angle_column", "rpm"])]
     pub speed: Option<f64>,
+    /// Measured record: a constant shaft speed [rpm], as --speed.
+    #[arg(long, value_name = "RPM", help_heading = "Measured records",
+          allow_negative_numbers = true,
+          conflicts_with_all = ["speed_column", "angle_column"])]
+    pub rpm: Option<f64>,
     /// Measured record: the column with the shaft speed [rad/s].
     #[arg(
         long,
@@ -99,7 +139,7 @@ pub struct Args {
     #[arg(long, value_name = "NAME", help_heading = "Measured records")]
     pub angle_column: Option<String>,
     /// Measured record: the time column [s] (default: `time`, else the
-    /// first column).
+    /// first column; for a .mat file, the time variable).
     #[arg(long, value_name = "NAME", help_heading = "Measured records")]
     pub time_column: Option<String>,
 }
@@ -141,62 +181,81 @@ pub fn run(args: Args) -> Result<(), Failure> {
         skip_s: args.skip,
         ..Settings::default()
     };
+    if let Some(rate) = args.sample_rate {
+        if !(rate.is_finite() && rate > 0.0) {
+            return Err(Failure::Usage(format!(
+                "--sample-rate {rate}: must be a positive number of Hz"
+            )));
+        }
+    }
     let signal = args.signal.as_str();
     let (report, title) = match args.files.as_slice() {
         [scenario_path, result] => {
             refuse_measurement_options(&args)?;
             check_signal_name(signal).map_err(|e| Failure::Usage(format!("--signal: {e}")))?;
             let scenario = Scenario::load(scenario_path).map_err(String::from)?;
-            let baseline = match &args.baseline {
-                Some(path) => Some(read_record(path, None, signal)?),
-                None => None,
+            // The shaft angle, when the file has it, for --orders and to
+            // check the record's speed against the scenario's.
+            let shaft = ShaftColumn::Angle {
+                name: ANGLE_COLUMN,
+                required: false,
             };
-            let report = if args.orders {
-                let (record, angle) = read_with_angle(result, signal)?;
-                Report::Orders(diagnose_orders(
+            let file = read(&args, result, Some(shaft), None)?;
+            if args.orders && file.measurement.speed.is_none() {
+                return Err(Failure::Runtime(format!(
+                    "--orders needs the tachometer column '{ANGLE_COLUMN}': {} has no column '{ANGLE_COLUMN}'",
+                    result.display()
+                )));
+            }
+            check_simulated(&scenario, &file, result)?;
+            let baseline = read_baseline(&args, &file.measurement)?;
+            let record = &file.measurement.record;
+            let report = match file.measurement.speed.as_ref().filter(|_| args.orders) {
+                Some(Speed::Angle(angle)) => Report::Orders(diagnose_orders(
                     &scenario,
-                    &record,
-                    &angle,
+                    record,
+                    angle,
                     baseline.as_ref(),
                     &settings,
                     signal,
-                )?)
-            } else {
-                let record = read_record(result, None, signal)?;
-                Report::Frequency(diagnose_record(
+                )?),
+                _ => Report::Frequency(diagnose_record(
                     &scenario,
-                    &record,
+                    record,
                     baseline.as_ref(),
                     &settings,
                     signal,
-                )?)
+                )?),
             };
             (report, format!("{} — {signal}", scenario_path.display()))
         }
         [record_path] => {
-            let (record, speed, geometry) = read_measurement(&args, record_path)?;
-            let time = args.time_column.as_deref();
+            let geometry = measurement_geometry(&args)?;
+            let shaft = match (&args.speed_column, &args.angle_column) {
+                (Some(name), _) => Some(ShaftColumn::Speed(name)),
+                (_, Some(name)) => Some(ShaftColumn::Angle {
+                    name,
+                    required: true,
+                }),
+                _ => None,
+            };
+            let constant = args.speed.or(args.rpm.map(|rpm| rpm * TAU / 60.0));
+            let file = read(&args, record_path, shaft, constant)?;
             let baseline = match &args.baseline {
-                Some(path) => Some(read_record(path, time, signal)?),
+                Some(path) => Some(read(&args, path, None, None)?.measurement),
                 None => None,
             };
+            let m = &file.measurement;
             let report = if args.orders {
-                Report::Orders(diagnose_measured_orders(
-                    &record,
-                    &speed,
-                    &geometry,
-                    baseline.as_ref(),
-                    &settings,
-                )?)
+                diagnose_measured_orders(m, &geometry, baseline.as_ref(), &settings)
+                    .map(Report::Orders)
             } else {
-                Report::Frequency(diagnose_measured(
-                    &record,
-                    &speed,
-                    &geometry,
-                    baseline.as_ref(),
-                    &settings,
-                )?)
-            };
+                diagnose_measured(m, &geometry, baseline.as_ref(), &settings).map(Report::Frequency)
+            }
+            .map_err(|e| match e {
+                MeasuredError::Input(e) => input_failure(&e, &args),
+                other => Failure::Runtime(other.to_string()),
+            })?;
             (report, format!("{} — {signal}", record_path.display()))
         }
         _ => unreachable!("clap takes one or two files"),
@@ -208,9 +267,120 @@ pub fn run(args: Args) -> Result<(), Failure> {
         Report::Orders(analysis) => println!("{}", orders_summary(analysis, signal)),
     }
     if let (Some(path), Report::Frequency(analysis)) = (&args.plot, &report) {
-        plot::file::write(path, analysis, &title)?;
+        plot::file::write(path, analysis, &title, &args.unit)?;
     }
     Ok(())
+}
+
+/// Reads `path` once with the options of `args`.
+fn read(
+    args: &Args,
+    path: &Path,
+    shaft: Option<ShaftColumn<'_>>,
+    constant_speed: Option<f64>,
+) -> Result<RecordFile, Failure> {
+    let options = RecordOptions {
+        signal: &args.signal,
+        time_column: args.time_column.as_deref(),
+        sample_rate_hz: args.sample_rate,
+        unit: &args.unit,
+        shaft,
+        constant_speed,
+    };
+    read_record(path, &options).map_err(|e| match e {
+        Ok(input) => input_failure(&input, args),
+        Err(message) => Failure::Runtime(message),
+    })
+}
+
+/// The healthy baseline of a simulated record, when given, checked and cut
+/// to the record's length.
+fn read_baseline(
+    args: &Args,
+    record: &Measurement,
+) -> Result<Option<bearing_rotor_diagnosis::Record>, Failure> {
+    let Some(path) = &args.baseline else {
+        return Ok(None);
+    };
+    let baseline = read(args, path, None, None)?.measurement;
+    record
+        .baseline_for(&baseline)
+        .map(Some)
+        .map_err(|e| input_failure(&e, args))
+}
+
+/// Refuses a simulated record that its scenario cannot have produced, and
+/// a Parquet result that carries another scenario.
+fn check_simulated(scenario: &Scenario, file: &RecordFile, path: &Path) -> Result<(), Failure> {
+    let refuse = |e: &dyn std::fmt::Display| {
+        Failure::Runtime(format!(
+            "{}: {e}; diagnose a record with the scenario it was simulated from",
+            path.display()
+        ))
+    };
+    if let Some(json) = &file.scenario_json {
+        if let Ok(recorded) = Scenario::parse(json) {
+            check_same_scenario(&recorded, scenario).map_err(|e| refuse(&e))?;
+        }
+    }
+    check_record_matches(scenario, &file.measurement).map_err(|e| refuse(&e))
+}
+
+/// An input error as the command line says it: the option, the value as
+/// given, what is wrong, and a hint for a speed in the wrong unit.
+fn input_message(e: &InputError, args: &Args) -> String {
+    let problem = &e.problem;
+    let speed_hint = matches!(
+        problem,
+        Problem::FaultsAboveNyquist { .. } | Problem::FaultsBelowResolution { .. }
+    );
+    match e.field {
+        Field::Speed => match (args.rpm, args.speed) {
+            (Some(rpm), None) => {
+                let hint = if speed_hint {
+                    "; is the speed in rpm?"
+                } else {
+                    ""
+                };
+                format!("--rpm {rpm} ({:.4} rad/s): {problem}{hint}", e.value)
+            }
+            _ => {
+                let hint = if speed_hint {
+                    "; --speed is in rad/s (rpm × 2π/60): for a speed in rpm use --rpm"
+                } else {
+                    ""
+                };
+                format!("--speed {}: {problem}{hint}", e.value)
+            }
+        },
+        Field::ContactAngle => format!(
+            "--contact-angle {}: {problem}",
+            args.contact_angle.unwrap_or(e.value.to_degrees())
+        ),
+        Field::SpeedSignal => format!(
+            "--speed-column {}: {problem}",
+            args.speed_column.as_deref().unwrap_or("")
+        ),
+        Field::ShaftAngle => match &args.angle_column {
+            Some(name) => format!("--angle-column {name}: {problem}"),
+            None => format!("the {ANGLE_COLUMN} column: {problem}"),
+        },
+        Field::Baseline => format!(
+            "--baseline {}: {problem}",
+            args.baseline.as_deref().unwrap_or(Path::new("")).display()
+        ),
+        field => format!("{} {}: {problem}", flag(field), e.value),
+    }
+}
+
+/// An input error as a failure: a usage error for a value given as an
+/// option, a runtime failure for a column or file that does not fit.
+fn input_failure(e: &InputError, args: &Args) -> Failure {
+    let message = input_message(e, args);
+    match e.field {
+        Field::SpeedSignal | Field::ShaftAngle | Field::Baseline => Failure::Runtime(message),
+        _ => Failure::Usage(message),
+    }
 }
 
 /// With a scenario the geometry and speed are the scenario's.
@@ -219,7 +389,9 @@ fn refuse_measurement_options(args: &Args) -> Result<(), Failure> {
         ("--balls", args.balls.is_some()),
         ("--ball-diameter", args.ball_diameter.is_some()),
         ("--pitch-diameter", args.pitch_diameter.is_some()),
+        ("--contact-angle", args.contact_angle.is_some()),
         ("--speed", args.speed.is_some()),
+        ("--rpm", args.rpm.is_some()),
         ("--speed-column", args.speed_column.is_some()),
         ("--angle-column", args.angle_column.is_some()),
         ("--time-column", args.time_column.is_some()),
@@ -237,16 +409,19 @@ fn refuse_measurement_options(args: &Args) -> Result<(), Failure> {
     }
 }
 
-/// The measured record, its speed and the bearing's geometry, from the
-/// options; a missing option is named.
-fn read_measurement(args: &Args, path: &Path) -> Result<(Record, Speed, Geometry), Failure> {
+/// The bearing's geometry from the options, checked; a missing option is
+/// named.
+fn measurement_geometry(args: &Args) -> Result<Geometry, Failure> {
     let missing: Vec<&str> = [
         ("--balls N", args.balls.is_none()),
         ("--ball-diameter M", args.ball_diameter.is_none()),
         ("--pitch-diameter M", args.pitch_diameter.is_none()),
         (
-            "one of --speed RAD_S, --speed-column NAME, --angle-column NAME",
-            args.speed.is_none() && args.speed_column.is_none() && args.angle_column.is_none(),
+            "one of --speed RAD_S, --rpm RPM, --speed-column NAME, --angle-column NAME",
+            args.speed.is_none()
+                && args.rpm.is_none()
+                && args.speed_column.is_none()
+                && args.angle_column.is_none(),
         ),
     ]
     .into_iter()
@@ -258,22 +433,14 @@ fn read_measurement(args: &Args, path: &Path) -> Result<(Record, Speed, Geometry
             missing.join(", ")
         )));
     }
-    let geometry = Geometry {
+    Geometry {
         balls: args.balls.unwrap_or_default(),
         ball_diameter_m: args.ball_diameter.unwrap_or_default(),
         pitch_diameter_m: args.pitch_diameter.unwrap_or_default(),
+        contact_angle_rad: args.contact_angle.unwrap_or(0.0).to_radians(),
     }
     .checked()
-    .map_err(Failure::Usage)?;
-    let time = args.time_column.as_deref();
-    let record = read_record(path, time, &args.signal)?;
-    let speed = match (&args.speed, &args.speed_column, &args.angle_column) {
-        (Some(w), _, _) => Speed::Constant(*w),
-        (_, Some(column), _) => Speed::Signal(read_column(path, time, column)?),
-        (_, _, Some(column)) => Speed::Angle(read_column(path, time, column)?),
-        _ => unreachable!("checked above"),
-    };
-    Ok((record, speed, geometry))
+    .map_err(|e| input_failure(&e, args))
 }
 
 fn print_json(value: &serde_json::Value) {

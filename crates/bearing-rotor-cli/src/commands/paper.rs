@@ -164,7 +164,12 @@ pub fn run(args: Args) -> Result<(), String> {
         }
         for extension in ["svg", "png"] {
             let path = out.join(format!("{}.{extension}", case.figure));
-            plot_file::write(&path, &analysis, case.caption)?;
+            plot_file::write(
+                &path,
+                &analysis,
+                case.caption,
+                bearing_rotor_diagnosis::DEFAULT_UNIT,
+            )?;
         }
         let _ = writeln!(
             figures,

@@ -1,49 +1,102 @@
-//! Reading the signals to diagnose from result files (the `simulate`
-//! command's CSV or Parquet, fmpy's CSV, or any CSV or Parquet file of a
-//! measurement with a time column) as checked records.
+//! Reading the record to diagnose, once, into the diagnosis's one record
+//! type ([`Measurement`]): from a result file (the `simulate` command's
+//! CSV or Parquet, fmpy's CSV), a measurement's CSV or Parquet with or
+//! without a time column, or a MATLAB `.mat` file.
 
 use std::path::Path;
 
-use bearing_rotor_diagnosis::order_report::ANGLE_COLUMN;
-use bearing_rotor_diagnosis::Record;
-use bearing_rotor_scenario::results;
+use bearing_rotor_diagnosis::{Field, InputError, Measurement, Record, Speed};
+use bearing_rotor_scenario::results::signal_file::{read_signal, SignalRequest, TimeBase};
 
-/// Reads `signal` (with the time from `time_column`, default `time` or the
-/// first column) from a result file as a checked record.
-pub fn read_record(path: &Path, time_column: Option<&str>, signal: &str) -> Result<Record, String> {
-    let columns = results::read_file_timed(path, time_column, &[signal])?;
-    Record::from_time_series(&columns.time, &columns.time_quantum, &columns.columns[0])
-        .map_err(|e| format!("{}: column '{signal}': {e}", path.display()))
+/// A column read with the signal, and what it holds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ShaftColumn<'a> {
+    /// The shaft speed [rad/s] at every sample.
+    Speed(&'a str),
+    /// The shaft angle [rad] at every sample; `required: false` reads a
+    /// file without it as a record without a shaft angle.
+    Angle { name: &'a str, required: bool },
 }
 
-/// Reads the finite values of `column`, sample by sample with the signal.
-pub fn read_column(
+/// How to read a record file.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RecordOptions<'a> {
+    pub signal: &'a str,
+    pub time_column: Option<&'a str>,
+    pub sample_rate_hz: Option<f64>,
+    pub unit: &'a str,
+    pub shaft: Option<ShaftColumn<'a>>,
+    /// A constant shaft speed [rad/s] given with the record.
+    pub constant_speed: Option<f64>,
+}
+
+/// A record as read: the measurement and, for a Parquet result, the
+/// scenario the file carries (JSON).
+pub struct RecordFile {
+    pub measurement: Measurement,
+    pub scenario_json: Option<String>,
+}
+
+/// Reads the signal (and the shaft column) of `path` once, checked.
+/// A speed or angle column that does not fit is refused by
+/// [`Measurement::new`]: the caller names it (`Err(Ok(..))`); anything
+/// else is a message (`Err(Err(..))`).
+pub fn read_record(
     path: &Path,
-    time_column: Option<&str>,
-    column: &str,
-) -> Result<Vec<f64>, String> {
-    let values = results::read_file_timed(path, time_column, &[column])?
-        .columns
-        .remove(0);
-    if let Some(row) = values.iter().position(|a| !a.is_finite()) {
-        return Err(format!(
-            "{}: column '{column}' is NaN or infinite in data row {row}",
-            path.display()
-        ));
-    }
-    Ok(values)
+    options: &RecordOptions<'_>,
+) -> Result<RecordFile, Result<InputError, String>> {
+    let (companion, optional) = match options.shaft {
+        Some(ShaftColumn::Speed(name)) => (Some(name), false),
+        Some(ShaftColumn::Angle { name, required }) => (Some(name), !required),
+        None => (None, false),
+    };
+    let read = read_signal(
+        path,
+        &SignalRequest {
+            signal: options.signal,
+            time_column: options.time_column,
+            sample_rate_hz: options.sample_rate_hz,
+            companion,
+            companion_optional: optional,
+        },
+    )
+    .map_err(Err)?;
+    let in_file = |e: bearing_rotor_diagnosis::RecordError| {
+        Err(format!(
+            "{}: column '{}': {e}",
+            path.display(),
+            options.signal
+        ))
+    };
+    let record = match &read.time_base {
+        TimeBase::Column { time, quantum } => {
+            Record::from_time_series(time, quantum, &read.signal).map_err(in_file)?
+        }
+        TimeBase::Rate(rate) => Record::from_samples(read.signal, *rate, 0.0).map_err(in_file)?,
+    };
+    let speed = match (options.shaft, read.companion, options.constant_speed) {
+        (Some(ShaftColumn::Speed(_)), Some(values), _) => Some(Speed::Signal(values)),
+        (Some(ShaftColumn::Angle { .. }), Some(values), _) => Some(Speed::Angle(values)),
+        (_, _, Some(w)) => Some(Speed::Constant(w)),
+        _ => None,
+    };
+    let measurement = Measurement::new(record, options.unit, speed).map_err(Ok)?;
+    Ok(RecordFile {
+        measurement,
+        scenario_json: read.scenario_json,
+    })
 }
 
-/// Reads `signal` and the shaft angle (the `shaft.angle` tachometer of a
-/// simulation) from a result file.
-pub fn read_with_angle(path: &Path, signal: &str) -> Result<(Record, Vec<f64>), String> {
-    let record = read_record(path, None, signal)?;
-    let angle = read_column(path, None, ANGLE_COLUMN).map_err(|e| {
-        if e.contains("no column") {
-            format!("--orders needs the tachometer column '{ANGLE_COLUMN}': {e}")
-        } else {
-            e
-        }
-    })?;
-    Ok((record, angle))
+/// The option a field of the diagnosis is given with on the command line.
+pub fn flag(field: Field) -> &'static str {
+    match field {
+        Field::Balls => "--balls",
+        Field::BallDiameter => "--ball-diameter",
+        Field::PitchDiameter => "--pitch-diameter",
+        Field::ContactAngle => "--contact-angle",
+        Field::Speed => "--speed",
+        Field::SpeedSignal => "--speed-column",
+        Field::ShaftAngle => "--angle-column",
+        Field::Baseline => "--baseline",
+    }
 }

@@ -117,6 +117,11 @@ fn min_max_trace(panel: &Panel, xs: impl Iterator<Item = (f64, f64)>) -> Vec<(f6
     out
 }
 
+/// A unit as typed (`m/s^2`) as it is printed (`m/s²`).
+fn display_unit(unit: &str) -> String {
+    unit.replace("^2", "²").replace("^3", "³")
+}
+
 fn colour(family: Family) -> &'static str {
     match family {
         Family::Outer => OUTER_COLOUR,
@@ -126,7 +131,8 @@ fn colour(family: Family) -> &'static str {
 }
 
 /// The figure of `analysis` as SVG text, headed by `title`.
-pub fn diagnosis_figure(analysis: &Analysis, title: &str) -> String {
+pub fn diagnosis_figure(analysis: &Analysis, title: &str, unit: &str) -> String {
+    let unit = display_unit(unit);
     let mut svg = Svg::new(WIDTH, HEIGHT);
     let f = &analysis.frequencies;
     let decision = &analysis.decision;
@@ -199,7 +205,7 @@ pub fn diagnosis_figure(analysis: &Analysis, title: &str) -> String {
     top.axes(
         &mut svg,
         "envelope frequency [Hz]",
-        "envelope amplitude [m/s²]",
+        &format!("envelope amplitude [{unit}]"),
     );
     let trace = min_max_trace(
         &top,
@@ -281,7 +287,7 @@ pub fn diagnosis_figure(analysis: &Analysis, title: &str) -> String {
         x_range: (t0, t0 + shown as f64 / fs),
         y_range: (-1.1 * extreme, 1.1 * extreme),
     };
-    bottom.axes(&mut svg, "time [s]", "band-passed [m/s²]");
+    bottom.axes(&mut svg, "time [s]", &format!("band-passed [{unit}]"));
     let trace = min_max_trace(
         &bottom,
         signal[..shown]

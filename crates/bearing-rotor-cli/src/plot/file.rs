@@ -17,10 +17,11 @@ pub fn check_extension(path: &Path) -> Result<(), String> {
     }
 }
 
-/// Draws `analysis` and writes it as SVG or PNG by the extension of `path`.
-pub fn write(path: &Path, analysis: &Analysis, title: &str) -> Result<(), String> {
+/// Draws `analysis` (of a signal in `unit`) and writes it as SVG or PNG by
+/// the extension of `path`.
+pub fn write(path: &Path, analysis: &Analysis, title: &str, unit: &str) -> Result<(), String> {
     check_extension(path)?;
-    let svg = diagnosis_figure(analysis, title);
+    let svg = diagnosis_figure(analysis, title, unit);
     let bytes = if path.extension().and_then(|e| e.to_str()) == Some("png") {
         svg_to_png(&svg, 1.5)?
     } else {

@@ -40,7 +40,7 @@ import numbers
 import os
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Dict, Iterator, List, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, Iterator, List, Optional, Tuple, Union
 
 import numpy as np
 
@@ -241,7 +241,7 @@ def _check_base(base: Any) -> Dict[str, Any]:
     if not isinstance(base, Mapping):
         raise SpecError("base: must be an object (a scenario, as bearing_rotor.simulate takes it)")
     try:
-        _native.check_scenario(_scenario.source(base)[0])
+        _native.check_scenario(json=_scenario.source(base)[0])
     except (KeyError, TypeError, ValueError) as e:
         message = e.args[0] if e.args else str(e)
         raise SpecError(f"base: {message}") from None

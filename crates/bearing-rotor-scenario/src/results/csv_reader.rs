@@ -143,6 +143,19 @@ pub fn read_columns_timed(
     })
 }
 
+/// The column names of a CSV file's header.
+pub fn header(path: &std::path::Path) -> Result<Vec<String>, String> {
+    let file =
+        std::fs::File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+    for line in std::io::BufReader::new(file).lines() {
+        let line = line.map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        if !line.trim().is_empty() {
+            return Ok(fields(&line));
+        }
+    }
+    Ok(Vec::new())
+}
+
 /// Reads columns from a CSV file with the time in `time_column` (see
 /// [`read_columns_timed`]).
 pub fn read_file_timed(

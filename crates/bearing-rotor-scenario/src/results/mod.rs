@@ -7,14 +7,19 @@
 //! * [`sink`]: the writers behind one interface ([`ResultSink`]), and
 //!   [`sink::Pipelined`], which formats and writes on a thread of its own
 //!   while the simulation goes on;
-//! * [`float_text`]: the number formatting of the CSV.
+//! * [`float_text`]: the number formatting of the CSV;
+//! * [`mat_file`]: MATLAB level-5 `.mat` files (read only);
+//! * [`signal_file`]: one signal to diagnose, with its time base, from
+//!   any of these.
 //!
 //! [`ResultColumns`] is what a reader returns.
 
 pub mod csv_reader;
 pub mod csv_writer;
 pub mod float_text;
+pub mod mat_file;
 pub mod parquet_file;
+pub mod signal_file;
 pub mod sink;
 
 pub use sink::{ResultSink, SinkError};

@@ -218,6 +218,18 @@ pub fn read_file_timed(
     })
 }
 
+/// The column names of a Parquet file.
+pub fn column_names(path: &Path) -> Result<Vec<String>, String> {
+    let file = File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+    let reader = SerializedFileReader::new(file).map_err(|e| format!("{}: {e}", path.display()))?;
+    let schema = reader.metadata().file_metadata().schema_descr_ptr();
+    Ok(schema
+        .columns()
+        .iter()
+        .map(|c| c.name().to_string())
+        .collect())
+}
+
 /// The key-value metadata of a Parquet file.
 pub fn read_metadata(path: &Path) -> Result<Vec<(String, String)>, String> {
     let file = File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
