@@ -112,7 +112,7 @@ fn too_short_a_record_is_refused_with_the_length_needed() {
     let (code, message) = diagnose(&path, "resonator1.ay");
     assert_eq!(code, 1);
     assert!(
-        message.contains("ends at t = 1.300000 s") && message.contains("stop_time 2 s"),
+        message.contains("spans 1.300000 s") && message.contains("simulates 2 s"),
         "{message}"
     );
 }

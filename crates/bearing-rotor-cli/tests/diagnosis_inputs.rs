@@ -475,7 +475,7 @@ fn a_record_that_its_scenario_cannot_have_made_is_refused() {
     ]);
     assert_eq!(code, 1, "{stderr}");
     assert!(
-        stderr.contains("ends at t = 0.2") && stderr.contains("stop_time 0.1"),
+        stderr.contains("spans 0.200000 s") && stderr.contains("simulates 0.1 s"),
         "{stderr}"
     );
     // A record whose shaft turns at another speed.

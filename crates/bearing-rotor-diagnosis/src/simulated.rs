@@ -250,9 +250,13 @@ pub enum MismatchError {
         output_interval_s: f64,
     },
     #[error(
-        "the record ends at t = {record_end_s:.6} s, the scenario at stop_time {stop_time_s} s"
+        "the record spans {record_span_s:.6} s, the scenario simulates {stop_time_s} s (its \
+         stop_time)"
     )]
-    Duration { record_end_s: f64, stop_time_s: f64 },
+    Duration {
+        record_span_s: f64,
+        stop_time_s: f64,
+    },
     #[error(
         "the record's shaft turns at {record_rad_s:.4} rad/s (its shaft.angle), the \
          scenario's at shaft.speed {scenario_rad_s} rad/s"
@@ -277,7 +281,7 @@ pub enum MismatchError {
 const MATCH_TOLERANCE: f64 = 1e-4;
 
 /// Refuses a record that `scenario` cannot have produced: another sample
-/// rate, another end time (by more than one output interval), or, when
+/// rate, another duration (by more than one output interval), or, when
 /// the record carries its shaft angle and the speed is constant, another
 /// speed.
 pub fn check_record_matches(
@@ -293,11 +297,11 @@ pub fn check_record_matches(
             output_interval_s: scenario.output_interval,
         });
     }
-    let record_end_s =
-        record.start_time_s + (record.samples.len() - 1) as f64 / record.sample_rate_hz;
-    if (record_end_s - scenario.stop_time).abs() > 1.5 * scenario.output_interval {
+    // The span, not the end time: fmpy records from its own start time.
+    let record_span_s = (record.samples.len() - 1) as f64 / record.sample_rate_hz;
+    if (record_span_s - scenario.stop_time).abs() > 1.5 * scenario.output_interval {
         return Err(MismatchError::Duration {
-            record_end_s,
+            record_span_s,
             stop_time_s: scenario.stop_time,
         });
     }

@@ -108,7 +108,7 @@ def test_too_short_a_record_is_the_diagnosis_message():
     one_second = {**json.loads(SCENARIO.read_text()), "stop_time": 1.0}
     with pytest.raises(ValueError, match="the decision needs at least .* simulate or measure longer"):
         bearing_rotor.diagnose(signal, 50_000.0, scenario=one_second, baseline=signal)
-    with pytest.raises(ValueError, match="signal: the record ends at t = 0.99998"):
+    with pytest.raises(ValueError, match="signal: the record spans 0.999980 s"):
         bearing_rotor.diagnose(signal, 50_000.0, scenario=SCENARIO, baseline=signal)
     with pytest.raises(ValueError, match="at least 64 are needed"):
         bearing_rotor.diagnose(np.zeros(10), 50_000.0, scenario=SCENARIO)
