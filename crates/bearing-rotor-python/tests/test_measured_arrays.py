@@ -80,7 +80,7 @@ def test_refusals_name_the_keyword_and_value(record):
         bearing_rotor.diagnose(record, RATE, rpm=RPM, baseline=record[:6000], **BEARING)
     with pytest.raises(TypeError, match="not both"):
         bearing_rotor.diagnose(record, RATE, rpm=RPM, speed=188.0, **BEARING)
-    with pytest.raises(ValueError, match=r"rpm=-1: is negative"):
+    with pytest.raises(ValueError, match=r"rpm=-1 \(-0.1047 rad/s\): is negative"):
         bearing_rotor.frequencies(rpm=-1.0, **BEARING)
 
 
