@@ -4,7 +4,7 @@
 //! refusal naming its option and value (a negative or implausible speed, a
 //! record that does not match its scenario).
 
-mod support;
+use bearing_rotor_test_support as support;
 
 use std::f64::consts::TAU;
 use std::path::{Path, PathBuf};
