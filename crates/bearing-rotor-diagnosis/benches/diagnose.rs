@@ -14,7 +14,8 @@ use bearing_rotor_diagnosis::{analyse, Settings};
 use bearing_rotor_scenario::Scenario;
 
 fn main() {
-    let mut scenario = Scenario::parse(include_str!("../../../scenarios/weight_outer.json")).unwrap();
+    let mut scenario =
+        Scenario::parse(include_str!("../../../scenarios/weight_outer.json")).unwrap();
     scenario.stop_time = 10.5;
     let started = Instant::now();
     let record = simulate_signal(&scenario, "resonator1.ay").unwrap();

@@ -3,13 +3,16 @@
 use std::fmt;
 
 use crate::butterworth::{BandPass, DesignError};
+use crate::comb::{search_combs, CombEvidence, CombFamily, Uncertainty};
 use crate::decision::{decide, Decision, Evidence};
 use crate::envelope::analytic_signal;
 use crate::envelope_spectrum::{amplitude_spectrum, AmplitudeSpectrum};
 use crate::families::{combinations, label, LabelledLine};
 use crate::kurtogram::{fast_kurtogram, BandLimits, Kurtogram};
 use crate::peaks::find_peaks;
+use crate::prewhiten::cepstral_prewhitening;
 use crate::record::{Record, RecordError};
+use crate::significance::PowerSpectrum;
 use crate::skip::Skip;
 use bearing_rotor::model::FaultFrequencies;
 
@@ -37,6 +40,16 @@ pub struct Settings {
     pub min_carrier_hz: f64,
     /// Highest |m| of the combinations n f_b + m f_s used as labels.
     pub max_m: i32,
+    /// How far a real bearing may depart from its nominal frequencies:
+    /// the windows the families' fundamentals are searched in.
+    pub uncertainty: Uncertainty,
+    /// Pre-whiten a record analysed without a baseline (cepstral
+    /// pre-whitening, [`crate::prewhiten`]); with a baseline the record is
+    /// never whitened.
+    pub prewhiten: bool,
+    /// The probability per record that noise alone names a defect, when
+    /// the decision rests on the combs' significance (no baseline).
+    pub false_alarm_probability: f64,
 }
 
 impl Default for Settings {
@@ -48,9 +61,16 @@ impl Default for Settings {
             harmonics_examined: 5.0,
             min_carrier_hz: 1000.0,
             max_m: 4,
+            uncertainty: Uncertainty::default(),
+            prewhiten: true,
+            false_alarm_probability: DEFAULT_FALSE_ALARM_PROBABILITY,
         }
     }
 }
+
+/// The per-record false-alarm probability of [`Settings::default`]: one
+/// healthy record in a thousand may be called faulty by noise alone.
+pub const DEFAULT_FALSE_ALARM_PROBABILITY: f64 = 1e-3;
 
 /// What the band energy was compared with.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -119,7 +139,11 @@ pub struct Analysis {
     /// The demodulated band [Hz] and how it was chosen.
     pub band_hz: (f64, f64),
     pub band_choice: BandChoice,
-    /// The band-passed signal.
+    /// Whether the record was pre-whitened before the band choice (without
+    /// a baseline).
+    pub prewhitened: bool,
+    /// The band-passed signal (of the pre-whitened record when
+    /// `prewhitened`).
     pub band_passed: Vec<f64>,
     pub spectrum: AmplitudeSpectrum,
     /// Lines within the examined range, strongest first.
@@ -128,6 +152,10 @@ pub struct Analysis {
     pub label_tolerance_hz: f64,
     pub evidence: Evidence,
     pub decision: Decision,
+    /// Against a simulated twin, when neither the band energy nor the
+    /// lines showed the defect: the combs of the record minus its twin
+    /// (the decision then rests on them).
+    pub residual_combs: Option<CombEvidence>,
 }
 
 /// Why the analysis could not be done.
@@ -246,6 +274,21 @@ pub fn analyse_skipping(
     let max_hz =
         settings.harmonics_examined * frequencies.outer_race_hz.max(frequencies.inner_race_hz);
     let x = &analysed.samples;
+    // Without a baseline nothing cancels the machine's own lines: the
+    // record is pre-whitened (docs/diagnosis.md#pre-whitening). With one,
+    // the same lines are in the baseline and the band energies are
+    // compared in the signal's own units.
+    let prewhitened = baseline.is_none() && settings.prewhiten;
+    let whitened;
+    let demodulated_record = if prewhitened {
+        whitened = Record {
+            samples: cepstral_prewhitening(x),
+            ..analysed.clone()
+        };
+        &whitened
+    } else {
+        &analysed
+    };
     let Demodulated {
         band_hz,
         band_choice,
@@ -253,12 +296,20 @@ pub fn analyse_skipping(
         band_analytic,
         baseline_band_mean_square,
         baseline_envelope,
-    } = demodulate(&analysed, baseline, settings, skip.seconds, max_hz)?;
+    } = demodulate(demodulated_record, baseline, settings, skip.seconds, max_hz)?;
     let envelope: Vec<f64> = band_analytic.iter().map(|z| z.norm()).collect();
     let spectrum = amplitude_spectrum(&envelope, fs, max_hz);
     let baseline_spectrum = baseline_envelope.map(|e| amplitude_spectrum(&e, fs, max_hz));
+    let combs = comb_evidence(&envelope, &spectrum, fs, frequencies, settings, max_hz);
     let label_tolerance_hz = 0.5 * spectrum.resolution_hz;
-    let candidates = combinations(frequencies, settings.max_m, max_hz);
+    // Without a baseline the lines are labelled at the observed
+    // fundamentals of the families whose combs stand out.
+    let labelling = if baseline.is_none() {
+        observed_frequencies(frequencies, &combs)
+    } else {
+        *frequencies
+    };
+    let candidates = combinations(&labelling, settings.max_m, max_hz);
     let peaks = find_peaks(&spectrum, 0.5 * frequencies.shaft_hz, max_hz);
     let lines: Vec<LabelledLine> = peaks
         .iter()
@@ -274,8 +325,9 @@ pub fn analyse_skipping(
         baseline_spectrum.as_ref(),
         &spectrum,
         &lines,
-        frequencies,
+        &labelling,
         label_tolerance_hz,
+        combs,
     );
     let decision = decide(&evidence);
     Ok(Analysis {
@@ -287,13 +339,62 @@ pub fn analyse_skipping(
         duration_s: analysed.duration_s(),
         band_hz,
         band_choice,
+        prewhitened,
         band_passed,
         spectrum,
         lines,
         label_tolerance_hz,
         evidence,
         decision,
+        residual_combs: None,
     })
+}
+
+/// The combs of the families in the squared envelope spectrum of
+/// `envelope` (sampled at `rate`, in Hz or in samples per revolution).
+pub(super) fn comb_evidence(
+    envelope: &[f64],
+    envelope_spectrum: &AmplitudeSpectrum,
+    rate: f64,
+    frequencies: &FaultFrequencies,
+    settings: &Settings,
+    max_hz: f64,
+) -> CombEvidence {
+    let squared: Vec<f64> = envelope.iter().map(|a| a * a).collect();
+    let spectrum = amplitude_spectrum(&squared, rate, max_hz * 1.05);
+    // The background is judged over +- half a shaft order (at least 20
+    // resolution bins): wide against one line, narrow against the
+    // background's slope.
+    let half_width = (0.5 * frequencies.shaft_hz).max(20.0 * spectrum.resolution_hz);
+    let power = PowerSpectrum::new(&spectrum, half_width);
+    search_combs(
+        &power,
+        envelope_spectrum,
+        frequencies,
+        &settings.uncertainty,
+        settings.false_alarm_probability,
+        max_hz,
+    )
+}
+
+/// `nominal` with the races' frequencies moved to the observed
+/// fundamentals of the combs that stand out.
+pub(super) fn observed_frequencies(
+    nominal: &FaultFrequencies,
+    combs: &CombEvidence,
+) -> FaultFrequencies {
+    let mut f = *nominal;
+    for m in &combs.matches {
+        if m.log10_p >= combs.log10_threshold() {
+            continue;
+        }
+        match m.family {
+            CombFamily::Outer => f.outer_race_hz = m.observed_hz,
+            CombFamily::Inner => f.inner_race_hz = m.observed_hz,
+            CombFamily::Ball => f.ball_spin_hz = 0.5 * m.observed_hz,
+        }
+    }
+    f
 }
 
 /// The band-passed signal and what the decision needs of it.

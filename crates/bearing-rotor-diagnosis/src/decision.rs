@@ -36,6 +36,7 @@
 //!   f_n = N_b (f_s − f_c) = f_i, so the lines are n f_o (stationary) or
 //!   n f_i (rotating).
 
+use crate::comb::{CombEvidence, CombFamily, CombMatch};
 use crate::envelope_spectrum::AmplitudeSpectrum;
 use crate::families::{Combination, Family, LabelledLine};
 use crate::kurtogram::complex_kurtosis;
@@ -47,6 +48,8 @@ use rustfft::num_complex::Complex;
 pub enum Defect {
     Outer,
     Inner,
+    /// A rolling element (ball) defect: the comb at 2 BSF (and BSF).
+    Ball,
     None,
 }
 
@@ -62,6 +65,7 @@ impl Defect {
         match self {
             Defect::Outer => "outer",
             Defect::Inner => "inner",
+            Defect::Ball => "ball",
             Defect::None => "none",
         }
     }
@@ -141,6 +145,9 @@ pub struct Evidence {
     pub inner: FamilyLines,
     /// Sum of the amplitudes of the lines no family explains.
     pub unexplained_total: f64,
+    /// The families' combs in the squared envelope spectrum and their
+    /// significance ([`crate::comb`]).
+    pub combs: CombEvidence,
 }
 
 /// The amplitude of the line at `frequency_hz`: the found line within
@@ -177,6 +184,7 @@ impl Evidence {
         lines: &[LabelledLine],
         frequencies: &FaultFrequencies,
         tolerance_hz: f64,
+        combs: CombEvidence,
     ) -> Evidence {
         let mean = x.iter().sum::<f64>() / x.len() as f64;
         let total: f64 = x.iter().map(|v| (v - mean) * (v - mean)).sum();
@@ -225,6 +233,7 @@ impl Evidence {
                 .map(|l| l.peak.amplitude)
                 .sum::<f64>()
                 + 0.0,
+            combs,
         }
     }
 }
@@ -283,6 +292,12 @@ pub enum Grounds {
     Lines,
     /// Both.
     BandEnergyAndLines,
+    /// Without a baseline: the family's comb stands out of the squared
+    /// envelope spectrum's background beyond the false-alarm threshold.
+    CombSignificance,
+    /// Against a simulated twin that neither the band energy nor the lines
+    /// showed: the comb of the record's difference from its twin.
+    TwinResidual,
 }
 
 impl Grounds {
@@ -291,25 +306,39 @@ impl Grounds {
             Grounds::BandEnergy => "band energy",
             Grounds::Lines => "family lines",
             Grounds::BandEnergyAndLines => "band energy and family lines",
+            Grounds::CombSignificance => "comb significance",
+            Grounds::TwinResidual => "comb of the residual from the simulated twin",
         }
     }
 }
 
 /// Decides from the evidence (rules in the module documentation).
 pub fn decide(evidence: &Evidence) -> Decision {
+    if evidence.excess_band_energy_db.is_none() {
+        return decide_by_combs(&evidence.combs, Grounds::CombSignificance);
+    }
     let outer = &evidence.outer;
     let inner = &evidence.inner;
-    if outer.labelled_total <= 0.0 && inner.labelled_total <= 0.0 {
-        return Decision {
-            defect: Defect::None,
-            load: None,
-            grounds: None,
-        };
-    }
     let energy = evidence.band_kurtosis >= MIN_BAND_KURTOSIS
         && evidence
             .excess_band_energy_db
             .is_none_or(|db| db >= MIN_EXCESS_DB);
+    if outer.labelled_total <= 0.0 && inner.labelled_total <= 0.0 {
+        // No line carries a family label. Band energy alone may still show
+        // a defect; its family is then the most regular comb.
+        return match (energy, evidence.combs.most_regular()) {
+            (true, Some(comb)) => Decision {
+                defect: comb_defect(comb),
+                load: Some(comb_load(comb)),
+                grounds: Some(Grounds::BandEnergy),
+            },
+            _ => Decision {
+                defect: Defect::None,
+                load: None,
+                grounds: None,
+            },
+        };
+    }
     // The family that gained more: the defect's, when there is one.
     let (defect, lines) = if outer.added_amplitude() >= inner.added_amplitude() {
         (Defect::Outer, outer)
@@ -352,5 +381,57 @@ pub fn decide(evidence: &Evidence) -> Decision {
             Load::Stationary
         }),
         grounds: Some(grounds),
+    }
+}
+
+/// The decision from the combs alone: the most significant family below
+/// the false-alarm threshold, or none.
+pub fn decide_by_combs(combs: &CombEvidence, grounds: Grounds) -> Decision {
+    match combs.significant() {
+        Some(comb) => Decision {
+            defect: comb_defect(comb),
+            load: Some(comb_load(comb)),
+            grounds: Some(grounds),
+        },
+        None => Decision {
+            defect: Defect::None,
+            load: None,
+            grounds: None,
+        },
+    }
+}
+
+fn comb_defect(comb: &CombMatch) -> Defect {
+    match comb.family {
+        CombFamily::Outer => Defect::Outer,
+        CombFamily::Inner => Defect::Inner,
+        CombFamily::Ball => Defect::Ball,
+    }
+}
+
+/// The load from the comb's modulation sidebands (module documentation):
+/// modulation means the load moves relative to the defect. An outer
+/// defect is fixed, so modulation at f_s means a rotating load: it counts
+/// when significant and at least [`SIDEBAND_THRESHOLD`] of the carrier
+/// (a turning load dominates). An inner defect turns with the shaft: a
+/// load turning with it gives no f_s modulation at all, so significant
+/// f_s sidebands of any height mean a fixed load part the defect passes
+/// through once per revolution, and the load is read as stationary. A
+/// ball turns with the cage, and passes a fixed load zone at f_c and one
+/// turning with the shaft at f_s − f_c: modulation at f_c is looked for
+/// first; without it the load is rotating only if modulation at f_s − f_c
+/// shows, else the evidence is silent and the load is taken as
+/// stationary (a weight-like load, the common case).
+fn comb_load(comb: &CombMatch) -> Load {
+    let modulated = |m: Option<crate::comb::Modulation>| m.is_some_and(|m| m.modulated());
+    let rotating = match comb.family {
+        CombFamily::Outer => modulated(comb.modulation),
+        CombFamily::Inner => !comb.modulation.is_some_and(|m| m.significant()),
+        CombFamily::Ball => !modulated(comb.modulation) && modulated(comb.counter_modulation),
+    };
+    if rotating {
+        Load::Rotating
+    } else {
+        Load::Stationary
     }
 }

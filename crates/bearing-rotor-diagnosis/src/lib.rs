@@ -6,14 +6,19 @@
 //! The chain, one module per step:
 //! 1. [`record`]: a checked, uniformly sampled signal; [`skip`]: what
 //!    is dropped from its start (a simulation's start-up transient, from
-//!    the model's decay times).
+//!    the model's decay times). Without a baseline, [`prewhiten`]:
+//!    cepstral pre-whitening, so that discrete lines neither hide nor
+//!    fake the impacts.
 //! 2. [`kurtogram`]: the band where the impacts ring, by spectral kurtosis.
 //! 3. [`butterworth`]: a 4th-order Butterworth band-pass over that band,
 //!    applied forward and backward.
 //! 4. [`envelope`]: |analytic signal| of the band-passed signal.
 //! 5. [`envelope_spectrum`]: mean removed, Hann window, amplitude spectrum.
-//! 6. [`peaks`]: its lines; [`families`]: each labelled |n f_b + m f_s|.
-//! 7. [`decision`]: defect (outer / inner / none) and load (stationary /
+//! 6. [`peaks`]: its lines; [`families`]: each labelled |n f_b + m f_s|;
+//!    [`comb`]: each family's fundamental searched in the window its
+//!    physics allows and its multiples tested against the squared
+//!    envelope spectrum's own background ([`significance`]).
+//! 7. [`decision`]: defect (outer / inner / ball / none) and load (stationary /
 //!    rotating) from the evidence.
 //!
 //! [`order_analysis`] runs the same chain on the envelope resampled to
@@ -31,6 +36,7 @@
 
 pub mod analysis;
 pub mod butterworth;
+pub mod comb;
 pub mod decision;
 pub mod envelope;
 pub mod envelope_spectrum;
@@ -41,8 +47,10 @@ pub mod order_analysis;
 pub mod order_report;
 pub mod order_tracking;
 pub mod peaks;
+pub mod prewhiten;
 pub mod record;
 pub mod report;
+pub mod significance;
 pub mod simulated;
 pub mod skip;
 

@@ -16,7 +16,8 @@
 use std::f64::consts::TAU;
 
 use crate::analysis::{
-    check_skip, demodulate, AnalysisError, BandChoice, Baseline, Demodulated, Settings,
+    check_skip, comb_evidence, demodulate, AnalysisError, BandChoice, Baseline, Demodulated,
+    Settings,
 };
 use crate::decision::{decide, Decision, Evidence};
 use crate::envelope_spectrum::{amplitude_spectrum, AmplitudeSpectrum};
@@ -165,6 +166,9 @@ pub fn analyse_orders_skipping(
             combination: label(peak.frequency_hz, &candidates, label_tolerance_orders),
         })
         .collect();
+    let combs = comb_evidence(
+        &resampled, &spectrum, spr as f64, &orders, settings, max_order,
+    );
     let evidence = Evidence::gather(
         &analysed.samples,
         &band_analytic,
@@ -174,6 +178,7 @@ pub fn analyse_orders_skipping(
         &lines,
         &orders,
         label_tolerance_orders,
+        combs,
     );
     let decision = decide(&evidence);
     Ok(OrderAnalysis {

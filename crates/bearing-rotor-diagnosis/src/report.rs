@@ -7,6 +7,7 @@ use std::fmt::Write as _;
 use bearing_rotor::model::FaultFrequencies;
 use serde_json::{json, Value};
 
+use crate::comb::{CombEvidence, CombMatch, Modulation};
 use crate::decision::{
     Decision, FamilyLines, MIN_BAND_KURTOSIS, MIN_EXCESS_DB, MIN_LINE_EXCESS_DB, SIDEBAND_THRESHOLD,
 };
@@ -36,6 +37,59 @@ fn family_json(lines: &FamilyLines, carrier: &str) -> Value {
         "labelled_total": lines.labelled_total,
         "baseline_total": lines.baseline_total,
         "line_excess_db": lines.line_excess_db(),
+    })
+}
+
+fn modulation_json(m: &Option<Modulation>) -> Value {
+    match m {
+        Some(m) => json!({
+            "frequency_hz": m.frequency_hz,
+            "amplitude_ratio": m.amplitude_ratio,
+            "p_value": m.p_value,
+            "modulated": m.modulated(),
+        }),
+        None => Value::Null,
+    }
+}
+
+fn comb_json(m: &CombMatch, log10_threshold: f64) -> Value {
+    json!({
+        "family": m.family.name(),
+        "fundamental": m.family.symbol(),
+        "nominal_hz": m.window.nominal_hz,
+        "window_hz": [m.window.low_hz, m.window.high_hz],
+        "observed_hz": m.observed_hz,
+        "offset_percent": m.offset_percent(),
+        "members_used": m.members_used,
+        "lines": m.lines.iter().map(|l| json!({
+            "order": l.order,
+            "frequency_hz": l.frequency_hz,
+            "offset_from_nominal_hz": l.frequency_hz - l.order * m.window.nominal_hz,
+            "power_over_background": l.power_ratio,
+            "log10_p_value": l.log10_p,
+        })).collect::<Vec<_>>(),
+        "log10_comb_p_value": m.log10_comb_p,
+        "trials": m.trials,
+        "log10_p_value": m.log10_p,
+        "significant": m.log10_p < log10_threshold,
+        "modulation": modulation_json(&m.modulation),
+        "counter_modulation": modulation_json(&m.counter_modulation),
+    })
+}
+
+/// The combs and their significance as JSON.
+pub fn combs_json(c: &CombEvidence) -> Value {
+    json!({
+        "false_alarm_probability": c.false_alarm_probability,
+        "searches": c.searches,
+        "threshold_p_value": c.threshold(),
+        "log10_threshold_p_value": c.log10_threshold(),
+        "uncertainty": {
+            "max_slip": c.uncertainty.max_slip,
+            "speed": c.uncertainty.speed,
+            "contact_angle_deg": c.uncertainty.contact_angle_rad.to_degrees(),
+        },
+        "families": c.matches.iter().map(|m| comb_json(m, c.log10_threshold())).collect::<Vec<_>>(),
     })
 }
 
@@ -94,6 +148,7 @@ pub fn diagnosis_json(analysis: &Analysis, signal: &str) -> Value {
             "sample_rate_hz": analysis.sample_rate_hz,
             "resolution_hz": analysis.spectrum.resolution_hz,
             "label_tolerance_hz": analysis.label_tolerance_hz,
+            "prewhitened": analysis.prewhitened,
         },
         "band": band,
         "lines": lines,
@@ -104,6 +159,8 @@ pub fn diagnosis_json(analysis: &Analysis, signal: &str) -> Value {
             "outer": family_json(&evidence.outer, "f_o"),
             "inner": family_json(&evidence.inner, "f_i"),
             "unexplained_total": evidence.unexplained_total,
+            "combs": combs_json(&evidence.combs),
+            "twin_residual_combs": analysis.residual_combs.as_ref().map(combs_json),
             "thresholds": {
                 "min_excess_band_energy_db": MIN_EXCESS_DB,
                 "min_band_kurtosis": MIN_BAND_KURTOSIS,
@@ -163,11 +220,43 @@ pub fn summary(analysis: &Analysis, signal: &str) -> String {
             line_excess_words(lines)
         );
     }
+    write_combs(&mut text, &e.combs, "Hz");
+    if let Some(residual) = &analysis.residual_combs {
+        let _ = writeln!(text, "of the residual from the simulated twin:");
+        write_combs(&mut text, residual, "Hz");
+    }
     let _ = writeln!(text, "lines (strongest first):");
     write_lines_and_decision(&mut text, &analysis.lines, &analysis.decision, |f| {
         format!("{f:10.3} Hz")
     });
     text
+}
+
+/// One line per family: window, observed fundamental, offset and
+/// significance (`unit`: Hz or orders).
+pub fn write_combs(text: &mut String, combs: &CombEvidence, unit: &str) {
+    let _ = writeln!(
+        text,
+        "combs (false-alarm probability {:.0e} per record, threshold p < {:.1e} per family):",
+        combs.false_alarm_probability,
+        combs.threshold()
+    );
+    for m in &combs.matches {
+        let _ = writeln!(
+            text,
+            "  {:5} {} nominal {:.3} {unit}, window {:.3}-{:.3}, observed {:.3} ({:+.2} %), {} members, log10 p {:.1}{}",
+            m.family.name(),
+            m.family.symbol(),
+            m.window.nominal_hz,
+            m.window.low_hz,
+            m.window.high_hz,
+            m.observed_hz,
+            m.offset_percent(),
+            m.members_used,
+            m.log10_p,
+            if m.log10_p < combs.log10_threshold() { "  significant" } else { "" }
+        );
+    }
 }
 
 /// ", lines +12.3 dB over the baseline" (nothing without a baseline).

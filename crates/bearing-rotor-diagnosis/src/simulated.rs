@@ -11,8 +11,10 @@ use bearing_rotor::variables::{self, Causality};
 use bearing_rotor_scenario::Scenario;
 
 use crate::analysis::Baseline;
+use crate::decision::{decide_by_combs, Grounds};
 use crate::{
-    analyse_orders_skipping, analyse_skipping, Analysis, OrderAnalysis, Record, Settings, Skip,
+    analyse_orders_skipping, analyse_skipping, Analysis, Defect, OrderAnalysis, Record, Settings,
+    Skip,
 };
 
 /// The defect depth parameters, set to 0 for the baseline.
@@ -203,9 +205,43 @@ pub fn diagnose_record(
     let skip = scenario_skip(scenario, settings);
     let mut analysis = analyse_skipping(record, Some(&baseline), &frequencies, settings, skip)
         .map_err(|e| e.to_string())?;
+    let twin = match &baseline {
+        Cow::Owned(twin) => Some(twin.clone()),
+        Cow::Borrowed(_) => None,
+    };
     analysis.baseline = source(record, baseline, &skip);
+    let differs = analysis
+        .baseline
+        .twin_difference_ratio()
+        .is_some_and(|ratio| ratio > TWIN_ROUNDING);
+    if let (Some(twin), true, Defect::None) = (twin, differs, analysis.decision.defect) {
+        // The defect changed the record but neither its band energy nor
+        // its lines show it: what it added is the record minus its twin.
+        let residual = Record {
+            samples: record
+                .samples
+                .iter()
+                .zip(&twin.samples)
+                .map(|(a, b)| a - b)
+                .collect(),
+            ..record.clone()
+        };
+        let of_residual = analyse_skipping(&residual, None, &frequencies, settings, skip)
+            .map_err(|e| format!("the residual from the simulated twin: {e}"))?;
+        let combs = of_residual.evidence.combs;
+        analysis.decision = decide_by_combs(&combs, Grounds::TwinResidual);
+        analysis.residual_combs = Some(combs);
+    }
     Ok(analysis)
 }
+
+/// A record differs from its simulated twin beyond rounding when the rms
+/// of the difference exceeds this fraction of the twin's rms (−80 dB in
+/// mean square, the line the sweep's scoring draws between silent and
+/// audible defects): the twin is the same computation without the defect,
+/// and a defect no loaded ball meets changes the record only through the
+/// solver's different steps, by 1e-5 of it or less.
+pub const TWIN_ROUNDING: f64 = 1e-4;
 
 /// Order-analyses `record` with its shaft `angle`, against a simulated
 /// defect-free baseline of `scenario` unless `baseline` is given.

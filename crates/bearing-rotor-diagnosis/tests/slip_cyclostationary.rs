@@ -64,6 +64,8 @@ fn envelope_line(x: &[f64], frequencies: &FaultFrequencies) -> f64 {
     let settings = Settings {
         skip_s: Some(0.0),
         band_hz: Some((12_500.0, 16_667.0)),
+        // The plain envelope of the given band: what slip does to it.
+        prewhiten: false,
         ..Settings::default()
     };
     analyse(&record, None, frequencies, &settings)
