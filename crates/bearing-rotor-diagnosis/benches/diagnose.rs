@@ -2,7 +2,8 @@
 //! second). Simulates case 1 of docs/MODEL.md for 10.5 s once (the first 0.5 s are
 //! the dropped transient, so 10 s are analysed) and its defect-free
 //! baseline, then times `diagnosis::analyse` — kurtogram, band-pass,
-//! envelope, spectrum, lines, decision — over several runs.
+//! envelope, spectrum, lines, decision — over several runs, against the
+//! baseline and without one (pre-whitening and the comb tests).
 //!
 //! Run with `cargo bench --bench diagnose`.
 
@@ -42,9 +43,28 @@ fn main() {
         assert_eq!(analysis.decision.defect.name(), "outer");
         analysed_s = analysis.duration_s;
     }
+    report("against the defect-free twin", analysed_s, &mut times);
+    // The same record as a measurement without a baseline: pre-whitened,
+    // the combs searched and tested.
+    let mut times = Vec::new();
+    let mut verdict = "";
+    for _ in 0..7 {
+        let t = Instant::now();
+        let analysis = analyse(&record, None, &frequencies, &settings).unwrap();
+        times.push(t.elapsed().as_secs_f64());
+        verdict = analysis.decision.defect.name();
+    }
+    report(
+        &format!("without a baseline (pre-whitened, combs; verdict {verdict})"),
+        analysed_s,
+        &mut times,
+    );
+}
+
+fn report(what: &str, analysed_s: f64, times: &mut [f64]) {
     times.sort_by(f64::total_cmp);
     println!(
-        "diagnose 10 s of 50 kHz data ({analysed_s:.3} s analysed): median {:.0} ms, min {:.0} ms, max {:.0} ms over {} runs",
+        "diagnose 10 s of 50 kHz data {what} ({analysed_s:.3} s analysed): median {:.0} ms, min {:.0} ms, max {:.0} ms over {} runs",
         1e3 * times[times.len() / 2],
         1e3 * times[0],
         1e3 * times[times.len() - 1],
