@@ -198,10 +198,17 @@ fn an_inner_race_impact_train_modulated_by_a_fixed_load_is_an_inner_defect() {
         .take(6)
         .map(|l| l["label"].as_str().unwrap())
         .collect();
-    // The modulation 0.5 (1 + cos) is symmetric: f_i - f_s and f_i + f_s
-    // carry the same amplitude, so noise decides which of them ranks higher.
+    // The modulation 0.5 (1 + cos) puts first-order sidebands n f_i ± f_s
+    // beside every harmonic; the record is pre-whitened (no baseline),
+    // which flattens the impacts' spectrum and lifts the higher harmonics
+    // and their sidebands, so the sideband among the strongest lines may
+    // be that of any harmonic. The modulation is symmetric: noise decides
+    // which of the pair ranks higher.
     assert!(
-        labels.contains(&"f_i") && labels.iter().any(|l| *l == "f_i-f_s" || *l == "f_i+f_s"),
+        labels.contains(&"f_i")
+            && labels
+                .iter()
+                .any(|l| l.ends_with("f_i-f_s") || l.ends_with("f_i+f_s")),
         "{labels:?}"
     );
     // The same record tracked by its angle: lines at BPFI/f_s orders.

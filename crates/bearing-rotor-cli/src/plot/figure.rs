@@ -176,6 +176,8 @@ pub fn diagnosis_figure(analysis: &Analysis, title: &str) -> String {
     let families: Vec<(Family, f64)> = match decision.defect {
         Defect::Outer => vec![(Family::Outer, f.outer_race_hz)],
         Defect::Inner => vec![(Family::Inner, f.inner_race_hz)],
+        // The ball family is not a race family: its comb is in the report.
+        Defect::Ball => Vec::new(),
         Defect::None => vec![
             (Family::Outer, f.outer_race_hz),
             (Family::Inner, f.inner_race_hz),
