@@ -82,6 +82,19 @@ def drive_end(path, label):
     return key, np.ravel(data[key]).astype(np.float64), rpm
 
 
+def diagnose_raw(example, raw_path, rate_hz, rpm):
+    """The same diagnosis through the library's `diagnose_raw` example
+    (float32 samples), for when the command line is not built."""
+    command = [example, str(raw_path), str(rate_hz), str(rpm), str(BALLS),
+               f"{BALL_DIAMETER_M:.6g}", f"{PITCH_DIAMETER_M:.6g}"]
+    started = time.perf_counter()
+    done = subprocess.run(command, capture_output=True, text=True)
+    seconds = time.perf_counter() - started
+    if done.returncode != 0:
+        return None, seconds, done.stderr.strip()
+    return json.loads(done.stdout), seconds, ""
+
+
 def diagnose(binary, csv_path, rpm):
     speed = rpm * 2.0 * np.pi / 60.0
     command = [binary, "diagnose", str(csv_path), "--signal", "de", "--time-column", "t",
@@ -104,7 +117,7 @@ def matched(report):
             continue
         parts.append(
             f"{family['fundamental']} {family['observed_hz']:.2f} Hz ({family['offset_percent']:+.2f} %), "
-            f"{family['members_used']} lines, p {family['p_value']:.0e}")
+            f"{family['members_used']} lines, log10 p {family['log10_p_value']:.0f}")
     return "; ".join(parts) or "-"
 
 
@@ -113,8 +126,8 @@ def best(report):
     families = report["evidence"]["combs"]["families"]
     if not families:
         return "-"
-    b = min(families, key=lambda f: f["p_value"])
-    return f"{b['family']} {b['p_value']:.0e}"
+    b = min(families, key=lambda f: f["log10_p_value"])
+    return f"{b['family']} {b['log10_p_value']:.1f}"
 
 
 def main():
@@ -122,16 +135,22 @@ def main():
     parser.add_argument("folder")
     parser.add_argument("-o", "--output", default="docs/diagnosis/cwru.md")
     parser.add_argument("--bearing-rotor", default="target/release/bearing-rotor")
+    parser.add_argument("--example", help="run the library's diagnose_raw example binary instead of the command line")
     args = parser.parse_args()
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for path, label in records(args.folder):
             key, x, rpm = drive_end(path, label)
-            csv_path = Path(tmp) / "record.csv"
-            t = np.arange(len(x)) / label["rate_hz"]
-            np.savetxt(csv_path, np.column_stack([t, x]), delimiter=",", header="t,de",
-                       comments="", fmt=["%.9g", "%.9g"])
-            report, seconds, error = diagnose(args.bearing_rotor, csv_path, rpm)
+            if args.example:
+                raw_path = Path(tmp) / "record.f32"
+                x.astype("<f4").tofile(raw_path)
+                report, seconds, error = diagnose_raw(args.example, raw_path, label["rate_hz"], rpm)
+            else:
+                csv_path = Path(tmp) / "record.csv"
+                t = np.arange(len(x)) / label["rate_hz"]
+                np.savetxt(csv_path, np.column_stack([t, x]), delimiter=",", header="t,de",
+                           comments="", fmt=["%.9g", "%.9g"])
+                report, seconds, error = diagnose(args.bearing_rotor, csv_path, rpm)
             expected = EXPECTED[label["kind"]]
             row = {"file": path.name, "signal": key, "label": label, "rpm": rpm,
                    "expected": expected, "seconds": seconds, "duration_s": len(x) / label["rate_hz"]}
@@ -143,14 +162,15 @@ def main():
             rows.append(row)
             print(f"{path.name:40s} {expected:6s} -> {row['defect']:6s} {row['load']:10s} "
                   f"{row['matched']}  ({seconds:.2f} s)", flush=True)
-    write_table(rows, args.output, args.folder)
+    runner = "the library's diagnose_raw example" if args.example else "the command line"
+    write_table(rows, args.output, runner)
 
 
 def scored(row):
     return row["label"]["size_in"] != 0.028
 
 
-def write_table(rows, output, folder):
+def write_table(rows, output, runner):
     def rate(select, right):
         chosen = [r for r in rows if select(r) and scored(r)]
         return sum(1 for r in chosen if right(r)), len(chosen)
@@ -166,8 +186,8 @@ def write_table(rows, output, folder):
         "file's fault; `verdict` the diagnosis; `matched` the significant comb's observed",
         "fundamental, its offset from the nominal and how many of its members the",
         "significance rests on; `best comb` the most regular family and its p-value",
-        "(after the search's correction) whether significant or not; `time` is the whole",
-        "command (reading the CSV included).",
+        "(log10 of p after the search's correction) whether significant or not; `time` is",
+        f"the whole run of {runner} (reading the record included).",
         "",
         "Smith & Randall's grade (Mech. Syst. Signal Process. 64-65, 2015) is not given",
         "beside the records: their per-record tables were not available to us, and",
