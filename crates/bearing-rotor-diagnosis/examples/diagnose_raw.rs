@@ -3,9 +3,9 @@
 //! BALL_DIAMETER_M PITCH_DIAMETER_M` prints the report's JSON. For trying
 //! the analysis on records converted from other formats.
 
-use bearing_rotor_diagnosis::measured::{diagnose_measured, Geometry, Speed};
+use bearing_rotor_diagnosis::measured::diagnose_measured;
 use bearing_rotor_diagnosis::report::diagnosis_json;
-use bearing_rotor_diagnosis::{Record, Settings};
+use bearing_rotor_diagnosis::{Geometry, Measurement, Record, Settings, Speed, DEFAULT_UNIT};
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -35,10 +35,16 @@ fn main() {
         balls: number(3) as usize,
         ball_diameter_m: number(4),
         pitch_diameter_m: number(5),
+        contact_angle_rad: 0.0,
     };
     let speed = Speed::Constant(number(2) * std::f64::consts::TAU / 60.0);
+    let measurement =
+        Measurement::new(record, DEFAULT_UNIT, Some(speed)).unwrap_or_else(|e| {
+            eprintln!("{e}");
+            std::process::exit(1)
+        });
     let started = std::time::Instant::now();
-    match diagnose_measured(&record, &speed, &geometry, None, &Settings::default()) {
+    match diagnose_measured(&measurement, &geometry, None, &Settings::default()) {
         Ok(analysis) => {
             let mut json = diagnosis_json(&analysis, "signal");
             json["seconds"] = started.elapsed().as_secs_f64().into();

@@ -6,20 +6,24 @@
 
 use std::f64::consts::TAU;
 
-use bearing_rotor_diagnosis::measured::{diagnose_measured, Geometry, Speed};
-use bearing_rotor_diagnosis::{Analysis, Defect, Load, Record, Settings};
+use bearing_rotor_diagnosis::measured::diagnose_measured;
+use bearing_rotor_diagnosis::{
+    Analysis, Defect, Geometry, Load, Measurement, Record, Settings, Speed, DEFAULT_UNIT,
+};
 
 /// SKF 6205 (the CWRU drive-end bearing): 9 balls of 7.94 mm on 39.04 mm.
 const BEARING: Geometry = Geometry {
     balls: 9,
     ball_diameter_m: 0.00794,
     pitch_diameter_m: 0.03904,
+    contact_angle_rad: 0.0,
 };
 
 fn diagnose(samples: Vec<f64>, rate_hz: f64, rpm: f64) -> Analysis {
     let record = Record::from_samples(samples, rate_hz, 0.0).unwrap();
     let speed = Speed::Constant(rpm * TAU / 60.0);
-    diagnose_measured(&record, &speed, &BEARING, None, &Settings::default()).unwrap()
+    let measurement = Measurement::new(record, DEFAULT_UNIT, Some(speed)).unwrap();
+    diagnose_measured(&measurement, &BEARING, None, &Settings::default()).unwrap()
 }
 
 fn excerpt(name: &str) -> Vec<f64> {
@@ -245,7 +249,7 @@ fn healthy_machines_stay_none() {
 #[test]
 fn a_contact_angle_moves_every_window() {
     // The same geometry at 40°: the outer window moves up, the inner down.
-    let f0 = bearing_rotor_diagnosis::measured::frequencies(&BEARING, &Speed::Constant(188.0), 1.0);
+    let f0 = BEARING.frequencies(188.0);
     let bearing = BEARING.bearing();
     let f40 = bearing_rotor::model::FaultFrequencies::with_contact_angle(
         &bearing,

@@ -7,7 +7,13 @@ use bearing_rotor_test_support as common;
 
 use bearing_rotor::model::{Inputs, State};
 use bearing_rotor::variables as var;
+use bearing_rotor_scenario::Scenario;
 use common::*;
+
+/// Loads `scenarios/NAME.json`.
+fn scenario(name: &str) -> Scenario {
+    Scenario::load(&common::scenario_file(name)).unwrap()
+}
 
 const SIGNALS: [var::ValueReference; 4] = [
     var::RESONATOR1_AY,

@@ -8,7 +8,13 @@ use bearing_rotor_test_support as common;
 use bearing_rotor::model::State;
 use bearing_rotor::variables as var;
 use bearing_rotor::Simulation;
+use bearing_rotor_scenario::Scenario;
 use common::*;
+
+/// Loads `scenarios/NAME.json`.
+fn scenario(name: &str) -> Scenario {
+    Scenario::load(&common::scenario_file(name)).unwrap()
+}
 
 const SIGNALS: [(&str, var::ValueReference); 4] = [
     ("resonator1.ay", var::RESONATOR1_AY),
