@@ -105,7 +105,7 @@ impl Fmi2Model for Simulation {
     }
 
     // Model Exchange (FMI 2.0 section 3): the 18 states of model::state,
-    // the 12 indicators of model::event_indicators.
+    // the 18 indicators of model::event_indicators.
     const MODEL_EXCHANGE: bool = true;
     const CONTINUOUS_STATES: usize = STATE_COUNT;
     const EVENT_INDICATORS: usize = EVENT_INDICATOR_COUNT;

@@ -8,4 +8,4 @@ pub use fmi2_export::snapshot::*;
 /// The layout version of the bodies this crate writes (a serialized
 /// [`crate::Simulation`] and the BearingRotor FMU state); raise it whenever
 /// a field is added, removed or reordered.
-pub const FORMAT_VERSION: u32 = 3;
+pub const FORMAT_VERSION: u32 = 4;

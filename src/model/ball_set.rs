@@ -227,7 +227,9 @@ impl DefectWindow {
 
 /// Eq. 3 with the defects of Eq. 2 for one bearing: its healthy restoring
 /// force `healthy` corrected for the few balls that sit over one of the
-/// bearing's (at most two) defects.
+/// bearing's (at most two) race defects, and for ball 0's own defect,
+/// whose extra clearance at this instant is `ball_dip`
+/// ([`super::ball_defect`]).
 #[inline]
 pub fn with_defects(
     healthy: [f64; 2],
@@ -236,6 +238,7 @@ pub fn with_defects(
     cage: (f64, f64),
     relative: [f64; 2],
     windows: &[DefectWindow; 2],
+    ball_dip: f64,
 ) -> [f64; 2] {
     let mut force = healthy;
     let mut correct = |j: usize, extra: f64| {
@@ -248,13 +251,20 @@ pub fn with_defects(
             force[1] += change * s;
         }
     };
+    let own = |j: usize| if j == 0 { ball_dip } else { 0.0 };
     for j in windows[0].balls() {
-        correct(j, windows[0].clearance(j) + windows[1].clearance(j));
+        correct(
+            j,
+            windows[0].clearance(j) + windows[1].clearance(j) + own(j),
+        );
     }
     for j in windows[1].balls() {
         if !windows[0].contains(j) {
-            correct(j, windows[1].clearance(j));
+            correct(j, windows[1].clearance(j) + own(j));
         }
+    }
+    if ball_dip != 0.0 && !windows[0].contains(0) && !windows[1].contains(0) {
+        correct(0, ball_dip);
     }
     force
 }
@@ -320,7 +330,7 @@ mod tests {
                 let windows = [window(&d0, e0), window(&d1, e1)];
                 let cs = (cage.cos(), cage.sin());
                 let healthy = balls.restoring_forces(&g, [cs; 2], [relative, [0.0; 2]])[0];
-                let f = with_defects(healthy, &balls, &g, cs, relative, &windows);
+                let f = with_defects(healthy, &balls, &g, cs, relative, &windows, 0.0);
                 let r = reference_force(cage, relative, &[(d0, e0), (d1, e1)]);
                 for a in 0..2 {
                     assert!(

@@ -3,12 +3,13 @@
 use std::f64::consts::TAU;
 
 use super::angle::{sin_cos, wrap_to_turn};
+use super::ball_defect::{self, spin_per_cage_angle, FACE_SPACING};
 use super::ball_set::{with_defects, BallSet, DefectWindow};
 use super::contact::{hertz_force, BallLoads};
 use super::defect_edges::{
     contact_switch_angles, first_crossing_time, next_edge, EdgeCrossing, RelativeMotion,
 };
-use super::kinematics::cage_speed_ratio;
+use super::kinematics::cage_speed_ratio_with;
 use super::parameters::{Defect, ParameterError, Parameters, MAX_BALLS};
 use super::slip::{CageSlip, SlippedCage};
 use super::state::*;
@@ -119,6 +120,10 @@ pub struct Model {
     pub(super) unbalance: f64,
     /// Random cage slip (inactive by default: pure rolling, the paper).
     slip: CageSlip,
+    /// The defect on ball 0 of each bearing, if present.
+    ball_defects: [Option<Defect>; 2],
+    /// dψ/dθ of the balls' spin phase against their angle.
+    spin_ratio: f64,
 }
 
 impl Model {
@@ -147,10 +152,13 @@ impl Model {
                 }
             }
         }
-        let defective = [0, 1].map(|i| defects[..defect_count].iter().any(|d| d.bearing == i));
+        let ball_defects = params.ball_defects.map(|d| d.is_present().then_some(d));
+        let defective = [0, 1].map(|i| {
+            defects[..defect_count].iter().any(|d| d.bearing == i) || ball_defects[i].is_some()
+        });
         Ok(Model {
             params,
-            cage_ratio: cage_speed_ratio(&params.bearing),
+            cage_ratio: cage_speed_ratio_with(&params.bearing, &params.kinematics),
             balls: BallSet::new(params.bearing.ball_count),
             defects,
             defect_count,
@@ -160,6 +168,12 @@ impl Model {
                 params.slip.relative_rms,
                 params.slip.seed,
                 params.bearing.ball_count,
+            ),
+            ball_defects,
+            spin_ratio: spin_per_cage_angle(
+                params.bearing.ball_diameter_m,
+                params.bearing.pitch_diameter_m,
+                params.kinematics.contact_angle_rad,
             ),
         })
     }
@@ -183,6 +197,47 @@ impl Model {
     /// The defects that exist (depth > 0).
     pub fn active_defects(&self) -> &[ActiveDefect] {
         &self.defects[..self.defect_count]
+    }
+
+    /// The defect on ball 0 of `bearing` (0 or 1), if there is one.
+    pub fn ball_defect(&self, bearing: usize) -> Option<&Defect> {
+        self.ball_defects[bearing].as_ref()
+    }
+
+    /// dψ/dθ: the balls' spin phase per unit of their angle (ω_b/ω_c).
+    pub fn spin_ratio(&self) -> f64 {
+        self.spin_ratio
+    }
+
+    /// The spin phase ψ = ψ₀ + k_ψ θ_0 of `defect` on ball 0, whose angle
+    /// (the cage angle its balls sit at) is `ball_angle`, unwrapped.
+    #[inline]
+    pub(super) fn spin_phase(&self, defect: &Defect, ball_angle: f64) -> f64 {
+        defect.angle_rad + self.spin_ratio * ball_angle
+    }
+
+    /// The spin phase of the ball defect of `bearing` at state y, if any.
+    pub fn ball_spin_phase(&self, y: &State, bearing: usize) -> Option<f64> {
+        let defect = self.ball_defects[bearing]?;
+        Some(self.spin_phase(&defect, self.cage(y, bearing).angle))
+    }
+
+    /// Which race the ball defect of `bearing` faces at state y, if it is
+    /// over one.
+    pub fn ball_defect_face(&self, y: &State, bearing: usize) -> Option<ball_defect::Face> {
+        let defect = self.ball_defects[bearing]?;
+        let psi = self.spin_phase(&defect, self.cage(y, bearing).angle);
+        ball_defect::face_at(&defect, psi).map(|(face, _)| face)
+    }
+
+    /// The extra clearance of ball 0 of `bearing` from its own defect, for
+    /// its balls at `ball_angle` (0 without a ball defect).
+    #[inline]
+    pub(super) fn ball_dip(&self, bearing: usize, ball_angle: f64) -> f64 {
+        match &self.ball_defects[bearing] {
+            Some(defect) => ball_defect::dip(defect, self.spin_phase(defect, ball_angle)).0,
+            None => 0.0,
+        }
     }
 
     /// The cage of `bearing` at state y: θ_c, or θ_c plus its slip.
@@ -285,6 +340,11 @@ impl Model {
             // A healthy bearing's windows are empty, and with_defects would
             // return its healthy force unchanged.
             if self.defective[i] {
+                let ball_dip = if self.ball_defects[i].is_some() {
+                    self.ball_dip(i, self.cage(y, i).angle)
+                } else {
+                    0.0
+                };
                 *force = with_defects(
                     healthy[i],
                     &self.balls,
@@ -292,6 +352,7 @@ impl Model {
                     cages[i],
                     relative[i],
                     &self.bearing_defect_windows(y, i),
+                    ball_dip,
                 );
             }
         }
@@ -308,6 +369,7 @@ impl Model {
         let cage = self.cage(y, bearing).angle;
         let (s, c) = sin_cos(cage);
         let windows = self.defect_windows(y)[bearing];
+        let ball_dip = self.ball_dip(bearing, cage);
         let mut loads = BallLoads {
             force_n: [0.0; MAX_BALLS],
             angle_rad: [0.0; MAX_BALLS],
@@ -315,7 +377,10 @@ impl Model {
         };
         for j in 0..b.ball_count {
             let (cj, sj) = self.balls.direction((c, s), j);
-            let extra = windows[0].clearance(j) + windows[1].clearance(j);
+            let mut extra = windows[0].clearance(j) + windows[1].clearance(j);
+            if j == 0 {
+                extra += ball_dip;
+            }
             let deformation = relative[0] * cj + relative[1] * sj - b.clearance_m - extra;
             loads.force_n[j] = hertz_force(b.contact_stiffness, deformation);
             loads.angle_rad[j] = wrap_to_turn(cage + j as f64 * self.balls.spacing_rad());
@@ -485,7 +550,56 @@ impl Model {
                 best = Some((tau, EdgeCrossing::ContactSwitch));
             }
         }
+        for (bearing, defect) in self.ball_defects.iter().enumerate() {
+            let Some(defect) = defect else { continue };
+            let limit = best.map_or(horizon, |b| b.0);
+            if let Some(edge) =
+                self.next_ball_defect_edge(bearing, defect, cages[bearing], y, inputs, speed, limit)
+            {
+                best = Some(edge);
+            }
+        }
         best.or(knot)
+    }
+
+    /// The first time in (0, `horizon`] at which the defect on ball 0 of
+    /// `bearing` starts or stops facing a race, or ball 0 loses or regains
+    /// contact over it. ψ = ψ₀ + k_ψ θ_0 is linear in the ball's angle, so
+    /// its motion over the step is the cage's times k_ψ, and its edges form
+    /// the lattice of spacing π of [`super::ball_defect`].
+    #[allow(clippy::too_many_arguments)]
+    fn next_ball_defect_edge(
+        &self,
+        bearing: usize,
+        defect: &Defect,
+        cage: SlippedCage,
+        y: &State,
+        inputs: &Inputs,
+        speed: f64,
+        horizon: f64,
+    ) -> Option<(f64, EdgeCrossing)> {
+        let psi = self.spin_phase(defect, cage.angle);
+        let ratio = self.spin_ratio * cage.slope * self.cage_ratio;
+        let eps = 64.0 * f64::EPSILON * psi.abs().max(TAU);
+        let motion = RelativeMotion {
+            angle: wrap_to_turn(psi),
+            rate: ratio * speed,
+            acceleration: ratio * inputs.speed_rate,
+        };
+        let mut best = next_edge(&motion, defect.width_rad, FACE_SPACING, eps, horizon);
+        let i = bearing;
+        let relative = [y[ROTOR_X] - y[PEDESTAL_X[i]], y[ROTOR_Y] - y[PEDESTAL_Y[i]]];
+        let (s, c) = sin_cos(cage.angle);
+        let windows = self.bearing_defect_windows(y, bearing);
+        let nominal = relative[0] * c + relative[1] * s
+            - self.params.bearing.clearance_m
+            - windows[0].clearance(0)
+            - windows[1].clearance(0);
+        let limit = best.map_or(horizon, |b| b.0);
+        if let Some(tau) = ball_defect::next_contact_switch(defect, &motion, nominal, eps, limit) {
+            best = Some((tau, EdgeCrossing::ContactSwitch));
+        }
+        best
     }
 
     /// The first time in (0, `horizon`] at which a loaded ball over defect

@@ -5,10 +5,10 @@
 //! integrator with root finding never carries a ball across a defect edge
 //! or across the near-step of its contact force inside one step.
 //!
-//! Three indicators for each of the four possible defects (bearing 1
-//! outer, bearing 1 inner, bearing 2 outer, bearing 2 inner), always
-//! [`EVENT_INDICATOR_COUNT`] of them; a defect of depth 0 gives the
-//! constant 1 for its three.
+//! Three indicators for each of the six possible defects (bearing 1
+//! outer, bearing 1 inner, bearing 2 outer, bearing 2 inner, ball 0 of
+//! bearing 1, ball 0 of bearing 2), always [`EVENT_INDICATOR_COUNT`] of
+//! them; a defect of depth 0 gives the constant 1 for its three.
 //!
 //! * **Leading edge** `sin(N_b u/2)`, with u = θ_c − θ_d (outer race) or
 //!   θ_c − φ_s − φ_i (inner race) unwrapped: zero exactly when some ball j
@@ -27,6 +27,17 @@
 //!   balls over it at once) it follows the ball that entered last and
 //!   jumps when the next one enters: piecewise continuous, as section 3.1
 //!   allows.
+//!
+//! For the defect on ball 0 (`super::ball_defect`), with its spin phase
+//! ψ = ψ₀ + k_ψ θ_0 unwrapped:
+//!
+//! * **Leading edge** `sin ψ`: zero when the defect starts facing a race
+//!   (ψ ≡ 0 outer, ψ ≡ π inner: the lattice of spacing π);
+//! * **Trailing edge** `sin(ψ − φ)`: zero when it stops facing it;
+//! * **Contact** ball 0's deformation δ_0 with every dip: continuous (each
+//!   dip is 0 at its edges), zero where the ball loses or regains contact
+//!   over its defect, and also where ball 0 enters or leaves the load
+//!   zone, twice a cage turn: a harmless extra event.
 
 use super::angle::{floor, sin_cos};
 use super::equations::{ActiveDefect, Model, Race};
@@ -48,7 +59,8 @@ pub enum IndicatorKind {
 }
 
 /// The defect slot (0: bearing 1 outer, 1: bearing 1 inner, 2: bearing 2
-/// outer, 3: bearing 2 inner) and kind of indicator `k`.
+/// outer, 3: bearing 2 inner, 4: bearing 1 ball, 5: bearing 2 ball) and
+/// kind of indicator `k`.
 pub fn indicator_of(k: usize) -> (usize, IndicatorKind) {
     let kind = match k % INDICATORS_PER_DEFECT {
         0 => IndicatorKind::LeadingEdge,
@@ -58,7 +70,12 @@ pub fn indicator_of(k: usize) -> (usize, IndicatorKind) {
     (k / INDICATORS_PER_DEFECT, kind)
 }
 
-/// The slot of a defect in the indicator vector.
+/// The slot of the defect on ball 0 of `bearing` in the indicator vector.
+pub const fn ball_slot(bearing: usize) -> usize {
+    4 + bearing
+}
+
+/// The slot of a race defect in the indicator vector.
 fn slot(d: &ActiveDefect) -> usize {
     2 * d.bearing
         + match d.race {
@@ -84,6 +101,27 @@ impl Model {
             z[base + 1] = (0.5 * n * (unwrapped - d.defect.width_rad)).sin();
             z[base + 2] = self.contact_indicator(d, y);
         }
+        for bearing in 0..2 {
+            let Some(defect) = self.ball_defect(bearing) else {
+                continue;
+            };
+            let base = INDICATORS_PER_DEFECT * ball_slot(bearing);
+            let cage = self.cage(y, bearing).angle;
+            let psi = self.spin_phase(defect, cage);
+            z[base] = psi.sin();
+            z[base + 1] = (psi - defect.width_rad).sin();
+            let windows = self.defect_windows(y)[bearing];
+            let relative = [
+                y[ROTOR_X] - y[PEDESTAL_X[bearing]],
+                y[ROTOR_Y] - y[PEDESTAL_Y[bearing]],
+            ];
+            let (s, c) = sin_cos(cage);
+            z[base + 2] = relative[0] * c + relative[1] * s
+                - self.params.bearing.clearance_m
+                - windows[0].clearance(0)
+                - windows[1].clearance(0)
+                - self.ball_dip(bearing, cage);
+        }
     }
 
     /// The contact indicator of defect `d`.
@@ -104,10 +142,16 @@ impl Model {
             let relative = [y[ROTOR_X] - y[PEDESTAL_X[i]], y[ROTOR_Y] - y[PEDESTAL_Y[i]]];
             let (s, c) = sin_cos(cage.angle);
             let (cj, sj) = self.balls.direction((c, s), j);
+            let own = if j == 0 {
+                self.ball_dip(i, cage.angle)
+            } else {
+                0.0
+            };
             relative[0] * cj + relative[1] * sj
                 - self.params.bearing.clearance_m
                 - windows[0].clearance(j)
                 - windows[1].clearance(j)
+                - own
         };
         let width = d.defect.width_rad;
         if v < width || width >= spacing {

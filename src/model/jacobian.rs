@@ -10,7 +10,10 @@
 //! * ∂F_b/∂θ_c = Σ_j [Q′(δ_j) ∂δ_j/∂θ_c e_j + Q(δ_j) e_j⊥], e_j⊥ = (−sin θ_j, cos θ_j),
 //!   ∂δ_j/∂θ_c = r·e_j⊥ − Σ_races (π h/φ_d) cos(π u_j/φ_d) over the balls inside;
 //! * ∂F_b/∂φ_s = Σ_j Q′(δ_j) (π h/φ_d) cos(π u_j/φ_d) e_j for an inner-race
-//!   defect (u_j = θ_j − φ_s − φ_i).
+//!   defect (u_j = θ_j − φ_s − φ_i);
+//! * a defect on ball 0 (`super::ball_defect`) adds its dip to δ_0, and
+//!   −k_ψ (π h/φ) cos(π u/φ) to ∂δ_0/∂θ_c, its spin phase being
+//!   ψ = ψ₀ + k_ψ θ_0.
 //!
 //! The unbalance force m_u e_u (ω² cos φ_s + α sin φ_s, ω² sin φ_s − α cos φ_s)
 //! (`docs/MODEL.md#unbalance-force-under-varying-speed`) gives the φ_s and ω_s columns. The dip's slope jumps at the
@@ -128,6 +131,13 @@ impl Model {
         let cage = self.cage(y, i);
         let (s, c) = sin_cos(cage.angle);
         let windows = self.defect_windows(y)[i];
+        let (ball_dip, ball_dip_slope) = match self.ball_defect(i) {
+            Some(d) => {
+                let (dip, by_psi) = super::ball_defect::dip(d, self.spin_phase(d, cage.angle));
+                (dip, by_psi * self.spin_ratio())
+            }
+            None => (0.0, 0.0),
+        };
         let mut out = ForceDerivatives {
             by_relative: [[0.0; 2]; 2],
             by_cage: [0.0; 2],
@@ -135,10 +145,12 @@ impl Model {
         };
         for ball in 0..self.balls.count() {
             let (cj, sj) = self.balls.direction((c, s), ball);
+            let own = if ball == 0 { ball_dip } else { 0.0 };
             let deformation = relative[0] * cj + relative[1] * sj
                 - geometry.clearance_m
                 - windows[0].clearance(ball)
-                - windows[1].clearance(ball);
+                - windows[1].clearance(ball)
+                - own;
             if deformation <= 0.0 {
                 continue;
             }
@@ -167,7 +179,11 @@ impl Model {
             }
             let e = [cj, sj];
             let e_perp = [-sj, cj];
-            let by_cage = relative[0] * e_perp[0] + relative[1] * e_perp[1] - dip_outer - dip_inner;
+            let own_slope = if ball == 0 { ball_dip_slope } else { 0.0 };
+            let by_cage = relative[0] * e_perp[0] + relative[1] * e_perp[1]
+                - dip_outer
+                - dip_inner
+                - own_slope;
             for a in 0..2 {
                 for b in 0..2 {
                     out.by_relative[a][b] += slope * e[a] * e[b];

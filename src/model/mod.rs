@@ -2,6 +2,7 @@
 //! settled in `docs/MODEL.md`. No I/O, no FFI, no allocation.
 
 pub mod angle;
+pub mod ball_defect;
 pub mod ball_set;
 pub mod contact;
 pub mod defect_edges;
@@ -16,15 +17,16 @@ pub mod state_layout;
 pub mod structure;
 pub mod validity;
 
+pub use ball_defect::Face;
 pub use contact::BallLoads;
 pub use defect_edges::EdgeCrossing;
 pub use equations::{ActiveDefect, BearingForces, Inputs, Model, Outputs, Race};
 pub use event_indicators::{IndicatorKind, EVENT_INDICATOR_COUNT};
 pub use jacobian::Jacobian;
-pub use kinematics::{cage_speed_ratio, FaultFrequencies};
+pub use kinematics::{cage_speed_ratio, cage_speed_ratio_with, FaultFrequencies};
 pub use parameters::{
-    BearingGeometry, Defect, ParameterError, Parameters, RaceDefects, Rotor, Slip, Support,
-    MAX_BALLS,
+    BearingGeometry, Defect, ParameterError, Parameters, RaceDefects, RollingKinematics, Rotor,
+    Slip, Support, MAX_BALLS, MAX_CAGE_LAG,
 };
 pub use state::{initial_state, State, STATE_COUNT};
 pub use validity::Overload;

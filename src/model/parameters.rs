@@ -87,6 +87,26 @@ pub struct Slip {
     pub seed: u64,
 }
 
+/// How the balls roll, beyond the paper's pure rolling at contact angle 0
+/// (`docs/MODEL.md#cage-lag-and-contact-angle`): both change the cage
+/// speed and the balls' spin, hence every characteristic frequency, and
+/// nothing else.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RollingKinematics {
+    /// λ: the cage and the balls' spin run at (1 − λ) times pure rolling.
+    pub cage_lag: f64,
+    /// α [rad]: d_b/D_b enters the rolling speeds as d_b cos α / D_b.
+    pub contact_angle_rad: f64,
+}
+
+impl RollingKinematics {
+    /// The paper's kinematics: pure rolling, radial contact.
+    pub const PURE_ROLLING: RollingKinematics = RollingKinematics {
+        cage_lag: 0.0,
+        contact_angle_rad: 0.0,
+    };
+}
+
 /// Everything that defines the system, for bearings 1 and 2.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Parameters {
@@ -94,11 +114,23 @@ pub struct Parameters {
     pub bearing: BearingGeometry,
     pub supports: [Support; 2],
     pub defects: [RaceDefects; 2],
+    /// The defect on ball 0 of each bearing (`super::ball_defect`); its
+    /// `angle_rad` is the spin phase ψ₀ at t = 0.
+    pub ball_defects: [Defect; 2],
     pub slip: Slip,
+    pub kinematics: RollingKinematics,
 }
 
 /// The largest ball count the model accepts (sizes the fixed per-ball arrays).
 pub const MAX_BALLS: usize = 64;
+
+/// The largest cage lag the model accepts.
+pub const MAX_CAGE_LAG: f64 = 0.05;
+
+/// The largest contact angle the model accepts [rad] (45°: a deep-groove
+/// or angular-contact ball bearing; beyond it the radial contact law of
+/// Eqs. 1-3 no longer describes the bearing).
+pub const MAX_CONTACT_ANGLE_RAD: f64 = std::f64::consts::FRAC_PI_4;
 
 /// A parameter set that does not describe a physical system.
 #[derive(Debug, Clone, PartialEq)]
@@ -159,6 +191,60 @@ impl Parameters {
                 n as f64,
                 "balls do not fit on the pitch circle (N_b d_b must be below pi D_b)",
             );
+        }
+        let lag = self.kinematics.cage_lag;
+        if !(lag.is_finite() && (0.0..=MAX_CAGE_LAG).contains(&lag)) {
+            return err(
+                "bearing.cageLag",
+                lag,
+                "must be between 0 and 0.05 (the fraction by which the cage runs slower than pure rolling)",
+            );
+        }
+        let alpha = self.kinematics.contact_angle_rad;
+        if !(alpha.is_finite() && (0.0..=MAX_CONTACT_ANGLE_RAD).contains(&alpha)) {
+            return err(
+                "bearing.contactAngle",
+                alpha,
+                "must be between 0 and pi/4 rad",
+            );
+        }
+        const BALL_NAMES: [[&str; 3]; 2] = [
+            [
+                "bearing1.ball.depth",
+                "bearing1.ball.width",
+                "bearing1.ball.angle",
+            ],
+            [
+                "bearing2.ball.depth",
+                "bearing2.ball.width",
+                "bearing2.ball.angle",
+            ],
+        ];
+        for (defect, [depth, width, angle]) in self.ball_defects.iter().zip(BALL_NAMES) {
+            if !(defect.depth_m.is_finite() && defect.depth_m >= 0.0) {
+                return err(depth, defect.depth_m, "must be a finite number >= 0");
+            }
+            // A dip reaching the ball's centre leaves no ball to roll on.
+            if defect.depth_m >= 0.5 * self.bearing.ball_diameter_m {
+                return err(
+                    depth,
+                    defect.depth_m,
+                    "must be smaller than the ball radius (bearing.ballDiameter / 2)",
+                );
+            }
+            if !(defect.width_rad.is_finite()
+                && defect.width_rad > 0.0
+                && defect.width_rad <= std::f64::consts::PI)
+            {
+                return err(
+                    width,
+                    defect.width_rad,
+                    "must be > 0 and at most pi (the windows facing the two races must not overlap)",
+                );
+            }
+            if !defect.angle_rad.is_finite() {
+                return err(angle, defect.angle_rad, "must be a finite number");
+            }
         }
         let slip = self.slip.relative_rms;
         if !(slip.is_finite() && (0.0..=super::slip::MAX_SLIP).contains(&slip)) {

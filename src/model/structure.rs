@@ -13,9 +13,11 @@ use super::state_layout::*;
 /// Event indicators per possible defect: leading edge, trailing edge, contact
 /// (`model::event_indicators`).
 pub const INDICATORS_PER_DEFECT: usize = 3;
+/// The defects that can exist: two races and a ball in each bearing.
+pub const DEFECT_SLOTS: usize = 6;
 /// Number of event indicators (`numberOfEventIndicators`): three for each
-/// of the four possible defects (two races of two bearings).
-pub const EVENT_INDICATOR_COUNT: usize = 4 * INDICATORS_PER_DEFECT;
+/// of the six possible defects (two races and ball 0 of two bearings).
+pub const EVENT_INDICATOR_COUNT: usize = DEFECT_SLOTS * INDICATORS_PER_DEFECT;
 
 /// Dependencies as bit sets: bit k of `states` is state k, bit m of
 /// `inputs` is input m in the order shaft.speed, load.Fx, load.Fy.

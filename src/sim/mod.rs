@@ -28,7 +28,7 @@ pub use validity_checks::VALIDITY_CHECK_INTERVAL_S;
 use crate::model::parameters::Parameters;
 use crate::model::{
     initial_state, BallLoads, BearingGeometry, Defect, Inputs, Model, Outputs, Overload,
-    RaceDefects, Rotor, Slip, State, Support,
+    RaceDefects, RollingKinematics, Rotor, Slip, State, Support,
 };
 use crate::solver::{
     RotorBearingSystem, SelectedIntegrator, SolverMethod, SolverSettings, SolverStats,
@@ -113,10 +113,12 @@ impl Simulation {
                 outer: blank_defect,
                 inner: blank_defect,
             }; 2],
+            ball_defects: [blank_defect; 2],
             slip: Slip {
                 relative_rms: 0.0,
                 seed: 0,
             },
+            kinematics: RollingKinematics::PURE_ROLLING,
         };
         let model = Model::new(parameters).expect("placeholder parameters are valid");
         let inputs = Inputs::held(0.0, [0.0; 2]);

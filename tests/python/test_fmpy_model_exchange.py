@@ -49,7 +49,7 @@ def co_simulation(fmu_path):
 def test_model_description_declares_model_exchange(fmu_path):
     md = read_model_description(fmu_path)
     assert md.modelExchange is not None and md.coSimulation is not None
-    assert md.numberOfEventIndicators == 12
+    assert md.numberOfEventIndicators == 18
     assert len(md.derivatives) == 18
     assert md.modelExchange.providesDirectionalDerivative
 

@@ -6,7 +6,7 @@
 
 use std::borrow::Cow;
 
-use bearing_rotor::model::{BearingGeometry, FaultFrequencies};
+use bearing_rotor::model::{BearingGeometry, FaultFrequencies, RollingKinematics};
 use bearing_rotor::variables::{self, Causality};
 use bearing_rotor_scenario::Scenario;
 
@@ -15,12 +15,15 @@ use crate::{
     analyse_orders_skipping, analyse_skipping, Analysis, OrderAnalysis, Record, Settings, Skip,
 };
 
-/// The defect depth parameters, set to 0 for the baseline.
-pub const DEFECT_DEPTHS: [&str; 4] = [
+/// The defect depth parameters, set to 0 for the baseline: both races and
+/// the ball of each bearing.
+pub const DEFECT_DEPTHS: [&str; 6] = [
     "bearing1.outer.depth",
     "bearing1.inner.depth",
     "bearing2.outer.depth",
     "bearing2.inner.depth",
+    "bearing1.ball.depth",
+    "bearing2.ball.depth",
 ];
 
 /// The bearing geometry a scenario sets (both bearings share it,
@@ -41,12 +44,22 @@ pub fn scenario_geometry(scenario: &Scenario) -> Result<BearingGeometry, String>
 }
 
 /// The fault frequencies at the scenario's shaft speed (at t = 0 when the
-/// speed follows an input table).
+/// speed follows an input table), shifted by its cage lag and contact angle.
 pub fn scenario_frequencies(scenario: &Scenario) -> Result<FaultFrequencies, String> {
-    let speed = scenario
-        .value_of("shaft.speed")
-        .ok_or("the variable table has no start value for shaft.speed")?;
-    Ok(FaultFrequencies::new(&scenario_geometry(scenario)?, speed))
+    let value = |name: &str| {
+        scenario
+            .value_of(name)
+            .ok_or_else(|| format!("the variable table has no start value for {name}"))
+    };
+    let kinematics = RollingKinematics {
+        cage_lag: value("bearing.cageLag")?,
+        contact_angle_rad: value("bearing.contactAngle")?,
+    };
+    Ok(FaultFrequencies::with_kinematics(
+        &scenario_geometry(scenario)?,
+        &kinematics,
+        value("shaft.speed")?,
+    ))
 }
 
 /// `scenario` without defects, recording every 1/`sample_rate_hz` s up to

@@ -16,7 +16,7 @@ The signal: by default the resonator of the defective bearing
 (``resonator1.ay`` for bearing 1, ``resonator2.ay`` for bearing 2,
 ``resonator1.ay`` for no defect or both bearings); ``signal=`` forces one.
 
-Labels against the diagnosis's words: ``defect`` none / outer / inner as
+Labels against the diagnosis's words: ``defect`` none / outer / inner / ball as
 they are (cases labelled ``several`` are diagnosed and listed apart, not
 scored); ``load`` weight-dominant or external-load-dominant -> stationary,
 unbalance-dominant -> rotating (``unloaded`` cases are not scored for the
@@ -48,7 +48,9 @@ from ._sweep.cluster import ClusterError
 
 __all__ = ["score", "ScoreSummary", "expected_load", "default_signal", "main", "DEFECTS", "LOADS"]
 
-DEFECTS = ("none", "outer", "inner")
+DEFECTS = ("none", "outer", "inner", "ball")
+#: The defect words that name a defect (all but "none").
+DEFECT_KINDS = DEFECTS[1:]
 LOADS = ("stationary", "rotating")
 LOAD_WORDS = {"weight-dominant": "stationary", "external-load-dominant": "stationary", "unbalance-dominant": "rotating"}
 
@@ -104,7 +106,7 @@ class ScoreSummary:
 
     Attributes:
         report: the report folder. cases: done cases diagnosed.
-        scored: cases with a scored defect label (none/outer/inner);
+        scored: cases with a scored defect label (none/outer/inner/ball);
         refused: cases the diagnosis refused; several: cases with several
             defects (listed apart).
         defect_accuracy, load_accuracy, accuracy (both right): over the
@@ -143,9 +145,27 @@ class ScoreSummary:
     def __str__(self) -> str:
         return (f"{self.cases} cases diagnosed ({self.refused} refused, {self.several} with several defects apart): "
                 f"defect {self.defect_accuracy:.1%}, load {self.load_accuracy:.1%}, both {self.accuracy:.1%} right; "
-                f"false none {self.false_none_rate:.1%} ({self.audible_false_none_rate:.1%} without the {self.silent} "
-                f"silent defects), false defect {self.false_defect_rate:.1%}; "
+                f"{_rates_line(self)}; "
                 f"{self.wall_time_s:.1f} s -> {self.report}")
+
+
+def _share(x: float, none: str) -> str:
+    """A rate as a percentage, or why there is none (no case to count)."""
+    return f"n/a ({none})" if x != x else f"{x:.1%}"
+
+
+def _rate(x: float, none: str) -> str:
+    """A rate in bold for the report, or why there is none."""
+    return f"n/a ({none})" if x != x else f"**{x:.1%}**"
+
+
+def _rates_line(s: "ScoreSummary") -> str:
+    """The false-none and false-defect rates in one line; a rate without
+    cases to count (no defect-free case in the sweep, say) is named so, not
+    printed as nan%."""
+    return (f"false none {_share(s.false_none_rate, 'no defect case')} "
+            f"({_share(s.audible_false_none_rate, 'no audible defect case')} without the {s.silent} silent defects), "
+            f"false defect {_share(s.false_defect_rate, 'no defect-free case')}")
 
 
 def _dig(report: Dict[str, Any], path: Tuple[str, ...]) -> float:
@@ -318,13 +338,13 @@ def _report(ds, frame, report_dir: str, summary: ScoreSummary, signal: Optional[
         f"* cases diagnosed: {summary.cases} (done in the dataset; {len(ds.manifest) - summary.cases} not done are left out)",
         f"* scored: {len(scored)}; refused by the diagnosis: {summary.refused} (counted wrong); several defects (apart): {summary.several}",
         f"* defect right: **{summary.defect_accuracy:.1%}**, load right: **{summary.load_accuracy:.1%}**, both: **{summary.accuracy:.1%}**",
-        f"* false \"none\" (a defect called none): **{summary.false_none_rate:.1%}** of the defect cases; "
-        f"**{summary.audible_false_none_rate:.1%}** without the {summary.silent} silent ones",
-        f"* false defect (a defect-free case called outer or inner): **{summary.false_defect_rate:.1%}**",
+        f"* false \"none\" (a defect called none): {_rate(summary.false_none_rate, 'no defect case')} of the defect cases; "
+        f"{_rate(summary.audible_false_none_rate, 'no audible defect case')} without the {summary.silent} silent ones",
+        f"* false defect (a defect-free case called outer, inner or ball): {_rate(summary.false_defect_rate, 'no defect-free case')}",
         f"* defect right without the silent cases: **{summary.audible_defect_accuracy:.1%}**",
         f"* scoring wall time: {summary.wall_time_s:.0f} s",
         "",
-        "Labels: defect none / outer / inner from the depths; load weight- or external-load-dominant = stationary, "
+        "Labels: defect none / outer / inner / ball from the depths; load weight- or external-load-dominant = stationary, "
         "unbalance-dominant (m_u e_u w^2 above the static load |m_s g + F_ext|) = rotating.",
         "",
         "## Defect",
@@ -494,7 +514,7 @@ def score(
 def _rates(summary: ScoreSummary, scored) -> None:
     """Fills the false-"none" and false-defect rates and the figures without
     the silent cases."""
-    defects = scored[scored["expected_defect"].isin(("outer", "inner"))]
+    defects = scored[scored["expected_defect"].isin(DEFECT_KINDS)]
     healthy = scored[scored["expected_defect"] == "none"]
     audible = scored[~scored["silent"]]
     audible_defects = defects[~defects["silent"]]
@@ -502,7 +522,7 @@ def _rates(summary: ScoreSummary, scored) -> None:
     share = lambda part, whole: float(len(part)) / len(whole) if len(whole) else math.nan  # noqa: E731
     summary.false_none_rate = share(defects[defects["predicted_defect"] == "none"], defects)
     summary.audible_false_none_rate = share(audible_defects[audible_defects["predicted_defect"] == "none"], audible_defects)
-    summary.false_defect_rate = share(healthy[healthy["predicted_defect"].isin(("outer", "inner"))], healthy)
+    summary.false_defect_rate = share(healthy[healthy["predicted_defect"].isin(DEFECT_KINDS)], healthy)
     ok = audible["defect_correct"].dropna()
     summary.audible_defect_accuracy = float(ok.mean()) if len(ok) else math.nan
     summary.confusion_defect_audible = _confusion(audible, "expected_defect", "predicted_defect", DEFECTS)
@@ -550,8 +570,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     print(f"{prog}: {summary}")
     print("defect (rows: label, columns: diagnosis):")
     print(summary.confusion_defect.to_string())
-    print(f"false none {summary.false_none_rate:.1%} ({summary.audible_false_none_rate:.1%} without the "
-          f"{summary.silent} silent defects), false defect {summary.false_defect_rate:.1%}")
+    print(_rates_line(summary))
     print("load:")
     print(summary.confusion_load.to_string())
     return 0

@@ -484,7 +484,45 @@ def dry_run(spec_or_path: SpecLike, dataset_dir: Optional[str] = None, workers: 
     lines.append(f"  time: about {_duration(e.time_s)} on {e.workers} worker{'s' if e.workers != 1 else ''} "
                  f"({_duration(e.time_s * e.workers / max(e.to_run - e.refused, 1))} per case on one)")
     lines.append(f"  calibration: {e.calibration}")
+    short = too_short_to_diagnose(spec)
+    if short:
+        slowest = min(speed for _, speed, _ in short)
+        needed = max(need for _, _, need in short)
+        lines.append(f"  too short to diagnose: {len(short)} case{'s' if len(short) != 1 else ''} (e.g. "
+                     f"{short[0][0]} at {short[0][1]:g} rad/s): the envelope diagnosis needs 4 shaft revolutions "
+                     f"after the start-up it drops (4/f_s = {needed:.3g} s at {slowest:g} rad/s) and each case "
+                     f"records {stop_time:g} s; raise base.stop_time or the speeds")
     return "\n".join(lines)
+
+
+def too_short_to_diagnose(spec: Spec) -> List[Tuple[str, float, float]]:
+    """The cases whose record is shorter than the 4 shaft revolutions the
+    envelope diagnosis needs (4/f_s, so that the sidebands at the shaft
+    frequency lie 4 bins from their carrier), not counting the start-up
+    transient it drops first: ``(case_id, speed [rad/s], 4/f_s [s])``.
+    Cases whose speed follows the base's input table are judged by its
+    slowest speed."""
+    stop_time = float(spec.base["stop_time"])
+    table = (spec.base.get("inputs") or {}).get("shaft.speed")
+    base_speed = spec.base.get("parameters", {}).get("shaft.speed", bearing_rotor_defaults()["shaft.speed"])
+    out = []
+    for i in range(len(spec)):
+        values = spec.values(i)
+        if table:
+            speed = min(abs(float(v)) for v in table)
+        else:
+            speed = abs(float(values.get("shaft.speed", base_speed)))
+        needed = math.inf if speed == 0 else 4.0 * 2.0 * math.pi / speed
+        if stop_time < needed:
+            out.append((spec.case_id(i), speed, needed))
+    return out
+
+
+def bearing_rotor_defaults() -> Dict[str, Any]:
+    """The variable table's start values."""
+    from ._sweep import variables
+
+    return dict(variables.defaults())
 
 
 def _parser() -> argparse.ArgumentParser:

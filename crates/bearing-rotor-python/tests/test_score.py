@@ -78,18 +78,19 @@ def test_the_scores(scored):
     assert summary.false_none_rate == pytest.approx(1 / 4) and summary.audible_false_none_rate == 0.0
     assert summary.false_defect_rate == 0.0
     defect = summary.confusion_defect
-    assert list(defect.columns) == ["none", "outer", "inner", "refused"] and list(defect.index) == ["none", "outer", "inner"]
-    assert defect.loc["none"].tolist() == [1, 0, 0, 1] and defect.loc["outer", "outer"] == 2
-    assert defect.loc["inner"].tolist() == [1, 0, 1, 0]
-    assert summary.confusion_defect_audible.loc["inner"].tolist() == [0, 0, 1, 0]
+    assert list(defect.columns) == ["none", "outer", "inner", "ball", "refused"]
+    assert list(defect.index) == ["none", "outer", "inner", "ball"]
+    assert defect.loc["none"].tolist() == [1, 0, 0, 0, 1] and defect.loc["outer", "outer"] == 2
+    assert defect.loc["inner"].tolist() == [1, 0, 1, 0, 0] and defect.loc["ball"].tolist() == [0, 0, 0, 0, 0]
+    assert summary.confusion_defect_audible.loc["inner"].tolist() == [0, 0, 1, 0, 0]
     assert summary.confusion_load.loc["stationary"].tolist() == [4, 0, 1]
 
 
 def test_the_report_and_figures(scored):
     report, summary = scored
     text = (report / "report.md").read_text()
-    assert "| label \\ diagnosis | none | outer | inner | refused |" in text
-    assert "| none | 1 | 0 | 0 | 1 |" in text and "## Several defects (not scored)" in text
+    assert "| label \\ diagnosis | none | outer | inner | ball | refused |" in text
+    assert "| none | 1 | 0 | 0 | 0 | 1 |" in text and "## Several defects (not scored)" in text
     assert "false \"none\"" in text and "silent" in text and "(silent)" in text
     assert "one more simulation per case" in text and "c000004" in text
     for png in ("confusion_defect", "confusion_load", "accuracy_speed", "accuracy_depth", "accuracy_noise", "accuracy_slip"):
@@ -126,3 +127,30 @@ def test_the_command_line(cluster, dataset, tmp_path):
     for option in ("DATASET", "-o REPORT", "--signal NAME", "--workers N", "--scheduler ADDRESS", "--no-progress", "baseline"):
         assert option in help_text, option
     assert score.score.__doc__ and "Arguments:" in score.score.__doc__
+
+
+def test_rates_without_cases_to_count_say_so():
+    """A sweep without defect-free cases has no false-defect rate: the
+    line names why instead of printing nan%."""
+    import math
+
+    summary = score.ScoreSummary(report="r", cases=1, scored=1, refused=0, several=0, defect_accuracy=1.0,
+                                 load_accuracy=1.0, accuracy=1.0, confusion_defect=None, confusion_load=None,
+                                 wall_time_s=0.0, false_none_rate=0.0, audible_false_none_rate=0.0)
+    assert math.isnan(summary.false_defect_rate)
+    line = score._rates_line(summary)
+    assert "nan" not in line and "false defect n/a (no defect-free case)" in line
+    assert "nan" not in str(summary)
+
+
+def test_a_ball_verdict_is_scored_in_the_ball_column():
+    """The diagnosis's ``ball`` verdict (once it gives one) lands in its own
+    row and column of the 4 x 4 matrix."""
+    import pandas as pd
+
+    frame = pd.DataFrame({"expected_defect": ["ball", "ball", "none", "outer"],
+                          "predicted_defect": ["ball", "outer", "ball", "outer"]})
+    table = score._confusion(frame, "expected_defect", "predicted_defect", score.DEFECTS)
+    assert table.loc["ball"].tolist() == [0, 1, 0, 1, 0]
+    assert table.loc["none"].tolist() == [0, 0, 0, 1, 0]
+    assert table.loc["outer", "outer"] == 1

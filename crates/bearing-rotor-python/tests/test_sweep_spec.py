@@ -11,7 +11,7 @@ import pytest
 
 import bearing_rotor
 from bearing_rotor import sweep
-from bearing_rotor._sweep import labels, manifest
+from bearing_rotor._sweep import labels, manifest, variables
 from bearing_rotor._sweep.spec import SpecError, load
 
 BASE = {"parameters": {"unbalance.mass": 0}, "stop_time": 0.05, "output_interval": 5e-5}
@@ -281,3 +281,35 @@ def test_dry_run_counts_and_estimates_without_writing(tmp_path):
     estimate = sweep.estimate(spec, workers=1)
     assert estimate.cases == 12 and estimate.refused == 6 and estimate.to_run == 12
     assert 0.3 < estimate.compression < 1.2 and estimate.disk_bytes == pytest.approx(6 * 1001 * 4 * 8 * estimate.compression)
+
+
+def test_ball_defects_are_labelled_ball_with_their_bearing_and_depth():
+    base = dict(variables.defaults())
+    base["bearing1.outer.depth"] = 0.0
+    ball = labels.labels({**base, "bearing2.ball.depth": 5e-5})
+    assert (ball["defect"], ball["bearing"], ball["depth"]) == ("ball", "2", 5e-5)
+    mixed = labels.labels({**base, "bearing1.ball.depth": 5e-5, "bearing1.inner.depth": 1e-4})
+    assert (mixed["defect"], mixed["bearing"]) == ("several", "1")
+
+
+def test_a_sweep_base_is_healthy_unless_it_sets_a_defect():
+    """The table's start values carry a 1 mm outer defect on bearing 1; a
+    sweep base that sets no depth gets none, so that its cases are
+    labelled by what the sweep sets."""
+    spec = sweep.load({"base": {"stop_time": 0.01, "output_interval": 1e-4},
+                       "grid": {"bearing1.ball.depth": [0, 1e-4]}})
+    scenarios = [spec.scenario(i)["parameters"] for i in range(len(spec))]
+    assert scenarios[0]["bearing1.outer.depth"] == 0.0 and scenarios[1]["bearing1.ball.depth"] == 1e-4
+    assert labels.labels({**variables.defaults(), **scenarios[0]})["defect"] == "none"
+    assert labels.labels({**variables.defaults(), **scenarios[1]})["defect"] == "ball"
+    kept = sweep.load({"base": {"parameters": {"bearing1.outer.depth": 1e-3}, "stop_time": 0.01,
+                                "output_interval": 1e-4}})
+    assert kept.scenario(0)["parameters"]["bearing1.outer.depth"] == 1e-3
+
+
+def test_the_dry_run_names_cases_too_short_to_diagnose():
+    spec = sweep.load({"base": {"stop_time": 1.0, "output_interval": 1e-4},
+                       "grid": {"shaft.speed": [10, 300]}})
+    short = sweep.too_short_to_diagnose(spec)
+    assert [(c, s) for c, s, _ in short] == [("c000000", 10.0)]
+    assert short[0][2] == pytest.approx(4 * 2 * math.pi / 10)

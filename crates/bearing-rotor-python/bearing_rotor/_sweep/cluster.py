@@ -19,6 +19,8 @@ from __future__ import annotations
 import contextlib
 import logging
 import os
+import signal
+import threading
 import time
 import uuid
 from typing import Any, Callable, Iterable, Iterator, Optional, Tuple
@@ -53,6 +55,26 @@ def check_workers(workers: Any) -> Optional[int]:
 
 
 @contextlib.contextmanager
+def _workers_ignore_interrupts() -> Iterator[None]:
+    """Worker processes started inside ignore SIGINT: a Ctrl-C on the
+    terminal reaches the whole process group, and the workers would each
+    print a traceback under the driver's one-line message. The driver
+    alone stops the sweep (its KeyboardInterrupt cancels the tasks and
+    closes the cluster, which ends the workers). An ignored signal stays
+    ignored across the workers' start (exec and Python's start-up keep
+    it); outside the main thread signals cannot be changed and nothing is
+    done."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+@contextlib.contextmanager
 def client_for(workers: Optional[int] = None, scheduler: Any = None) -> Iterator[Tuple[Any, str]]:
     """Yields ``(client, description)``; closes what it opened (a client given
     as ``scheduler`` is left open)."""
@@ -62,7 +84,7 @@ def client_for(workers: Optional[int] = None, scheduler: Any = None) -> Iterator
     if scheduler is None:
         n = workers or _default_workers()
         try:
-            with dask.config.set({"distributed.scheduler.allowed-failures": ALLOWED_FAILURES}):
+            with dask.config.set({"distributed.scheduler.allowed-failures": ALLOWED_FAILURES}), _workers_ignore_interrupts():
                 cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
                                        dashboard_address=None, silence_logs=logging.ERROR)
         except Exception as e:  # noqa: BLE001 -- any start-up failure is reported, not traced

@@ -1,8 +1,8 @@
 """The labels of a case, derived from its parameter values (at t = 0).
 
-* ``defect``: ``none`` (every depth 0), ``outer`` or ``inner`` (exactly one
-  of the four defect slots ``bearing{1,2}.{outer,inner}.depth`` > 0), or
-  ``several`` (two or more);
+* ``defect``: ``none`` (every depth 0), ``outer``, ``inner`` or ``ball``
+  (exactly one of the six defect slots ``bearing{1,2}.{outer,inner,ball}.depth``
+  > 0), or ``several`` (two or more);
 * ``bearing``: ``"1"``, ``"2"``, ``"both"`` or ``"none"`` -- which bearings
   carry a defect;
 * ``depth``: the defect depth [m], the largest if several (0 for none);
@@ -31,7 +31,7 @@ from typing import Any, Dict, Mapping, Optional, Sequence, Union
 
 Number = Union[int, float]
 
-SLOTS = tuple((bearing, race) for bearing in (1, 2) for race in ("outer", "inner"))
+SLOTS = tuple((bearing, part) for bearing in (1, 2) for part in ("outer", "inner", "ball"))
 
 #: The label columns, in manifest order.
 COLUMNS = ("defect", "bearing", "depth", "load", "unbalance_ratio")
@@ -45,8 +45,8 @@ def labels(values: Mapping[str, Number], gear_mesh: Optional[Mapping[str, Any]] 
     value at t = 0 is in ``values`` (``Result.parameters``); ``gear_mesh``
     the scenario's ``gear_mesh`` object, if any (its mean force is a static
     load)."""
-    active = [(b, race, float(values[f"bearing{b}.{race}.depth"])) for b, race in SLOTS
-              if float(values[f"bearing{b}.{race}.depth"]) > 0]
+    active = [(b, part, float(values[f"bearing{b}.{part}.depth"])) for b, part in SLOTS
+              if float(values.get(f"bearing{b}.{part}.depth", 0.0)) > 0]
     if not active:
         defect, bearing, depth = "none", "none", 0.0
     else:

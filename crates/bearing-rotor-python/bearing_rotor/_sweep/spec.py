@@ -10,7 +10,11 @@ A sweep file is a JSON object::
      "outputs": ["resonator1.ay", "resonator2.ay", "shaft.angle"]}
 
 * ``base`` (required): a scenario as ``bearing_rotor.simulate`` takes it;
-  it must pass the package's checks on its own.
+  it must pass the package's checks on its own. Unlike a scenario, a sweep
+  base is healthy by default: every defect depth the base does not set
+  (``bearing{1,2}.{outer,inner,ball}.depth``) is 0, not the variable
+  table's start value (whose 1 mm outer defect on bearing 1 would label
+  every case with another defect "several").
 * ``grid`` (optional): name -> non-empty list of values; the cases are the
   cartesian product. Or a list of such objects: the union of their
   products, in list order (as scikit-learn's ParameterGrid). A value
@@ -52,6 +56,8 @@ from . import variables
 Number = Union[int, float]
 
 TOP_FIELDS = ("description", "base", "grid", "random", "outputs")
+#: The defect depths a sweep base sets to 0 unless it sets them itself.
+DEFECT_DEPTHS = tuple(f"bearing{b}.{part}.depth" for b in (1, 2) for part in ("outer", "inner", "ball"))
 RANDOM_FIELDS = ("draws", "seed", "parameters")
 DISTRIBUTIONS = ("uniform", "loguniform", "integers", "choice")
 
@@ -245,7 +251,12 @@ def _check_base(base: Any) -> Dict[str, Any]:
     except (KeyError, TypeError, ValueError) as e:
         message = e.args[0] if e.args else str(e)
         raise SpecError(f"base: {message}") from None
-    return dict(base)
+    healthy = dict(base)
+    parameters = dict(healthy.get("parameters") or {})
+    for name in DEFECT_DEPTHS:
+        parameters.setdefault(name, 0.0)
+    healthy["parameters"] = parameters
+    return healthy
 
 
 def _check_name(field: str, name: Any) -> str:
