@@ -27,6 +27,8 @@ CASE = {
     "bearing1.outer.depth": 0.0,
     "bearing1.ball.depth": 1e-4,
     "bearing1.ball.width": 0.05,
+    # psi_0 = 2 pi - 0.02 s x k_psi omega_c: the outer face at 0.02 s.
+    "bearing1.ball.angle": 5.06803,
 }
 OUTPUTS = ["pedestal1.ax", "pedestal1.ay", "pedestal2.ax", "pedestal2.ay", "resonator1.ay", "resonator2.ay",
            "bearing1.Fx", "bearing1.Fy", "bearing2.Fx", "bearing2.Fy", "rotor.x", "rotor.y", "shaft.angle"]
