@@ -21,8 +21,11 @@ fn main() {
     scenario.stop_time = 10.5;
     let started = Instant::now();
     let record = simulate_signal(&scenario, names::RESONATOR1_AY).unwrap();
-    let baseline =
-        simulate_signal(&defect_free(&scenario, 50_000.0, 10.5), names::RESONATOR1_AY).unwrap();
+    let baseline = simulate_signal(
+        &defect_free(&scenario, 50_000.0, 10.5),
+        names::RESONATOR1_AY,
+    )
+    .unwrap();
     println!(
         "simulated 2 x {:.1} s at {:.0} Hz in {:.2} s (not part of the figure)",
         record.duration_s(),

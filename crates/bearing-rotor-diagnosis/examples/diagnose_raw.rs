@@ -38,11 +38,10 @@ fn main() {
         contact_angle_rad: 0.0,
     };
     let speed = Speed::Constant(number(2) * std::f64::consts::TAU / 60.0);
-    let measurement =
-        Measurement::new(record, DEFAULT_UNIT, Some(speed)).unwrap_or_else(|e| {
-            eprintln!("{e}");
-            std::process::exit(1)
-        });
+    let measurement = Measurement::new(record, DEFAULT_UNIT, Some(speed)).unwrap_or_else(|e| {
+        eprintln!("{e}");
+        std::process::exit(1)
+    });
     let started = std::time::Instant::now();
     match diagnose_measured(&measurement, &geometry, None, &Settings::default()) {
         Ok(analysis) => {

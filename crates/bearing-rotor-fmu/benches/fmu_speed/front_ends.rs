@@ -4,7 +4,7 @@
 //! command line writing CSV and Parquet. The Python figures come from
 //! `front_ends.py`, run with the project's venv.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::Command;
 use std::time::Instant;
 
