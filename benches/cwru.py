@@ -1,7 +1,7 @@
 """The envelope diagnosis on measured records: the Case Western Reserve
 University (CWRU) Bearing Data Center's drive-end records.
 
-    python benches/cwru.py FOLDER [-o docs/diagnosis/cwru.md] [--bearing-rotor PATH]
+    python benches/cwru.py FOLDER [-o docs/results/diagnosis/cwru.md] [--bearing-rotor PATH]
 
 FOLDER holds the data center's MATLAB files as they are distributed
 (``12k_Drive_End_IR007_0_105.mat``, ``48k_Drive_End_OR007@6_0_135.mat``,
@@ -133,7 +133,7 @@ def best(report):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("folder")
-    parser.add_argument("-o", "--output", default="docs/diagnosis/cwru.md")
+    parser.add_argument("-o", "--output", default="docs/results/diagnosis/cwru.md")
     parser.add_argument("--bearing-rotor", default="target/release/bearing-rotor")
     parser.add_argument("--example", help="run the library's diagnose_raw example binary instead of the command line")
     args = parser.parse_args()

@@ -1,4 +1,4 @@
-"""The CWRU drive-end preset against the measured records (docs/CWRU.md).
+"""The CWRU drive-end preset against the measured records (docs/results/CWRU_RIG.md).
 
     .venv/bin/python scripts/cwru_compare.py --data DIR [--cli target/release/bearing-rotor] [-o docs/cwru]
 
@@ -57,7 +57,7 @@ def measured(data: pathlib.Path, name: str, prefix: str, rate: int):
 
 
 def frequencies(speed_rad_s: float, contact_angle: float = 0.0, lag: float = 0.0):
-    """FTF, BPFO, BPFI, BSF [Hz] (docs/MODEL.md#cage-lag-and-contact-angle)."""
+    """FTF, BPFO, BPFI, BSF [Hz] (docs/design/MODEL.md#cage-lag-and-contact-angle)."""
     fs = speed_rad_s / (2 * math.pi)
     diameters = GEOMETRY["ball_diameter"] / GEOMETRY["pitch_diameter"]
     r = diameters * math.cos(contact_angle)
@@ -129,7 +129,7 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--data", required=True, type=pathlib.Path, help="the folder of the CWRU .mat files")
     parser.add_argument("--cli", type=pathlib.Path, default=ROOT / "target" / "release" / "bearing-rotor")
-    parser.add_argument("-o", "--output", type=pathlib.Path, default=ROOT / "docs" / "cwru")
+    parser.add_argument("-o", "--output", type=pathlib.Path, default=ROOT / "docs" / "results" / "cwru")
     args = parser.parse_args(argv)
     import matplotlib
 

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Where the integrator's time goes: counts the instructions executed inside
 # Simulation::do_step (what fmi2DoStep runs, less the FFI wrapper) with
-# callgrind and writes them, function by function, to docs/PROFILE.md.
+# callgrind and writes them, function by function, to docs/results/PROFILE.md.
 #
 #   bash scripts/profile.sh [SCENARIO.json [OUT.md]]
 #
-# (defaults: scenarios/weight_outer.json, docs/PROFILE.md)
+# (defaults: scenarios/weight_outer.json, docs/results/PROFILE.md)
 #
 # Instruction counts do not depend on the machine's load, unlike wall time on
 # a shared machine, so they are what to compare between two builds. Needs
@@ -72,7 +72,7 @@ fi
     echo
     awk -v t="$total" -v s="$stop_time" 'BEGIN { printf "Instructions in `Simulation::do_step`: %.1f M, %.0f M per simulated second.\n", t / 1e6, t / s / 1e6 }'
     echo
-    echo "What the figures mean for the speed targets: docs/PERFORMANCE.md."
+    echo "What the figures mean for the speed targets: docs/results/PERFORMANCE.md."
     echo
     echo "| function | inclusive instructions | share of do_step | self instructions | calls | inclusive instructions per call |"
     echo "|---|---:|---:|---:|---:|---:|"

@@ -14,5 +14,5 @@ pub const MODEL_DESCRIPTION3_XML: &str =
 /// The FMU's `documentation/index.html`.
 pub const DOCUMENTATION_HTML: &str = include_str!(concat!(env!("OUT_DIR"), "/index.html"));
 
-/// `docs/VARIABLES.md` as it must be in the repository.
+/// `docs/reference/VARIABLES.md` as it must be in the repository.
 pub const VARIABLES_MARKDOWN: &str = include_str!(concat!(env!("OUT_DIR"), "/VARIABLES.md"));

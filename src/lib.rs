@@ -3,7 +3,7 @@
 //! A rigid rotor on two deep-groove ball bearings with localized raceway
 //! defects: the 8-DOF model of "A theoretical model for fault diagnosis of
 //! localized bearing defects under non-weight-dominant conditions" (Eqs. 1-4),
-//! with the modelling decisions of `docs/MODEL.md`.
+//! with the modelling decisions of `docs/design/MODEL.md`.
 //!
 //! The code flows one way:
 //! [`model`] (pure physics) → [`solver`] (time integration) → [`sim`] (the

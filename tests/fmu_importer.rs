@@ -8,7 +8,7 @@ use bearing_rotor::variables::{self as var, ValueReference, ValueType};
 use bearing_rotor_scenario::Scenario;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 
-/// The weight-dominant case of docs/MODEL.md, shortened to `stop_time` seconds.
+/// The weight-dominant case of docs/design/MODEL.md, shortened to `stop_time` seconds.
 fn weight_outer(stop_time: f64) -> Scenario {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/weight_outer.json");
     let mut scenario = Scenario::load(&path).unwrap();
@@ -101,7 +101,7 @@ fn fmu_reproduces_the_native_simulation_to_the_last_bit() {
 }
 
 /// The outer-race passing frequency f_o = Z/2 (1 − d/D) f_s (zero contact
-/// angle, docs/MODEL.md) from the start values of the geometry.
+/// angle, docs/design/MODEL.md) from the start values of the geometry.
 fn outer_race_passing_frequency(speed: f64) -> f64 {
     let start = |name: &str| var::by_name(name).unwrap().start.unwrap();
     let balls = start("bearing.ballCount");

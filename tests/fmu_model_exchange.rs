@@ -161,7 +161,7 @@ fn the_model_exchange_sequence_gives_the_models_derivatives_and_indicators() {
         );
         assert!(
             x0.iter().all(|&v| v == 0.0),
-            "at rest, concentric (docs/MODEL.md)"
+            "at rest, concentric (docs/design/MODEL.md)"
         );
         assert_eq!(me.b().fmi2EnterContinuousTimeMode(me.c), OK);
         assert_eq!(me.b().fmi2SetTime(me.c, 0.125), OK);

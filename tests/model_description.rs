@@ -1,6 +1,6 @@
 //! The generated modelDescription.xml, parsed by the `fmi` crate's schema
 //! reader, agrees with the variable table and with what the FMU does; the
-//! repository's docs/VARIABLES.md is the generated one.
+//! repository's docs/reference/VARIABLES.md is the generated one.
 
 use std::str::FromStr;
 
@@ -247,7 +247,7 @@ fn outputs_do_not_depend_directly_on_inputs() {
 
 #[test]
 fn docs_variables_md_is_up_to_date() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/VARIABLES.md");
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/reference/VARIABLES.md");
     let committed = std::fs::read_to_string(&path).unwrap_or_default();
     assert!(
         committed == VARIABLES_MARKDOWN,

@@ -146,7 +146,7 @@ fn pedestal_mode_matches_eigenvalue() {
 
 #[test]
 fn resonator_mode_matches_eigenvalue() {
-    // ~14.8 kHz (docs/MODEL.md#numerical-facts-that-shape-the-solver): the resonator against the pedestal.
+    // ~14.8 kHz (docs/design/MODEL.md#numerical-facts-that-shape-the-solver): the resonator against the pedestal.
     let (lambda, _) = mode_near(2.0 * std::f64::consts::PI * 14_800.0);
     assert!((lambda.im / std::f64::consts::TAU - 14_800.0).abs() < 100.0);
     check_mode(lambda.im, 8);

@@ -126,7 +126,7 @@ fn check_static_solution(cage_angle: f64, tolerance: f64) -> f64 {
     assert!(relative(state[PEDESTAL_Y[0]], pedestal_y) < tolerance);
     assert!(relative(state[PEDESTAL_Y[1]], pedestal_y) < tolerance);
     assert!(relative(rotor.y, pedestal_y + d.y) < tolerance);
-    // The figure of docs/MODEL.md#gravity-on-the-rotor for the pedestal.
+    // The figure of docs/design/MODEL.md#gravity-on-the-rotor for the pedestal.
     assert!(relative(pedestal_y, -9.81e-7) < 1e-9);
     let loads = sim.ball_loads(0).unwrap();
     let q_max = loads.forces().iter().cloned().fold(0.0, f64::max);
@@ -160,7 +160,7 @@ fn check_static_solution(cage_angle: f64, tolerance: f64) -> f64 {
 fn settled_state_with_two_balls_straddling_the_load_equals_static_force_balance() {
     // Cage turned by π/8: balls at 3π/2 ± π/8 share the weight.
     let rotor_y = check_static_solution(PI / 8.0, 1e-6);
-    // docs/MODEL.md#gravity-on-the-rotor: the settled rotor sits at y_s ≈ −1.28e-5 m.
+    // docs/design/MODEL.md#gravity-on-the-rotor: the settled rotor sits at y_s ≈ −1.28e-5 m.
     assert!(relative(rotor_y, -1.28e-5) < 0.01, "rotor y {rotor_y}");
 }
 

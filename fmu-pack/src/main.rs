@@ -6,7 +6,7 @@
 //! and `target/fmu/fmi3/BearingRotor.fmu`, `target/fmu/fmi3/Drivetrain.fmu`
 //! (FMI 3.0, the same libraries), reopens and checks them, writes the run-up
 //! example's `examples/runup/SystemStructure.ssd` and packs it with both
-//! FMUs into `target/fmu/RunUp.ssp`, and prints the paths. With `--write-docs` it also refreshes `docs/VARIABLES.md` and
+//! FMUs into `target/fmu/RunUp.ssp`, and prints the paths. With `--write-docs` it also refreshes `docs/reference/VARIABLES.md` and
 //! `crates/drivetrain/VARIABLES.md` from the variable tables.
 //!
 //! Everything an archive holds besides the library comes from the model
@@ -90,7 +90,7 @@ fn run(write_docs: bool) -> Result<Vec<PathBuf>, String> {
             "crates/drivetrain/VARIABLES.md",
             drivetrain::generated::VARIABLES_MARKDOWN,
         )?;
-        write_doc(&root, "docs/VARIABLES.md", generated::VARIABLES_MARKDOWN)?;
+        write_doc(&root, "docs/reference/VARIABLES.md", generated::VARIABLES_MARKDOWN)?;
     }
     Ok(written)
 }

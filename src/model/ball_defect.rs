@@ -1,5 +1,5 @@
 //! A localized defect on a rolling element (not in the paper, whose defects
-//! sit on the races; `docs/MODEL.md#ball-defect`).
+//! sit on the races; `docs/design/MODEL.md#ball-defect`).
 //!
 //! The defect sits on ball 0, the ball at the cage angle θ_c. Its place on
 //! the ball is the spin phase ψ, the ball's rotation about its own axis

@@ -389,7 +389,7 @@ impl Model {
     }
 
     /// The right-hand side dy/dt = f(t, y) of Eq. 4, with gravity, rotor
-    /// stiffness, external load and the unbalance α term (`docs/MODEL.md#equations-of-motion`). Returns
+    /// stiffness, external load and the unbalance α term (`docs/design/MODEL.md#equations-of-motion`). Returns
     /// the bearing forces it used.
     #[inline]
     pub fn derivatives(&self, t: f64, y: &State, inputs: &Inputs, dy: &mut State) -> BearingForces {

@@ -16,7 +16,7 @@
 //!   ψ = ψ₀ + k_ψ θ_0.
 //!
 //! The unbalance force m_u e_u (ω² cos φ_s + α sin φ_s, ω² sin φ_s − α cos φ_s)
-//! (`docs/MODEL.md#unbalance-force-under-varying-speed`) gives the φ_s and ω_s columns. The dip's slope jumps at the
+//! (`docs/design/MODEL.md#unbalance-force-under-varying-speed`) gives the φ_s and ω_s columns. The dip's slope jumps at the
 //! defect edges and Q′ is not differentiable at δ = 0: there the one-sided
 //! value of the side the right-hand side evaluates is returned.
 

@@ -4,7 +4,7 @@
 //! pure rolling at contact angle 0); ball j sits at θ_j = θ_c + 2π (j − 1)/N_b
 //! with θ_c = ∫ω_bc dt. A contact angle α puts d_b cos α / D_b in place of
 //! d_b/D_b, and a cage lag λ scales the cage (and with it the balls'
-//! spin) by 1 − λ (`docs/MODEL.md#cage-lag-and-contact-angle`).
+//! spin) by 1 − λ (`docs/design/MODEL.md#cage-lag-and-contact-angle`).
 
 use std::f64::consts::PI;
 
@@ -107,7 +107,7 @@ mod tests {
 
     #[test]
     fn frequencies_at_20_rad_s_match_notes() {
-        // docs/MODEL.md#characteristic-frequencies: f_s = 3.183, f_o = 10.691,
+        // docs/design/MODEL.md#characteristic-frequencies: f_s = 3.183, f_o = 10.691,
         // f_i = 14.774 Hz at 20 rad/s.
         let f = FaultFrequencies::new(&table1(), 20.0);
         assert!((f.shaft_hz - 3.183).abs() < 5e-4);

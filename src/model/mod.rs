@@ -1,5 +1,5 @@
 //! Pure physics of the paper's 8-DOF rotor-bearing model (Eqs. 1-4), as
-//! settled in `docs/MODEL.md`. No I/O, no FFI, no allocation.
+//! settled in `docs/design/MODEL.md`. No I/O, no FFI, no allocation.
 
 pub mod angle;
 pub mod ball_defect;

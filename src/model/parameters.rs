@@ -14,7 +14,7 @@ pub struct Rotor {
     /// c_s [N s/m], to ground.
     pub damping: f64,
     /// Stiffness to ground [N/m]; Table 1 lists 1e6 but Eq. 4 has none,
-    /// default 0 (`docs/MODEL.md#rotor-stiffness-to-ground`).
+    /// default 0 (`docs/design/MODEL.md#rotor-stiffness-to-ground`).
     pub stiffness: f64,
     /// Unbalance mass m_u [kg].
     pub unbalance_mass_kg: f64,
@@ -88,7 +88,7 @@ pub struct Slip {
 }
 
 /// How the balls roll, beyond the paper's pure rolling at contact angle 0
-/// (`docs/MODEL.md#cage-lag-and-contact-angle`): both change the cage
+/// (`docs/design/MODEL.md#cage-lag-and-contact-angle`): both change the cage
 /// speed and the balls' spin, hence every characteristic frequency, and
 /// nothing else.
 #[derive(Debug, Clone, Copy, PartialEq)]

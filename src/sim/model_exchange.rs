@@ -8,7 +8,7 @@
 //! The inputs are held at the values set: a Model Exchange master sets
 //! them at every point where it evaluates the derivatives, and FMI 2.0 has
 //! no input derivatives for Model Exchange, so the α term of the unbalance
-//! force (`docs/MODEL.md#unbalance-force-under-varying-speed`) is 0 here unless a co-simulation ramp was set.
+//! force (`docs/design/MODEL.md#unbalance-force-under-varying-speed`) is 0 here unless a co-simulation ramp was set.
 
 use super::{SimError, Simulation};
 use crate::model::structure::{INPUT_FORCE_X, INPUT_FORCE_Y, INPUT_SPEED};

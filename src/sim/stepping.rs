@@ -10,7 +10,7 @@ use super::{SimError, Simulation};
 
 impl Simulation {
     /// Sets the start time and puts the system at rest, concentric
-    /// (`docs/MODEL.md#initial-state-and-start-up-transient`),
+    /// (`docs/design/MODEL.md#initial-state-and-start-up-transient`),
     /// after checking that the parameters form a physical system.
     pub fn initialize(&mut self, start_time: f64) -> Result<(), SimError> {
         if !start_time.is_finite() {
@@ -184,7 +184,7 @@ impl Simulation {
             // continuous extension stands in for f(t, y): it saves a model
             // evaluation per point (about 15 % of the work at 50–100 kHz
             // output); against the converged run the pedestals' 8–20 kHz
-            // error is 0.26–0.39 % instead of 0.08–0.09 % (docs/BENCHMARKS.md).
+            // error is 0.26–0.39 % instead of 0.08–0.09 % (docs/results/BENCHMARKS.md).
             (_, Some(dense)) if self.ahead => {
                 model.outputs_from_derivative(&self.state, &dense.derivative_at(self.time))
             }
@@ -301,7 +301,7 @@ mod tests {
         assert!(inside > 1000, "{inside} of 2500 points inside a step");
         // Measured: at most 2e-6 (pedestal 1, x); the band signal is about a
         // thousandth of the raw one, so this is the 0.2 % scale of the band
-        // errors in docs/BENCHMARKS.md.
+        // errors in docs/results/BENCHMARKS.md.
         for k in 0..8 {
             let relative = (squared_error[k] / squared_signal[k]).sqrt();
             assert!(

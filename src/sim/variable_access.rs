@@ -72,7 +72,7 @@ impl Simulation {
     }
 
     /// dω_s/dt applied over the following steps (the α term of the unbalance
-    /// force, `docs/MODEL.md#unbalance-force-under-varying-speed`); 0 holds the speed constant over each step.
+    /// force, `docs/design/MODEL.md#unbalance-force-under-varying-speed`); 0 holds the speed constant over each step.
     pub fn set_speed_rate(&mut self, rate_rad_s2: f64) -> Result<(), SimError> {
         if !rate_rad_s2.is_finite() {
             return Err(SimError::InvalidValue {

@@ -40,7 +40,7 @@ const MIN_FACTOR: f64 = 0.2;
 /// resonator's phase over the step (hω_r ≈ 6–20 here) it dips far below
 /// its trend at some sizes, and growing by the h³ law from such a dip
 /// overshoots, and the step is rejected. A slow growth rejects fewer
-/// attempts for the same accepted steps (docs/EXPONENTIAL.md).
+/// attempts for the same accepted steps (docs/design/EXPONENTIAL.md).
 const MAX_FACTOR: f64 = 1.25;
 const EXPONENT: f64 = 1.0 / 3.0;
 /// |Δh| ρ(L) under which two step sizes share their operators.

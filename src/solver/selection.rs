@@ -1,6 +1,6 @@
 //! Which integrator steps a communication step: the one `solver.method`
 //! names, or, for `Auto` (the default), the faster of the two at the
-//! accuracy each is documented for (docs/SOLVER.md#the-integrator-a-master-gets):
+//! accuracy each is documented for (docs/design/SOLVER.md#the-integrator-a-master-gets):
 //!
 //! * a communication step of at least [`COARSE_STEP_S`] (outputs at
 //!   10 kHz or less, such as a drivetrain coupling at 1 kHz): ETDRK4, at

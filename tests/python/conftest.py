@@ -19,7 +19,7 @@ FMU3 = ROOT / "target" / "fmu" / "fmi3" / "BearingRotor.fmu"
 #: build, built here if needed.
 CLI = pathlib.Path(os.environ.get("BEARING_ROTOR_CLI", ROOT / "target" / "release" / "bearing-rotor"))
 
-#: The weight-dominant case of docs/MODEL.md, shortened to 0.5 s.
+#: The weight-dominant case of docs/design/MODEL.md, shortened to 0.5 s.
 WEIGHT_OUTER_STOP_TIME = 0.5
 OUTPUT_INTERVAL = 2e-5
 

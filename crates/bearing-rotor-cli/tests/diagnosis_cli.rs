@@ -24,7 +24,7 @@ fn frequencies_match_the_model_documentation() {
     let (ok, out, err) = bearing_rotor(&["frequencies", "scenarios/weight_outer.json", "--json"]);
     assert!(ok, "{err}");
     let json: serde_json::Value = serde_json::from_str(&out).unwrap();
-    // docs/MODEL.md at 20 rad/s: f_s = 3.183, f_o = 10.691, f_i = 14.774 Hz.
+    // docs/design/MODEL.md at 20 rad/s: f_s = 3.183, f_o = 10.691, f_i = 14.774 Hz.
     assert!((json["shaft_hz"].as_f64().unwrap() - 3.183).abs() < 5e-4);
     assert!((json["bpfo_hz"].as_f64().unwrap() - 10.691).abs() < 5e-4);
     assert!((json["bpfi_hz"].as_f64().unwrap() - 14.774).abs() < 5e-4);

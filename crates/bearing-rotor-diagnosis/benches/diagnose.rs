@@ -1,5 +1,5 @@
 //! Benchmark: diagnosing 10 s of 50 kHz data (the target: well under a
-//! second). Simulates case 1 of docs/MODEL.md for 10.5 s once (the first 0.5 s are
+//! second). Simulates case 1 of docs/design/MODEL.md for 10.5 s once (the first 0.5 s are
 //! the dropped transient, so 10 s are analysed) and its defect-free
 //! baseline, then times `diagnosis::analyse` — kurtogram, band-pass,
 //! envelope, spectrum, lines, decision — over several runs, against the

@@ -17,7 +17,7 @@ use crate::skip::Skip;
 use bearing_rotor::model::FaultFrequencies;
 
 /// How the analysis is run. [`Settings::default`] is the recipe of
-/// `docs/MODEL.md#envelope-analysis` with
+/// `docs/design/MODEL.md#envelope-analysis` with
 /// the band chosen by the kurtogram.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Settings {
@@ -25,7 +25,7 @@ pub struct Settings {
     /// (`--skip`); `None`: the start-up transient for a simulated record
     /// ([`crate::simulated`]), nothing for a measured one ([`Skip`]).
     pub skip_s: Option<f64>,
-    /// Prototype order of the Butterworth band-pass (`docs/MODEL.md#envelope-analysis`: 4).
+    /// Prototype order of the Butterworth band-pass (`docs/design/MODEL.md#envelope-analysis`: 4).
     pub filter_order: usize,
     /// The band to demodulate; `None` lets the kurtogram choose.
     pub band_hz: Option<(f64, f64)>,
@@ -275,7 +275,7 @@ pub fn analyse_skipping(
         settings.harmonics_examined * frequencies.outer_race_hz.max(frequencies.inner_race_hz);
     let x = &analysed.samples;
     // Without a baseline nothing cancels the machine's own lines: the
-    // record is pre-whitened (docs/diagnosis.md#pre-whitening). With one,
+    // record is pre-whitened (docs/design/DIAGNOSIS.md#pre-whitening). With one,
     // the same lines are in the baseline and the band energies are
     // compared in the signal's own units.
     let prewhitened = baseline.is_none() && settings.prewhiten;

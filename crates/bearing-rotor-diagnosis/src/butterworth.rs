@@ -2,7 +2,7 @@
 //! transform, bilinear transform with pre-warped edges) as cascaded
 //! second-order sections, and zero-phase (forward-backward) filtering.
 //!
-//! The recipe of `docs/MODEL.md#envelope-analysis` filters with a 4th-order Butterworth band-pass applied
+//! The recipe of `docs/design/MODEL.md#envelope-analysis` filters with a 4th-order Butterworth band-pass applied
 //! forward and backward. "4th order" is the prototype order, as in the usual
 //! `butter(4, [f1, f2], "bandpass")`: 8 poles, 4 sections; forward-backward
 //! squares the magnitude response and cancels the phase, so the impacts are

@@ -1,12 +1,12 @@
 //! The evidence read from an envelope analysis, and the decision.
 //!
 //! The rules (all at [`decide`]) follow the paper's result (Sections
-//! 3.1–3.2, as settled in `docs/MODEL.md`):
+//! 3.1–3.2, as settled in `docs/design/MODEL.md`):
 //!
 //! * **Is there a defect?** Impacts on a defect ring the sensor resonance;
 //!   a healthy bearing's varying compliance also puts lines into the
 //!   envelope (n f_o under a fixed load, n f_i under a load turning with
-//!   the shaft: `docs/MODEL.md#case-4-no-defect`), so lines alone prove
+//!   the shaft: `docs/design/MODEL.md#case-4-no-defect`), so lines alone prove
 //!   nothing. Two kinds of evidence count, each against a defect-free
 //!   baseline of the same machine (simulated with the same parameters, or a
 //!   healthy record the caller gives):
@@ -252,7 +252,7 @@ pub struct Decision {
 /// A defect must raise the band's energy over the defect-free baseline by
 /// at least this much [dB]: a factor 10, far above the variation between
 /// runs of a healthy machine and far below what impacts add (the six
-/// scenarios of `docs/MODEL.md` add 20–90 dB).
+/// scenarios of `docs/design/MODEL.md` add 20–90 dB).
 pub const MIN_EXCESS_DB: f64 = 10.0;
 
 /// The band must be impulsive: Gaussian noise has kurtosis 0 and a steady
@@ -273,7 +273,7 @@ pub const MIN_LINE_EXCESS_DB: f64 = 10.0;
 /// once per revolution. A fixed and a rotating load add to a load that
 /// vanishes at the defect only when the one that moves relative to it is
 /// the larger, so 0.5 divides the two conditions. On the sweep
-/// `sweeps/diagnosis.json` (docs/diagnosis.md) the outer family's ratio is
+/// `sweeps/diagnosis.json` (docs/design/DIAGNOSIS.md) the outer family's ratio is
 /// at most 0.30 under weight-dominant loads (unbalance up to 0.3 of the
 /// weight) and at least 0.75 under unbalance-dominant ones; the inner
 /// family's is at least 0.93 under stationary loads and below 0.5 once the

@@ -5,7 +5,7 @@
 //! negative frequencies removed and the positive ones doubled; its
 //! magnitude is the instantaneous amplitude of the resonance ringing, whose
 //! repetition rate carries the fault frequencies (the "|Hilbert| envelope"
-//! of `docs/MODEL.md#envelope-analysis`). The FFT treats the record as periodic, so the first and
+//! of `docs/design/MODEL.md#envelope-analysis`). The FFT treats the record as periodic, so the first and
 //! last few carrier periods are slightly distorted; the diagnosis works on
 //! records thousands of periods long.
 

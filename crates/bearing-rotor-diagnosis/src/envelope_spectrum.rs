@@ -1,5 +1,5 @@
 //! The envelope spectrum: mean removed, Hann window, one-sided amplitude
-//! spectrum (`docs/MODEL.md#envelope-analysis`), zero-padded so that lines between bins are
+//! spectrum (`docs/design/MODEL.md#envelope-analysis`), zero-padded so that lines between bins are
 //! read at their true height.
 //!
 //! Amplitudes are scaled so that a sinusoid `A cos(2π f t)` in the envelope

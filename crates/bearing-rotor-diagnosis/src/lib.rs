@@ -1,7 +1,7 @@
 //! # bearing-rotor-diagnosis
 //!
 //! Envelope diagnosis of a bearing signal (the paper's Section 3;
-//! `docs/diagnosis.md` for the method and its thresholds).
+//! `docs/design/DIAGNOSIS.md` for the method and its thresholds).
 //!
 //! The chain, one module per step:
 //! 1. [`record`]: a checked, uniformly sampled signal; [`skip`]: what

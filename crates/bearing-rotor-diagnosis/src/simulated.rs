@@ -33,7 +33,7 @@ pub const DEFECT_DEPTHS: [&str; 6] = [
 ];
 
 /// The bearing geometry a scenario sets (both bearings share it,
-/// `docs/MODEL.md`).
+/// `docs/design/MODEL.md`).
 pub fn scenario_geometry(scenario: &Scenario) -> Result<BearingGeometry, String> {
     let value = |name: &str| {
         scenario

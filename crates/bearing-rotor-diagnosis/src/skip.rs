@@ -1,7 +1,7 @@
 //! What the analysis drops from the start of a record, and why: the
 //! `--skip` the user gave; for a simulated record, the model's start-up
 //! transient (the system starts concentric and at rest, falls into its
-//! load zone and rings, `docs/MODEL.md#initial-state-and-start-up-transient`),
+//! load zone and rings, `docs/design/MODEL.md#initial-state-and-start-up-transient`),
 //! computed from the model's own decay times; for a measured record of a
 //! machine already running, nothing.
 

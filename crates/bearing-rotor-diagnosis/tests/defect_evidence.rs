@@ -1,4 +1,4 @@
-//! The two kinds of defect evidence (docs/diagnosis.md, "Defect or none"):
+//! The two kinds of defect evidence (docs/design/DIAGNOSIS.md, "Defect or none"):
 //! a small inner defect whose impacts drown in sensor noise raises the
 //! band's energy by less than 10 dB but its family's lines by far more; a
 //! defect that never meets a loaded ball changes nothing and is "none"; a

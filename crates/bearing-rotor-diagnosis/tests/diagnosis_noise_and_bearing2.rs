@@ -23,7 +23,7 @@ fn unbalance_inner_with_noise_at_0_db() {
 
 #[test]
 fn defect_on_bearing_2_is_seen_by_resonator_2() {
-    // Case 1 of docs/MODEL.md moved to bearing 2.
+    // Case 1 of docs/design/MODEL.md moved to bearing 2.
     let s = Scenario::parse(
         r#"{
         "parameters": {

@@ -1,5 +1,5 @@
-//! The six scenarios of docs/MODEL.md give the families and decisions of
-//! docs/diagnosis.md; the healthy bearing is "none". Full scenario lengths (2 s at
+//! The six scenarios of docs/design/MODEL.md give the families and decisions of
+//! docs/design/DIAGNOSIS.md; the healthy bearing is "none". Full scenario lengths (2 s at
 //! 20 rad/s, 1 s for the spindle; 0.5 s dropped as transient).
 
 mod diagnosis_common;
@@ -89,7 +89,7 @@ fn spindle_inner() {
 #[test]
 fn healthy_bearing_is_none_although_it_has_lines_at_n_f_o() {
     let a = diagnose(&scenario("healthy"), "resonator1.ay", None);
-    // docs/MODEL.md, case 4: the varying compliance still gives lines at n f_o ...
+    // docs/design/MODEL.md, case 4: the varying compliance still gives lines at n f_o ...
     assert!(a.evidence.outer.labelled_total > 0.0);
     // ... but no energy beyond the defect-free baseline reaches the band.
     assert!(a.evidence.excess_band_energy_db.unwrap().abs() < 1.0);
@@ -100,7 +100,7 @@ fn healthy_bearing_is_none_although_it_has_lines_at_n_f_o() {
 
 #[test]
 fn healthy_bearing_under_rotating_load_is_none_with_lines_at_n_f_i() {
-    // The equal-load unbalance case of docs/MODEL.md without a defect.
+    // The equal-load unbalance case of docs/design/MODEL.md without a defect.
     let s = bearing_rotor_scenario::Scenario::parse(
         r#"{ "parameters": { "gravity.y": 0.0, "unbalance.mass": 0.147,
              "unbalance.eccentricity": 0.5, "bearing1.outer.depth": 0.0 },

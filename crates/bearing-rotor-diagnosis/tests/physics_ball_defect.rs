@@ -1,4 +1,4 @@
-//! A defect on ball 0 (`docs/MODEL.md#ball-defect`): its contact force
+//! A defect on ball 0 (`docs/design/MODEL.md#ball-defect`): its contact force
 //! dips every half spin turn, alternately where the defect faces the outer
 //! and the inner race, 1/(2 BSF) apart; the dips' heights follow ball 0
 //! through the load zone, at the cage frequency under a fixed load and at

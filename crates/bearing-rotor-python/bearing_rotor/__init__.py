@@ -9,7 +9,7 @@ localized raceway defects (the model of the BearingRotor FMU and the
 * :func:`diagnose` -- envelope diagnosis of a vibration signal (the CLI's
   ``diagnose --json`` report as a dict).
 
-Scenarios name variables exactly as the FMU does (``docs/VARIABLES.md``)::
+Scenarios name variables exactly as the FMU does (``docs/reference/VARIABLES.md``)::
 
     {"parameters": {"unbalance.mass": 0, "bearing1.outer.depth": 0.001},
      "stop_time": 2.0, "output_interval": 2e-5,

@@ -54,7 +54,7 @@ def diagnose(
     unit: Optional[str] = None,
 ) -> Dict[str, Any]:
     """Envelope diagnosis of a bearing vibration signal: the defect and the
-    load, with the evidence (``docs/diagnosis.md``).
+    load, with the evidence (``docs/design/DIAGNOSIS.md``).
 
     Two kinds of signal:
 

@@ -18,7 +18,7 @@ class Result:
     * ``time`` -- the output times [s] (float64 array, one per output interval,
       t = 0 included);
     * ``result["resonator1.ay"]`` -- an output's samples (float64 array, in the
-      variable's unit, see ``docs/VARIABLES.md``); ``keys()``, ``in`` and
+      variable's unit, see ``docs/reference/VARIABLES.md``); ``keys()``, ``in`` and
       ``outputs`` list the recorded outputs, ``len(result)`` is the number of
       samples;
     * ``parameters`` -- every parameter's value used, defaults included, and the

@@ -35,7 +35,7 @@ def simulate(scenario: ScenarioLike, outputs: Optional[Sequence[str]] = None) ->
     """Simulates a scenario and returns its outputs as numpy arrays.
 
     Arguments:
-        scenario: a dict of the scenario-file schema (``docs/SCENARIOS.md``):
+        scenario: a dict of the scenario-file schema (``docs/guide/SCENARIOS.md``):
             ``parameters`` (variable name -> value, in the variable's unit:
             m, kg, N/m, rad, rad/s, ...; also the inputs' start values),
             ``stop_time`` [s] and ``output_interval`` [s] (required),

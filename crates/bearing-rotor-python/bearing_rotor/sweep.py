@@ -9,7 +9,7 @@ or from Python::
     from bearing_rotor import sweep
     summary = sweep.run("sweeps/diagnosis.json", "target/diagnosis", workers=2)
 
-A sweep file (``docs/SWEEPS.md``; the rules in :mod:`bearing_rotor._sweep.spec`)
+A sweep file (``docs/guide/SWEEPS.md``; the rules in :mod:`bearing_rotor._sweep.spec`)
 names a base scenario, a grid (a cartesian product of values) and random
 draws per grid point; every case is one simulation. The cases run on a Dask
 cluster: by default an embedded ``LocalCluster`` with one worker process per
@@ -382,7 +382,7 @@ def estimate(spec_or_path: SpecLike, dataset_dir: Optional[str] = None, workers:
     in this process, and written to a temporary Parquet file for the
     compression ratio. The cost per simulated second grows with the shaft
     speed (about 0.04 s per simulated second at 20 rad/s, 0.3 s at 1000 rad/s
-    on one core, docs/SWEEPS.md), so the figure is as good as the cases
+    on one core, docs/guide/SWEEPS.md), so the figure is as good as the cases
     sampled. ``dataset_dir``: count cases already done there."""
     require("pyarrow")
     spec = load(spec_or_path)
@@ -530,7 +530,7 @@ def _parser() -> argparse.ArgumentParser:
         description="Runs a sweep file's cases on a Dask cluster into a dataset folder: "
                     "dataset.json, manifest.parquet (one row per case: values, labels, status) and "
                     "cases/<case_id>.parquet (time + outputs). Rerunning on the same folder runs only "
-                    "the cases not done; a dataset of another sweep file is refused (docs/SWEEPS.md).",
+                    "the cases not done; a dataset of another sweep file is refused (docs/guide/SWEEPS.md).",
         epilog="Exit status: 0 when every case ran (cases the model refuses or fails on are recorded as "
                "failed), 1 when the sweep could not run or stopped (unwritable folder, full disk, "
                "unreachable cluster), 2 for a bad sweep file or usage.",

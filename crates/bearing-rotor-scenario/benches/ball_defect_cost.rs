@@ -7,7 +7,7 @@
 //! of spin wide), and prints per case the best wall time of three runs, the
 //! real-time factor and the integrator's work per simulated second. The
 //! source needs nothing the model had before the ball defect, so the same
-//! file measures the code before and after it (docs/BENCHMARKS.md).
+//! file measures the code before and after it (docs/results/BENCHMARKS.md).
 
 use std::time::Instant;
 

@@ -1,5 +1,5 @@
 //! Cost of one right-hand-side evaluation and of one solver step, for the
-//! scenarios of `docs/MODEL.md` (run with `cargo bench --bench right_hand_side`).
+//! scenarios of `docs/design/MODEL.md` (run with `cargo bench --bench right_hand_side`).
 
 use std::hint::black_box;
 use std::time::Instant;

@@ -1,5 +1,5 @@
 //! Dormand–Prince against the exponential integrator (ETDRK4) on the cases
-//! of docs/BENCHMARKS.md: accuracy against a converged Dormand–Prince run (tolerance
+//! of docs/results/BENCHMARKS.md: accuracy against a converged Dormand–Prince run (tolerance
 //! 1e-9), real-time factor, steps and evaluations per simulated second, and
 //! defect entries/exits against the kinematic count.
 //!

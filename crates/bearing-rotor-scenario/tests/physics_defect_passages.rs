@@ -1,4 +1,4 @@
-//! At 1000 rad/s (the vertical spindle of docs/MODEL.md, 2.4 µs
+//! At 1000 rad/s (the vertical spindle of docs/design/MODEL.md, 2.4 µs
 //! defect passages) every passage of a ball over the outer-race defect in
 //! 0.05 s is resolved. The passages are counted from the kinematics alone
 //! and compared with (a) the steps the solver ended on defect edges, (b) the

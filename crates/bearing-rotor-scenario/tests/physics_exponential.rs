@@ -1,6 +1,6 @@
 //! The exponential integrator (solver.method = 1) on the weight-dominant
 //! outer-race case, against Dormand–Prince at a tight tolerance, within
-//! the accuracy it is documented for (docs/BENCHMARKS.md): 0.5 % relative
+//! the accuracy it is documented for (docs/results/BENCHMARKS.md): 0.5 % relative
 //! rms at 50 kHz output (raw and 8–20 kHz), 1 % at 1 kHz communication.
 
 use bearing_rotor_test_support as common;

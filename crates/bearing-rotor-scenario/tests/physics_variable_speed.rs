@@ -72,7 +72,7 @@ fn held_speed_steps_integrate_piecewise() {
 #[test]
 fn unbalance_force_includes_the_angular_acceleration_term() {
     // A free rotor (no gravity, nothing touching yet) at φ_s = 0, ω = 0,
-    // α = 1000 rad/s²: the unbalance force is m_u e_u (0, −α), docs/MODEL.md.
+    // α = 1000 rad/s²: the unbalance force is m_u e_u (0, −α), docs/design/MODEL.md.
     let mut sim = bearing_rotor::Simulation::new();
     sim.set_by_name("gravity.y", 0.0).unwrap();
     sim.set_by_name("shaft.speed", 0.0).unwrap();

@@ -1,6 +1,6 @@
 //! The variable tables for people: `documentation/index.html` inside the FMU
 //! (FMI 2.0 section 2.3 names that file as the FMU's entry documentation) and
-//! `docs/VARIABLES.md` in the repository, both from the variable table.
+//! `docs/reference/VARIABLES.md` in the repository, both from the variable table.
 
 use std::fmt::Write as _;
 
@@ -52,7 +52,7 @@ const HEADER: [&str; 9] = [
     "Description",
 ];
 
-/// `docs/VARIABLES.md`.
+/// `docs/reference/VARIABLES.md`.
 pub fn variables_markdown(table: &Table) -> String {
     let mut md = format!(
         "<!-- Generated from modelDescription/variables.json by build.rs; refresh with `cargo run --release -p fmu-pack -- --write-docs`. -->\n\

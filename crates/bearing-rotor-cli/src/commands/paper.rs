@@ -1,5 +1,5 @@
 //! `bearing-rotor paper [--out DIR]`: reproduces the paper's envelope
-//! results (Figs. 3 and 4) with the six scenarios of `docs/MODEL.md` and the healthy
+//! results (Figs. 3 and 4) with the six scenarios of `docs/design/MODEL.md` and the healthy
 //! baseline, and writes a Markdown report with one figure per scenario
 //! (SVG and PNG) to `DIR` (default `target/paper/`).
 
@@ -17,14 +17,14 @@ use crate::plot::file as plot_file;
 pub struct PaperCase {
     /// File stem of the figure.
     pub figure: &'static str,
-    /// What the paper (or `docs/MODEL.md`) calls it.
+    /// What the paper (or `docs/design/MODEL.md`) calls it.
     pub caption: &'static str,
     pub scenario_json: &'static str,
     /// The expected verdict.
     pub expected: (&'static str, Option<&'static str>),
 }
 
-/// The six scenarios of `docs/MODEL.md` and the healthy bearing, in paper order.
+/// The six scenarios of `docs/design/MODEL.md` and the healthy bearing, in paper order.
 pub const CASES: [PaperCase; 7] = [
     PaperCase {
         figure: "fig3a_weight_outer",
@@ -117,7 +117,7 @@ fn report_row(case: &PaperCase, a: &Analysis) -> String {
     )
 }
 
-/// Whether the verdict is the one the paper expects (`docs/MODEL.md#scenarios`).
+/// Whether the verdict is the one the paper expects (`docs/design/MODEL.md#scenarios`).
 fn agrees(case: &PaperCase, a: &Analysis) -> bool {
     a.decision.defect.name() == case.expected.0
         && a.decision.load.map(|l| l.name()) == case.expected.1

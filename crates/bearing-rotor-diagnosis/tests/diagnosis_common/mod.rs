@@ -43,7 +43,7 @@ impl XorShift {
     }
 }
 
-/// Adds white Gaussian noise whose power in the band of docs/MODEL.md#envelope-analysis (8–20 kHz,
+/// Adds white Gaussian noise whose power in the band of docs/design/MODEL.md#envelope-analysis (8–20 kHz,
 /// after the 0.5 s settle time) equals the signal's there: 0 dB SNR in the
 /// band. Both powers are measured through the same Butterworth band-pass.
 pub fn add_band_noise(record: &mut Record, seed: u64) {

@@ -28,7 +28,7 @@ fn scenario(name: &str, stop_time: f64) -> Scenario {
     s
 }
 
-/// The headline cases: the targets of docs/BENCHMARKS.md.
+/// The headline cases: the targets of docs/results/BENCHMARKS.md.
 pub fn headline(quick: bool) -> Vec<Case> {
     let t = if quick { 0.5 } else { 10.0 };
     vec![
@@ -89,7 +89,7 @@ pub fn headline(quick: bool) -> Vec<Case> {
 /// Dormand–Prince on the weight-dominant 50 kHz case at tolerances from the
 /// default to the loosest the FMU accepts: what accuracy costs, and, at the
 /// loose end, the 14.8 kHz resonator's stability limit, which holds the step
-/// count however loose the tolerance (docs/PERFORMANCE.md).
+/// count however loose the tolerance (docs/results/PERFORMANCE.md).
 pub fn tolerance_sweep(quick: bool) -> Vec<Case> {
     let t = if quick { 0.5 } else { 10.0 };
     [1e-5, 3e-5, 1e-4, 1e-3, 1e-2]

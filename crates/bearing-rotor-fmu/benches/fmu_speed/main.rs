@@ -2,7 +2,7 @@
 //!
 //! Loads the packed `target/fmu/BearingRotor.fmu` with the `fmi` crate's
 //! importer (dlopen, as any master does), steps it through the cases whose
-//! targets docs/BENCHMARKS.md states and reports, per case, the real-time factor on one core, the
+//! targets docs/results/BENCHMARKS.md states and reports, per case, the real-time factor on one core, the
 //! integrator's steps and right-hand-side evaluations per simulated second,
 //! and the relative rms error of the pedestal and resonator accelerations
 //! (raw and 8–20 kHz band-passed) against a converged native run of the same
@@ -10,7 +10,7 @@
 //! same process as the baseline; Dormand–Prince's tolerance is swept on the
 //! weight-dominant case. Then the same case through every front end (the
 //! C API, the Python package, fmpy, the command line to CSV and Parquet;
-//! `front_ends`). The tables go to stdout and to `docs/BENCHMARKS.md`.
+//! `front_ends`). The tables go to stdout and to `docs/results/BENCHMARKS.md`.
 //! `-- --quick` runs short versions of the cases and writes nothing;
 //! `-- --only TEXT` runs the headline cases whose label contains TEXT (or,
 //! for `front-ends`, the front ends) and writes nothing; `BENCH_DETAIL=1`
@@ -75,8 +75,8 @@ fn main() {
     text.push_str(&report::front_ends(&front));
     println!("{text}");
     if !quick {
-        let path = bearing_rotor_test_support::workspace_root().join("docs/BENCHMARKS.md");
-        std::fs::write(&path, &text).expect("write docs/BENCHMARKS.md");
+        let path = bearing_rotor_test_support::workspace_root().join("docs/results/BENCHMARKS.md");
+        std::fs::write(&path, &text).expect("write docs/results/BENCHMARKS.md");
         eprintln!("wrote {}", path.display());
     }
 }

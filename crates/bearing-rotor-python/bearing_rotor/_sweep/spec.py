@@ -264,7 +264,7 @@ def _check_name(field: str, name: Any) -> str:
         if name in bearing_rotor.OUTPUTS:
             raise SpecError(f"{field}: is an output and cannot be set (a sweep sets parameters and inputs)")
         raise SpecError(f"{field}: unknown variable name (a sweep sets the parameters and inputs: "
-                        "bearing_rotor.PARAMETERS, bearing_rotor.INPUTS, docs/VARIABLES.md)")
+                        "bearing_rotor.PARAMETERS, bearing_rotor.INPUTS, docs/reference/VARIABLES.md)")
     return name
 
 
