@@ -12,6 +12,7 @@ use std::collections::BTreeMap;
 use std::ffi::CString;
 use std::time::{Duration, Instant};
 
+use bearing_rotor::model::{EVENT_INDICATOR_COUNT, STATE_COUNT};
 use bearing_rotor::variables::{self as var, Causality, ValueType};
 use fmu_support::raw::{self, RawFmu};
 
@@ -343,7 +344,11 @@ impl Fuzzer<'_> {
             }
             23 => {
                 let which = rng.below(4);
-                let expected = if which == 1 { 12 } else { 18 };
+                let expected = if which == 1 {
+                    EVENT_INDICATOR_COUNT
+                } else {
+                    STATE_COUNT
+                };
                 let n = rng.pick(&[expected, expected, expected, expected - 1, 0]);
                 let mut values = vec![f64::NAN; n];
                 let ptr = if rng.chance(5) {

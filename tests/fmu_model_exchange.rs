@@ -348,12 +348,15 @@ fn bad_arguments_are_refused_with_a_message() {
         assert!(logged("me-nx", &["nx = 17", "18"]));
 
         let me = Me::continuous(&lib, "me-ni");
-        let mut z = [0.0; 20];
+        let mut z = [0.0; EVENT_INDICATOR_COUNT + 2];
         assert_eq!(
-            me.b().fmi2GetEventIndicators(me.c, z.as_mut_ptr(), 20),
+            me.b()
+                .fmi2GetEventIndicators(me.c, z.as_mut_ptr(), EVENT_INDICATOR_COUNT + 2),
             ERROR
         );
-        assert!(logged("me-ni", &["ni = 20", "12"]));
+        let asked = format!("ni = {}", EVENT_INDICATOR_COUNT + 2);
+        let offered = EVENT_INDICATOR_COUNT.to_string();
+        assert!(logged("me-ni", &[asked.as_str(), offered.as_str()]));
 
         let me = Me::continuous(&lib, "me-set-null");
         assert_eq!(

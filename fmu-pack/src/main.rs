@@ -90,7 +90,11 @@ fn run(write_docs: bool) -> Result<Vec<PathBuf>, String> {
             "crates/drivetrain/VARIABLES.md",
             drivetrain::generated::VARIABLES_MARKDOWN,
         )?;
-        write_doc(&root, "docs/reference/VARIABLES.md", generated::VARIABLES_MARKDOWN)?;
+        write_doc(
+            &root,
+            "docs/reference/VARIABLES.md",
+            generated::VARIABLES_MARKDOWN,
+        )?;
     }
     Ok(written)
 }

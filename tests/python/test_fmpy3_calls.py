@@ -139,14 +139,15 @@ def test_arrays_time_and_event_indicators(fmu):
     me = fmu.instance("arrays", model_exchange=True)
     me.initialize()
     indicators = me.vr("eventIndicators")
-    values = me.fmu.getFloat64([0, indicators, me.vr("rotor.x")], nValues=14)
+    n = me.fmu.getNumberOfEventIndicators()
+    assert n == 18  # 3 per defect (leading edge, trailing edge, contact), 6 defects
+    values = me.fmu.getFloat64([0, indicators, me.vr("rotor.x")], nValues=n + 2)
     assert values[0] == 0.0
-    z = (ctypes.c_double * 12)()
-    me.fmu.getEventIndicators(z, 12)
-    assert values[1:13] == list(z)
-    assert me.fmu.getNumberOfEventIndicators() == 12
+    z = (ctypes.c_double * n)()
+    me.fmu.getEventIndicators(z, n)
+    assert values[1:n + 1] == list(z)
     assert me.fmu.getNumberOfContinuousStates() == 18
-    expect_error(me, lambda: me.fmu.getFloat64([indicators], nValues=1), "nValues = 1, but the 1 value references hold 12 values")
+    expect_error(me, lambda: me.fmu.getFloat64([indicators], nValues=1), f"nValues = 1, but the 1 value references hold {n} values")
     me.free()
 
 

@@ -19,7 +19,7 @@ def test_model_description_has_the_variables_of_the_2_0_fmu(fmu_path, fmu3_path)
     md3 = read_model_description(fmu3_path)
     assert md3.fmiVersion == "3.0"
     assert md3.modelExchange is not None and md3.coSimulation is not None
-    assert md3.numberOfEventIndicators == md2.numberOfEventIndicators == 12
+    assert md3.numberOfEventIndicators == md2.numberOfEventIndicators == 18
     assert md3.numberOfContinuousStates == 18
     types = {"Real": "Float64", "Integer": "Int32"}
     by_name = {v.name: v for v in md3.modelVariables}
@@ -30,7 +30,7 @@ def test_model_description_has_the_variables_of_the_2_0_fmu(fmu_path, fmu3_path)
     extra = {v.name for v in md3.modelVariables} - {v.name for v in md2.modelVariables}
     assert extra == {"time", "eventIndicators"}
     assert by_name["time"].causality == "independent"
-    assert by_name["eventIndicators"].shape == (12,)
+    assert by_name["eventIndicators"].shape == (md2.numberOfEventIndicators,)
     units = {u.name: [d.name for d in u.displayUnits] for u in md3.unitDefinitions}
     assert units["rad/s"] == ["rpm"] and units["rad"] == ["deg"]
 

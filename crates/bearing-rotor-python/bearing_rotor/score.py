@@ -159,7 +159,7 @@ def _rate(x: float, none: str) -> str:
     return f"n/a ({none})" if x != x else f"**{x:.1%}**"
 
 
-def _rates_line(s: "ScoreSummary") -> str:
+def _rates_line(s: ScoreSummary) -> str:
     """The false-none and false-defect rates in one line; a rate without
     cases to count (no defect-free case in the sweep, say) is named so, not
     printed as nan%."""

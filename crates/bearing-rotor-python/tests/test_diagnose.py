@@ -157,8 +157,12 @@ def test_a_measured_outer_race_signal_is_diagnosed_from_its_geometry_and_speed()
     for speed in (20.0, np.full(len(x), 20.0)):
         report = bearing_rotor.diagnose(x, RATE, speed=speed, signal_name="accel", **GEOMETRY)
         assert (report["defect"], report["load"]) == ("outer", "stationary"), report
-        assert report["lines"][0]["label"] == "f_o"
-        assert abs(report["lines"][0]["frequency_hz"] - f_o) <= report["analysed"]["resolution_hz"]
+        # Pre-whitening flattens the envelope spectrum: the strongest line is
+        # a member of the outer comb, f_o or one of its first harmonics.
+        strongest = report["lines"][0]
+        harmonic = round(strongest["frequency_hz"] / f_o)
+        assert strongest["label"] == ("f_o" if harmonic == 1 else f"{harmonic}f_o") and harmonic <= 3
+        assert abs(strongest["frequency_hz"] - harmonic * f_o) <= harmonic * report["analysed"]["resolution_hz"]
         assert report["analysed"]["skipped_s"] == 0.0
         assert report["analysed"]["baseline"].startswith("none")
     # A tachometer angle gives the speed, and the order spectrum.

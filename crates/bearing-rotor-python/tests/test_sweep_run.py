@@ -120,8 +120,9 @@ def test_failed_cases_are_recorded_and_the_others_complete(cluster, tmp_path):
     good = m[m["status"] == "done"]
     assert list(good["load.Fy"]) == [0.0, 0.0] and list(good["shaft.speed"]) == [20.0, 40.0]
     assert sorted(os.listdir(folder / "cases")) == [f"{c}.parquet" for c in good["case_id"]]
-    # The failed rows carry every value and the labels all the same.
-    assert (refused["rotor.mass"] == 3.0).all() and set(refused["defect"]) == {"outer"}
+    # The failed rows carry every value and the labels all the same (the
+    # base sets no defect, and a sweep's base is defect-free by default).
+    assert (refused["rotor.mass"] == 3.0).all() and set(refused["defect"]) == {"none"}
     assert {c for c, _ in summary.failures} == set(m.loc[m["status"] == "failed", "case_id"])
     # Rerunning runs the failed cases again, and only them.
     again = sweep.run(FAILING, folder, scheduler=cluster, progress=False)
