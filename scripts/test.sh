@@ -9,6 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-build-env.sh
 bash scripts/setup-test-env.sh
+# The FMUs for the fmpy tests (cargo's FMU tests would pack them too).
 cargo run --release -p fmu-pack
 # The wheel, linked like the FMUs for glibc 2.17 (maturin finds zig as the
 # venv's ziglang, so the venv comes first on PATH). Old wheels are removed

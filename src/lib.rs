@@ -8,20 +8,14 @@
 //! The code flows one way:
 //! [`model`] (pure physics) → [`solver`] (time integration) → [`sim`] (the
 //! safe simulation instance, [`Simulation`]). Everything that drives a
-//! simulation sits on top of this crate: its FMI 2.0 shared library
-//! (`bearing-rotor-fmu`, which exports the [`fmi_model`] implementation),
-//! scenario and result files (`bearing-rotor-scenario`), the envelope
+//! simulation sits on top of this crate, which links no FFI: its FMI
+//! shared library (`bearing-rotor-fmu`, where the simulation meets the FMI
+//! layer), scenario and result files (`bearing-rotor-scenario`), the envelope
 //! diagnosis (`bearing-rotor-diagnosis`) and the command line
 //! (`bearing-rotor-cli`). The variables are defined once, in
 //! `modelDescription/variables.json`; [`variables`] and [`generated`] come
 //! from it.
 
-// Until the FMU's tests leave this package, its tests use `unsafe` (they
-// dlopen the packed library), so the workspace's `unsafe_code = "forbid"`
-// is set on the library alone.
-#![forbid(unsafe_code)]
-
-pub mod fmi_model;
 pub mod generated;
 pub mod model;
 pub mod sim;

@@ -1,9 +1,9 @@
 //! The byte format of saved simulation states: the self-checking envelope
-//! of [`fmi2_export::snapshot`] (magic, layout version, GUID, body,
-//! checksum), shared with the FMI layer, and the layout version of this
+//! of [`fmu_model_types::snapshot`] (magic, layout version, GUID, body,
+//! checksum), shared with the FMI layer of the FMU, and the layout version of this
 //! model's bodies.
 
-pub use fmi2_export::snapshot::*;
+pub use fmu_model_types::snapshot::*;
 
 /// The layout version of the bodies this crate writes (a serialized
 /// [`crate::Simulation`] and the BearingRotor FMU state); raise it whenever

@@ -5,7 +5,7 @@
 //! [`VARIABLES`] come from that file; this module adds the types and the
 //! look-ups that every front end (CLI, FMI boundary, docs) shares.
 
-fmi2_export::variable_table!();
+fmu_model_types::variable_table!();
 
 /// The variable of state k (`model::state`).
 pub fn of_state(k: usize) -> &'static Variable {
@@ -75,7 +75,7 @@ mod tests {
         assert!(!VALUE_REFERENCE_INDEX.is_empty());
         let largest = VARIABLES.iter().map(|v| v.value_reference).max().unwrap();
         for vr in 0..=largest + 2 {
-            let scanned = fmi2_export::variables::by_value_reference(VARIABLES, vr);
+            let scanned = fmu_model_types::variables::by_value_reference(VARIABLES, vr);
             assert_eq!(
                 by_value_reference(vr).map(|v| v.name),
                 scanned.map(|v| v.name),

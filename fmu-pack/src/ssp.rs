@@ -18,7 +18,7 @@ use std::path::Path;
 
 use bearing_rotor::variables::names as bearing;
 use drivetrain::variables::names as drive;
-use fmi2_export::variables::{Causality, ValueType, Variable};
+use fmu_model_types::variables::{Causality, ValueType, Variable};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
 

@@ -80,7 +80,7 @@ def bits(values):
 @pytest.fixture
 def failing_scenario():
     """A load no bearing survives from t = 4 ms: the state overflows within
-    the step, the integration fails at the 5 ms breakpoint (tests/fmu_calls.rs
+    the step, the integration fails at the 5 ms breakpoint (crates/bearing-rotor-fmu/tests/fmu_calls.rs
     provokes the FMU's failure the same way)."""
     return {
         "parameters": {"unbalance.mass": 0.0},

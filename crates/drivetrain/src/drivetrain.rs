@@ -75,6 +75,17 @@ impl Drivetrain {
         Ok(())
     }
 
+    /// Puts the clock where a saved state had it: both times finite, `time`
+    /// not before `start_time`.
+    pub fn restore_clock(&mut self, start_time: f64, time: f64) -> Result<(), String> {
+        if !(start_time.is_finite() && time.is_finite() && time >= start_time) {
+            return Err(format!("start time {start_time}, time {time}"));
+        }
+        self.start_time = start_time;
+        self.time = time;
+        Ok(())
+    }
+
     /// Advances the time by `h`; the outputs follow in closed form.
     pub fn do_step(&mut self, h: f64) -> Result<(), String> {
         if !(h.is_finite() && h > 0.0) {

@@ -7,12 +7,11 @@
 //!
 //! The code flows one way, as in bearing-rotor: [`profile`] and [`mesh`]
 //! (pure, closed-form physics) → [`drivetrain`] (the model with its
-//! parameters, set and read by value reference) → [`fmi`] (the model as an
-//! `fmi2_export::Fmi2Model`, and the exported symbols). The variables are
-//! defined once, in `modelDescription/variables.json`.
+//! parameters, set and read by value reference); the crate
+//! `drivetrain-fmu` makes it an FMU, so this one links no FMI code. The
+//! variables are defined once, in `modelDescription/variables.json`.
 
 pub mod drivetrain;
-pub mod fmi;
 pub mod generated;
 pub mod mesh;
 pub mod profile;

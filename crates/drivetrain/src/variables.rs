@@ -3,4 +3,4 @@
 //! value-reference constants such as [`SHAFT_SPEED`] and the table
 //! [`VARIABLES`].
 
-fmi2_export::variable_table!();
+fmu_model_types::variable_table!();

@@ -44,6 +44,8 @@ macro_rules! export_fmi2 {
             visible: $crate::types::fmi2Boolean,
             loggingOn: $crate::types::fmi2Boolean,
         ) -> $crate::types::fmi2Component {
+            // SAFETY: the generic function has this function's contract (its
+            // `# Safety` section), which the caller keeps.
             unsafe {
                 $crate::exports::fmi2Instantiate::<$model>(
                     instanceName,
@@ -64,6 +66,8 @@ macro_rules! export_fmi2 {
         #[no_mangle]
         #[allow(non_snake_case)]
         pub unsafe extern "C" fn fmi2FreeInstance(c: $crate::types::fmi2Component) {
+            // SAFETY: the generic function has this function's contract (its
+            // `# Safety` section), which the caller keeps.
             unsafe { $crate::exports::fmi2FreeInstance::<$model>(c) }
         }
 
@@ -80,6 +84,8 @@ macro_rules! export_fmi2 {
             nCategories: usize,
             categories: *const $crate::types::fmi2String,
         ) -> $crate::types::fmi2Status {
+            // SAFETY: the generic function has this function's contract (its
+            // `# Safety` section), which the caller keeps.
             unsafe {
                 $crate::exports::fmi2SetDebugLogging::<$model>(c, loggingOn, nCategories, categories)
             }
@@ -99,6 +105,8 @@ macro_rules! export_fmi2 {
             stopTimeDefined: $crate::types::fmi2Boolean,
             stopTime: $crate::types::fmi2Real,
         ) -> $crate::types::fmi2Status {
+            // SAFETY: the generic function has this function's contract (its
+            // `# Safety` section), which the caller keeps.
             unsafe {
                 $crate::exports::fmi2SetupExperiment::<$model>(
                     c,
@@ -146,6 +154,8 @@ macro_rules! export_fmi2 {
             c: $crate::types::fmi2Component,
             FMUstate: *mut $crate::types::fmi2FMUstate,
         ) -> $crate::types::fmi2Status {
+            // SAFETY: the generic function has this function's contract (its
+            // `# Safety` section), which the caller keeps.
             unsafe { $crate::exports::fmi2GetFMUstate::<$model>(c, FMUstate) }
         }
 
@@ -159,6 +169,8 @@ macro_rules! export_fmi2 {
             c: $crate::types::fmi2Component,
             FMUstate: $crate::types::fmi2FMUstate,
         ) -> $crate::types::fmi2Status {
+            // SAFETY: the generic function has this function's contract (its
+            // `# Safety` section), which the caller keeps.
             unsafe { $crate::exports::fmi2SetFMUstate::<$model>(c, FMUstate) }
         }
 
@@ -172,6 +184,8 @@ macro_rules! export_fmi2 {
             c: $crate::types::fmi2Component,
             FMUstate: *mut $crate::types::fmi2FMUstate,
         ) -> $crate::types::fmi2Status {
+            // SAFETY: the generic function has this function's contract (its
+            // `# Safety` section), which the caller keeps.
             unsafe { $crate::exports::fmi2FreeFMUstate::<$model>(c, FMUstate) }
         }
 
@@ -186,6 +200,8 @@ macro_rules! export_fmi2 {
             FMUstate: $crate::types::fmi2FMUstate,
             size: *mut usize,
         ) -> $crate::types::fmi2Status {
+            // SAFETY: the generic function has this function's contract (its
+            // `# Safety` section), which the caller keeps.
             unsafe { $crate::exports::fmi2SerializedFMUstateSize::<$model>(c, FMUstate, size) }
         }
 
@@ -202,6 +218,8 @@ macro_rules! export_fmi2 {
             serializedState: *mut $crate::types::fmi2Byte,
             size: usize,
         ) -> $crate::types::fmi2Status {
+            // SAFETY: the generic function has this function's contract (its
+            // `# Safety` section), which the caller keeps.
             unsafe {
                 $crate::exports::fmi2SerializeFMUstate::<$model>(c, FMUstate, serializedState, size)
             }
@@ -220,6 +238,8 @@ macro_rules! export_fmi2 {
             size: usize,
             FMUstate: *mut $crate::types::fmi2FMUstate,
         ) -> $crate::types::fmi2Status {
+            // SAFETY: the generic function has this function's contract (its
+            // `# Safety` section), which the caller keeps.
             unsafe {
                 $crate::exports::fmi2DeSerializeFMUstate::<$model>(c, serializedState, size, FMUstate)
             }
@@ -240,6 +260,8 @@ macro_rules! export_fmi2 {
             dvKnown: *const $crate::types::fmi2Real,
             dvUnknown: *mut $crate::types::fmi2Real,
         ) -> $crate::types::fmi2Status {
+            // SAFETY: the generic function has this function's contract (its
+            // `# Safety` section), which the caller keeps.
             unsafe {
                 $crate::exports::fmi2GetDirectionalDerivative::<$model>(
                     c, vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown,
@@ -256,6 +278,8 @@ macro_rules! export_fmi2 {
             c: $crate::types::fmi2Component,
             fmi2eventInfo: *mut $crate::types::fmi2EventInfo,
         ) -> $crate::types::fmi2Status {
+            // SAFETY: the generic function has this function's contract (its
+            // `# Safety` section), which the caller keeps.
             unsafe { $crate::exports::fmi2NewDiscreteStates::<$model>(c, fmi2eventInfo) }
         }
 
@@ -270,6 +294,8 @@ macro_rules! export_fmi2 {
             enterEventMode: *mut $crate::types::fmi2Boolean,
             terminateSimulation: *mut $crate::types::fmi2Boolean,
         ) -> $crate::types::fmi2Status {
+            // SAFETY: the generic function has this function's contract (its
+            // `# Safety` section), which the caller keeps.
             unsafe {
                 $crate::exports::fmi2CompletedIntegratorStep::<$model>(
                     c,
@@ -289,6 +315,8 @@ macro_rules! export_fmi2 {
             c: $crate::types::fmi2Component,
             time: $crate::types::fmi2Real,
         ) -> $crate::types::fmi2Status {
+            // SAFETY: the generic function has this function's contract (its
+            // `# Safety` section), which the caller keeps.
             unsafe { $crate::exports::fmi2SetTime::<$model>(c, time) }
         }
 
@@ -302,6 +330,8 @@ macro_rules! export_fmi2 {
             x: *const $crate::types::fmi2Real,
             nx: usize,
         ) -> $crate::types::fmi2Status {
+            // SAFETY: the generic function has this function's contract (its
+            // `# Safety` section), which the caller keeps.
             unsafe { $crate::exports::fmi2SetContinuousStates::<$model>(c, x, nx) }
         }
 
@@ -326,6 +356,8 @@ macro_rules! export_fmi2 {
             order: *const $crate::types::fmi2Integer,
             value: *const $crate::types::fmi2Real,
         ) -> $crate::types::fmi2Status {
+            // SAFETY: the generic function has this function's contract (its
+            // `# Safety` section), which the caller keeps.
             unsafe { $crate::exports::fmi2SetRealInputDerivatives::<$model>(c, vr, nvr, order, value) }
         }
 
@@ -342,6 +374,8 @@ macro_rules! export_fmi2 {
             order: *const $crate::types::fmi2Integer,
             value: *mut $crate::types::fmi2Real,
         ) -> $crate::types::fmi2Status {
+            // SAFETY: the generic function has this function's contract (its
+            // `# Safety` section), which the caller keeps.
             unsafe { $crate::exports::fmi2GetRealOutputDerivatives::<$model>(c, vr, nvr, order, value) }
         }
 
@@ -357,6 +391,8 @@ macro_rules! export_fmi2 {
             communicationStepSize: $crate::types::fmi2Real,
             noSetFMUStatePriorToCurrentPoint: $crate::types::fmi2Boolean,
         ) -> $crate::types::fmi2Status {
+            // SAFETY: the generic function has this function's contract (its
+            // `# Safety` section), which the caller keeps.
             unsafe {
                 $crate::exports::fmi2DoStep::<$model>(
                     c,
@@ -381,6 +417,8 @@ macro_rules! export_fmi2 {
                 values: *mut $crate::types::fmi2Real,
                 n: usize,
             ) -> $crate::types::fmi2Status {
+                // SAFETY: the generic function has this function's contract (its
+                // `# Safety` section), which the caller keeps.
                 unsafe { $crate::exports::$name::<$model>(c, values, n) }
             }
         )*
@@ -396,6 +434,8 @@ macro_rules! export_fmi2 {
             #[no_mangle]
             #[allow(non_snake_case)]
             pub unsafe extern "C" fn $name(c: $crate::types::fmi2Component) -> $crate::types::fmi2Status {
+                // SAFETY: the generic function has this function's contract (its
+                // `# Safety` section), which the caller keeps.
                 unsafe { $crate::exports::$name::<$model>(c) }
             }
         )*
@@ -417,6 +457,8 @@ macro_rules! export_fmi2 {
                 nvr: usize,
                 value: *mut $c,
             ) -> $crate::types::fmi2Status {
+                // SAFETY: the generic function has this function's contract (its
+                // `# Safety` section), which the caller keeps.
                 unsafe { $crate::exports::get_values::<$model, $kind>(c, vr, nvr, value) }
             }
 
@@ -433,6 +475,8 @@ macro_rules! export_fmi2 {
                 nvr: usize,
                 value: *const $c,
             ) -> $crate::types::fmi2Status {
+                // SAFETY: the generic function has this function's contract (its
+                // `# Safety` section), which the caller keeps.
                 unsafe { $crate::exports::set_values::<$model, $kind>(c, vr, nvr, value) }
             }
         )*
@@ -452,6 +496,8 @@ macro_rules! export_fmi2 {
                 s: $crate::types::fmi2StatusKind,
                 value: *mut $c,
             ) -> $crate::types::fmi2Status {
+                // SAFETY: the generic function has this function's contract (its
+                // `# Safety` section), which the caller keeps.
                 unsafe { $crate::exports::$name::<$model>(c, s, value) }
             }
         )*

@@ -15,12 +15,13 @@
 //! * [`types`]: the C types (no bindgen);
 //! * [`state_machine`]: which call is allowed in which state;
 //! * [`variable_access`]: which variable may be set when;
-//! * [`logger`], [`log_category`]: messages to the master;
+//! * [`logger`]: messages to the master;
 //! * [`instance`]: the safe logic of one instance, generic over the model;
-//! * [`fmu_states`], [`snapshot`]: saved FMU states, their handles and
-//!   their self-checking byte format;
+//! * [`fmu_states`]: saved FMU states and their handles, in the
+//!   self-checking byte format of [`snapshot`];
 //! * [`values`]: the four value types, so that get/set exist once;
-//! * [`variables`]: the rows of a model's variable table.
+//! * [`variables`], [`log_category`], [`snapshot`]: re-exported from
+//!   `fmu-model-types`, which the model library uses without this crate.
 //!
 //! No panic crosses into C (every entry point runs under `catch_unwind`),
 //! and there is no global mutable state: everything lives in the instance,
@@ -38,17 +39,15 @@ pub mod c_args;
 pub mod call_result;
 pub mod fmi3;
 pub mod fmu_states;
+pub mod function_names;
 pub mod guard;
 pub mod instance;
-pub mod log_category;
 pub mod logger;
 pub mod model;
-pub mod snapshot;
 pub mod state_machine;
 pub mod types;
 pub mod values;
 pub mod variable_access;
-pub mod variables;
 
 /// The generic functions behind the exported symbols, grouped as in the
 /// standard.
@@ -70,7 +69,18 @@ pub mod exports {
 
 mod export_macro;
 
+
+pub use model::Fmi2Model;
+
+// The FFI-free vocabulary shared with the model library and the generator,
+// under the paths this crate's modules and its users name.
+pub use fmu_model_types::{log_category, snapshot, variable_table, variables};
+
 #[cfg(test)]
 mod test_model;
 
-pub use model::Fmi2Model;
+#[cfg(test)]
+mod signature_tests {
+    mod fmi2;
+    mod fmi3;
+}

@@ -2,7 +2,7 @@
 //! `fmi2FunctionTypes.h`, FMI 2.0 section 2.1.2), written out by hand so that
 //! the main build needs no bindgen. Enumerations are plain `c_uint` aliases
 //! with constants, as C passes them: a Rust `enum` would be undefined
-//! behaviour for a value outside its variants. `tests/fmi_signatures.rs`
+//! behaviour for a value outside its variants. the signature tests (`src/signature_tests/`)
 //! checks every exported function against the fmi-sys bindings.
 
 #![allow(non_camel_case_types, non_upper_case_globals)]

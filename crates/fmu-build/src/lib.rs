@@ -4,7 +4,7 @@
 //! (`modelDescription/variables.json`) and writes into `OUT_DIR`
 //!
 //! * `variables.rs`: value-reference constants and the `VARIABLES` table
-//!   (to `include!` where the `fmi2_export::variables` types are in scope);
+//!   (to `include!` where the `fmu_model_types::variables` types are in scope);
 //! * `modelDescription.xml` and `guid.rs` with its GUID (the FMU checks it in
 //!   `fmi2Instantiate`);
 //! * `modelDescription3.xml`, the FMI 3.0 model description of the same

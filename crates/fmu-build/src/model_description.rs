@@ -4,7 +4,7 @@
 
 use std::fmt::Write as _;
 
-use fmi2_export::log_category::LogCategory;
+use fmu_model_types::log_category::LogCategory;
 
 use crate::table::{Row, Table};
 use crate::Settings;

@@ -18,8 +18,10 @@
 
 use std::fmt::Write as _;
 
-use fmi2_export::log_category::LogCategory;
-use fmi2_export::variables::{fmi3_event_indicators_value_reference, FMI3_TIME_VALUE_REFERENCE};
+use fmu_model_types::log_category::LogCategory;
+use fmu_model_types::variables::{
+    fmi3_event_indicators_value_reference, FMI3_TIME_VALUE_REFERENCE,
+};
 
 use crate::model_description::xml_escape;
 use crate::table::{Row, Table};

@@ -2,13 +2,11 @@
 //! bindgen generates it from the standard's headers (fmi-sys). The checks
 //! are coercions in constants: a mismatch fails to compile this test.
 
-mod fmu_support;
-
-/// The FMU's exports, expanded here as in the `bearing-rotor-fmu` cdylib
-/// (which a Rust test cannot link).
+/// The exports of a model of this crate's tests, expanded by the macro
+/// every FMU crate invokes.
 mod fmu {
-    pub use fmi2_export::types;
-    fmi2_export::export_fmi2!(bearing_rotor::Simulation);
+    pub use crate::types;
+    crate::export_fmi2!(crate::test_model::Counter);
 }
 use fmi_sys::fmi2 as standard;
 
@@ -187,8 +185,8 @@ fn every_exported_function_is_checked() {
     checked.push("fmi2Instantiate");
     checked.push("fmi2NewDiscreteStates");
     checked.sort_unstable();
-    let mut standard = fmu_support::FMI2_CO_SIMULATION_FUNCTIONS.to_vec();
-    standard.extend(fmu_support::FMI2_MODEL_EXCHANGE_FUNCTIONS);
+    let mut standard = crate::function_names::FMI2_CO_SIMULATION_FUNCTIONS.to_vec();
+    standard.extend(crate::function_names::FMI2_MODEL_EXCHANGE_FUNCTIONS);
     standard.sort_unstable();
     assert_eq!(checked, standard);
 }

@@ -10,7 +10,7 @@ use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 
 /// The weight-dominant case of docs/design/MODEL.md, shortened to `stop_time` seconds.
 fn weight_outer(stop_time: f64) -> Scenario {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/weight_outer.json");
+    let path = bearing_rotor_test_support::scenario_file("weight_outer");
     let mut scenario = Scenario::load(&path).unwrap();
     scenario.stop_time = stop_time;
     scenario

@@ -2,6 +2,8 @@
 //! state continues bit for bit in the same instance, in another instance
 //! and in another process; corrupted, truncated and foreign blobs and
 //! handles are refused with a message.
+// These tests call the loaded library's C functions directly.
+#![allow(unsafe_code)]
 
 mod fmu_support;
 

@@ -247,7 +247,7 @@ fn outputs_do_not_depend_directly_on_inputs() {
 
 #[test]
 fn docs_variables_md_is_up_to_date() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/reference/VARIABLES.md");
+    let path = bearing_rotor_test_support::workspace_root().join("docs/reference/VARIABLES.md");
     let committed = std::fs::read_to_string(&path).unwrap_or_default();
     assert!(
         committed == VARIABLES_MARKDOWN,

@@ -2,6 +2,8 @@
 //! 4.2.1, `canInterpolateInputs="true"`): the speed and the load ramp
 //! linearly over each step from their values at the step's start; the
 //! speed derivative enters the unbalance force (α term).
+// These tests call the loaded library's C functions directly.
+#![allow(unsafe_code)]
 
 mod fmu_support;
 

@@ -25,7 +25,7 @@ fn output_references() -> Vec<ValueReference> {
 
 #[test]
 fn the_drivetrain_run_equals_the_stand_alone_fmu() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/runup_outer.json");
+    let path = bearing_rotor_test_support::scenario_file("runup_outer");
     let mut scenario = Scenario::load(&path).unwrap();
     scenario.stop_time = 0.6; // through the start of the ramp at 0.5 s
     for (name, value) in &mut scenario.parameters {

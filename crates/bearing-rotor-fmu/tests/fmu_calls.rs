@@ -1,5 +1,7 @@
 //! Wrong calls on the packed FMU come back as errors with a message in the
 //! master's log, never as crashes or NaN outputs.
+// These tests call the loaded library's C functions directly.
+#![allow(unsafe_code)]
 
 mod fmu_support;
 

@@ -3,12 +3,10 @@
 //! `fmi3`). The checks are coercions in constants: a mismatch fails to
 //! compile this test.
 
-mod fmu_support;
-
-/// The FMU's 3.0 exports, expanded here as in the `bearing-rotor-fmu`
-/// cdylib (which a Rust test cannot link).
+/// The FMI 3.0 exports of a model of this crate's tests, expanded by the
+/// macro every FMU crate invokes.
 mod fmu {
-    fmi2_export::export_fmi3!(bearing_rotor::Simulation);
+    crate::export_fmi3!(crate::test_model::Counter);
 }
 use fmi_sys::fmi3 as standard;
 
@@ -107,7 +105,7 @@ same_type! {
 fn every_function_of_the_standard_is_checked_once() {
     let mut checked = CHECKED.to_vec();
     checked.sort_unstable();
-    let mut standard = fmu_support::FMI3_FUNCTIONS.to_vec();
+    let mut standard = crate::function_names::FMI3_FUNCTIONS.to_vec();
     standard.sort_unstable();
     assert_eq!(checked, standard);
 }

@@ -1,6 +1,8 @@
 //! The library in a long-lived master process: instantiating and freeing
 //! does not leak (resident memory from /proc/self/statm), and unloading and
 //! reloading the library (dlclose, as fmpy does) gives the same results.
+// These tests call the loaded library's C functions directly.
+#![allow(unsafe_code)]
 
 mod fmu_support;
 

@@ -1,5 +1,5 @@
-//! The packed `target/fmu/Drivetrain.fmu` (written by `cargo run --release
-//! -p fmu-pack`) through the `fmi` crate's importer: it reproduces the
+//! The packed `target/fmu/Drivetrain.fmu` (packed by the first test that
+//! needs it, as `cargo run --release -p fmu-pack` does) through the `fmi` crate's importer: it reproduces the
 //! native model bit for bit, follows the closed-form ramp, refuses bad
 //! parameters with a logged message naming them, and its library needs
 //! glibc only and exports exactly the FMI functions.
@@ -14,14 +14,16 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiImport;
 
+/// The packed FMU, packed once per test binary by `fmu_pack::pack` (what
+/// `cargo run --release -p fmu-pack` runs), so the tests load what this
+/// source tree builds.
 fn packed_fmu() -> PathBuf {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../target/fmu/Drivetrain.fmu");
-    assert!(
-        path.is_file(),
-        "{} is missing: run `cargo run --release -p fmu-pack` first",
-        path.display()
-    );
-    path
+    static PACKED: OnceLock<Result<(), String>> = OnceLock::new();
+    if let Err(e) = PACKED.get_or_init(|| fmu_pack::pack::pack_all(false).map(|_| ())) {
+        panic!("packing the FMUs failed: {e}");
+    }
+    let root = fmu_pack::pack::workspace_root();
+    fmu_pack::pack::target_dir(&root).join("fmu/Drivetrain.fmu")
 }
 
 /// The FMU's log messages, collected from the `log` facade (fmi-sys passes
@@ -213,7 +215,7 @@ fn the_library_needs_glibc_only_and_exports_the_fmi_functions() {
 
 #[test]
 fn the_committed_variable_table_is_the_generated_one() {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("VARIABLES.md");
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../drivetrain/VARIABLES.md");
     let committed = std::fs::read_to_string(&path).unwrap_or_default();
     assert!(
         committed == drivetrain::generated::VARIABLES_MARKDOWN,

@@ -1,14 +1,18 @@
-//! The Drivetrain as an FMI model: [`Drivetrain`] behind the generic
+//! The Drivetrain as an FMI model: [`DrivetrainFmu`] behind the generic
 //! instance of `fmi2-export`, which checks the call sequence, types and
-//! causality and owns every `unsafe`. The exported symbols are defined by
-//! the crate `drivetrain-fmu` (`crates/drivetrain-fmu`).
+//! causality and owns every `unsafe`.
 
+use drivetrain::generated::{GUID, INSTANTIATION_TOKEN};
+use drivetrain::variables::{self as var, Causality, ValueType, Variable};
+use drivetrain::Drivetrain;
 use fmi2_export::snapshot::{Reader, SnapshotError, Writer};
 use fmi2_export::Fmi2Model;
 
-use crate::generated::{GUID, INSTANTIATION_TOKEN};
-use crate::variables::{self as var, Causality, ValueType, Variable};
-use crate::Drivetrain;
+/// The drivetrain as the FMI layer instantiates it: a type of this crate,
+/// so that the model crate needs no FMI layer (a trait of one crate is
+/// implemented for a type of another only in one of the two).
+#[derive(Debug, Clone)]
+pub struct DrivetrainFmu(pub Drivetrain);
 
 /// The layout version of the serialized state: the parameters in table
 /// order, then start time and time.
@@ -25,7 +29,7 @@ fn invalid(message: String) -> SnapshotError {
     SnapshotError::InvalidField(message)
 }
 
-impl Fmi2Model for Drivetrain {
+impl Fmi2Model for DrivetrainFmu {
     const GUID: &'static str = GUID;
     const INSTANTIATION_TOKEN: &'static str = INSTANTIATION_TOKEN;
     const VARIABLES: &'static [Variable] = var::VARIABLES;
@@ -33,56 +37,56 @@ impl Fmi2Model for Drivetrain {
     const STATE_MAGIC: &'static [u8; 8] = b"DTFMU2ST";
     const STATE_VERSION: u32 = STATE_VERSION;
 
-    fn instantiate() -> Drivetrain {
-        Drivetrain::new()
+    fn instantiate() -> DrivetrainFmu {
+        DrivetrainFmu(Drivetrain::new())
     }
 
     fn time(&self) -> f64 {
-        Drivetrain::time(self)
+        self.0.time()
     }
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
-        Drivetrain::initialize(self, start_time)
+        self.0.initialize(start_time)
     }
 
     fn do_step(&mut self, step_size: f64) -> Result<(), String> {
-        Drivetrain::do_step(self, step_size)
+        self.0.do_step(step_size)
     }
 
     // The drivetrain's getters match on the value reference without a table
     // lookup; its setters look the variable up again for its range, off the
     // step path.
     fn get_real(&self, v: &'static Variable) -> Result<f64, String> {
-        Drivetrain::get_real(self, v.value_reference)
+        self.0.get_real(v.value_reference)
     }
 
     fn set_real(&mut self, v: &'static Variable, value: f64) -> Result<(), String> {
-        Drivetrain::set_real(self, v.value_reference, value)
+        self.0.set_real(v.value_reference, value)
     }
 
     fn get_integer(&self, v: &'static Variable) -> Result<i32, String> {
-        Drivetrain::get_integer(self, v.value_reference)
+        self.0.get_integer(v.value_reference)
     }
 
     fn set_integer(&mut self, v: &'static Variable, value: i32) -> Result<(), String> {
-        Drivetrain::set_integer(self, v.value_reference, value)
+        self.0.set_integer(v.value_reference, value)
     }
 
     fn write_state(&self, w: &mut Writer) {
         for v in parameters() {
             let value = match v.value_type {
-                ValueType::Integer => self.get_integer(v.value_reference).map(f64::from),
-                _ => self.get_real(v.value_reference),
+                ValueType::Integer => self.0.get_integer(v.value_reference).map(f64::from),
+                _ => self.0.get_real(v.value_reference),
             };
             w.f64(value.expect("every parameter can be read"));
         }
-        w.f64(self.start_time());
-        w.f64(self.time());
+        w.f64(self.0.start_time());
+        w.f64(self.0.time());
     }
 
     /// Every parameter goes through its setter, so a state cannot hold
     /// what `fmi2SetReal` would refuse.
-    fn read_state(r: &mut Reader) -> Result<Drivetrain, SnapshotError> {
+    fn read_state(r: &mut Reader) -> Result<DrivetrainFmu, SnapshotError> {
         let mut d = Drivetrain::new();
         for v in parameters() {
             let value = r.f64()?;
@@ -99,12 +103,8 @@ impl Fmi2Model for Drivetrain {
         }
         let start_time = r.f64()?;
         let time = r.f64()?;
-        if !(start_time.is_finite() && time.is_finite() && time >= start_time) {
-            return Err(invalid(format!("start time {start_time}, time {time}")));
-        }
-        d.start_time = start_time;
-        d.time = time;
-        Ok(d)
+        d.restore_clock(start_time, time).map_err(invalid)?;
+        Ok(DrivetrainFmu(d))
     }
 }
 
@@ -122,9 +122,11 @@ mod tests {
             d.do_step(1.3e-3).unwrap();
         }
         let mut w = Writer::new();
-        d.write_state(&mut w);
+        DrivetrainFmu(d.clone()).write_state(&mut w);
         let body = w.into_bytes();
-        let back = Drivetrain::read_state(&mut Reader::new(&body)).unwrap();
+        let back = DrivetrainFmu::read_state(&mut Reader::new(&body))
+            .unwrap()
+            .0;
         assert_eq!(back, d);
         assert_eq!(back.get_real(var::MESH_FY), d.get_real(var::MESH_FY));
     }
@@ -143,7 +145,7 @@ mod tests {
         w.f64(0.0);
         w.f64(1.0);
         let body = w.into_bytes();
-        let e = Drivetrain::read_state(&mut Reader::new(&body)).unwrap_err();
+        let e = DrivetrainFmu::read_state(&mut Reader::new(&body)).unwrap_err();
         assert!(e.to_string().contains("motor.rampTime"), "{e}");
     }
 }

@@ -5,6 +5,8 @@
 //! fmi2Pending), every output read with fmi2OK is finite, and the process
 //! survives. Seeded and bounded in time, so a failure is reproducible from
 //! the seed in its message and CI stays short.
+// These tests call the loaded library's C functions directly.
+#![allow(unsafe_code)]
 
 mod fmu_support;
 

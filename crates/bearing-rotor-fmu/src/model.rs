@@ -1,22 +1,28 @@
-//! BearingRotor as an FMI model: [`Simulation`] behind the generic
-//! instance of `fmi2-export`. Every method hands the simulation's own
-//! error, which names the variable and the value, to the master's log.
+//! BearingRotor as an FMI model: [`BearingRotor`], the simulation behind
+//! the generic instance of `fmi2-export`. Every method hands the
+//! simulation's own error, which names the variable and the value, to the
+//! master's log.
 
+use bearing_rotor::generated::{GUID, INSTANTIATION_TOKEN};
+use bearing_rotor::model::{EVENT_INDICATOR_COUNT, STATE_COUNT};
+use bearing_rotor::snapshot::FORMAT_VERSION;
+use bearing_rotor::variables::{self as var, ValueReference, Variable};
+use bearing_rotor::{SimError, Simulation};
 use fmi2_export::snapshot::{Reader, SnapshotError, Writer};
 use fmi2_export::Fmi2Model;
 
-use crate::generated::{GUID, INSTANTIATION_TOKEN};
-use crate::model::{EVENT_INDICATOR_COUNT, STATE_COUNT};
-use crate::snapshot::FORMAT_VERSION;
-use crate::variables::{self as var, ValueReference, Variable};
-use crate::{SimError, Simulation};
+/// The simulation as the FMI layer instantiates it. A type of this crate
+/// (Rust implements a trait of one crate for a type of another only in
+/// one of the two), so that the model library needs no FMI layer.
+#[derive(Debug, Clone)]
+pub struct BearingRotor(pub Simulation);
 
 /// The simulation's own words.
 fn message(e: SimError) -> String {
     e.to_string()
 }
 
-impl Fmi2Model for Simulation {
+impl Fmi2Model for BearingRotor {
     const GUID: &'static str = GUID;
     const INSTANTIATION_TOKEN: &'static str = INSTANTIATION_TOKEN;
     const VARIABLES: &'static [Variable] = var::VARIABLES;
@@ -26,63 +32,68 @@ impl Fmi2Model for Simulation {
     // Inputs are ramped linearly over a step (canInterpolateInputs).
     const MAX_INPUT_DERIVATIVE_ORDER: i32 = 1;
 
-    fn instantiate() -> Simulation {
-        Simulation::new()
+    fn instantiate() -> BearingRotor {
+        BearingRotor(Simulation::new())
     }
 
     fn reset(&mut self) {
-        Simulation::reset(self);
+        self.0.reset();
     }
 
     fn time(&self) -> f64 {
-        Simulation::time(self)
+        self.0.time()
     }
 
     /// The tolerance of fmi2SetupExperiment is the `solver.tolerance`
     /// parameter.
     fn set_tolerance(&mut self, tolerance: f64) -> Result<(), String> {
-        self.set_real(var::SOLVER_TOLERANCE, tolerance)
+        self.0
+            .set_real(var::SOLVER_TOLERANCE, tolerance)
             .map_err(message)
     }
 
     /// Checks the parameters together and puts the system at rest.
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
-        Simulation::initialize(self, start_time).map_err(message)
+        self.0.initialize(start_time).map_err(message)
     }
 
     fn apply_parameters(&mut self) -> Result<(), String> {
-        Simulation::apply_parameters(self).map_err(message)
+        self.0.apply_parameters().map_err(message)
     }
 
     fn do_step(&mut self, step_size: f64) -> Result<(), String> {
-        Simulation::do_step(self, step_size).map_err(message)
+        self.0.do_step(step_size).map_err(message)
     }
 
     fn step_report(&self) -> Option<String> {
-        Some(format!("t = {}: {:?}", self.time(), self.solver_stats()))
+        Some(format!(
+            "t = {}: {:?}",
+            self.0.time(),
+            self.0.solver_stats()
+        ))
     }
 
     /// A bearing past the model's range (`crate::model::validity`).
     fn take_warning(&mut self) -> Option<String> {
-        self.take_overload().map(|overload| overload.to_string())
+        self.0.take_overload().map(|overload| overload.to_string())
     }
 
     // The layer has looked the variable up and checked its type: read and
     // write it directly instead of looking it up again by value reference.
     fn get_real(&self, v: &'static Variable) -> Result<f64, String> {
-        Ok(self.value(v))
+        Ok(self.0.value(v))
     }
 
     fn set_real(&mut self, v: &'static Variable, value: f64) -> Result<(), String> {
-        self.set_value(v, value).map_err(message)
+        self.0.set_value(v, value).map_err(message)
     }
 
     fn get_integer(&self, v: &'static Variable) -> Result<i32, String> {
-        Ok(self.value(v) as i32)
+        Ok(self.0.value(v) as i32)
     }
 
     fn set_integer(&mut self, v: &'static Variable, value: i32) -> Result<(), String> {
-        self.set_value(v, f64::from(value)).map_err(message)
+        self.0.set_value(v, f64::from(value)).map_err(message)
     }
 
     /// First derivatives of `shaft.speed`, `load.Fx` and `load.Fy` (the
@@ -92,7 +103,7 @@ impl Fmi2Model for Simulation {
         &mut self,
         derivatives: &[(ValueReference, i32, f64)],
     ) -> Result<(), String> {
-        let (mut speed_rate, mut force_rate) = self.input_rates();
+        let (mut speed_rate, mut force_rate) = self.0.input_rates();
         for &(vr, _order, value) in derivatives {
             match vr {
                 var::SHAFT_SPEED => speed_rate = value,
@@ -101,8 +112,8 @@ impl Fmi2Model for Simulation {
                 _ => unreachable!("the inputs are shaft.speed, load.Fx and load.Fy"),
             }
         }
-        self.set_speed_rate(speed_rate).map_err(message)?;
-        self.set_force_rate(force_rate).map_err(message)
+        self.0.set_speed_rate(speed_rate).map_err(message)?;
+        self.0.set_force_rate(force_rate).map_err(message)
     }
 
     // Model Exchange (FMI 2.0 section 3): the 18 states of model::state,
@@ -112,30 +123,30 @@ impl Fmi2Model for Simulation {
     const EVENT_INDICATORS: usize = EVENT_INDICATOR_COUNT;
 
     fn set_time(&mut self, time: f64) -> Result<(), String> {
-        Simulation::set_time(self, time).map_err(message)
+        self.0.set_time(time).map_err(message)
     }
 
     fn get_continuous_states(&self, x: &mut [f64]) -> Result<(), String> {
-        x.copy_from_slice(self.state().as_slice());
+        x.copy_from_slice(self.0.state().as_slice());
         Ok(())
     }
 
     fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
-        Simulation::set_continuous_states(self, x).map_err(message)
+        self.0.set_continuous_states(x).map_err(message)
     }
 
     fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
-        dx.copy_from_slice(self.state_derivatives().map_err(message)?.as_slice());
+        dx.copy_from_slice(self.0.state_derivatives().map_err(message)?.as_slice());
         Ok(())
     }
 
     fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), String> {
-        z.copy_from_slice(&self.event_indicators().map_err(message)?);
+        z.copy_from_slice(&self.0.event_indicators().map_err(message)?);
         Ok(())
     }
 
     fn get_nominals(&mut self, nominals: &mut [f64]) -> Result<(), String> {
-        nominals.copy_from_slice(self.state_nominals().map_err(message)?.as_slice());
+        nominals.copy_from_slice(self.0.state_nominals().map_err(message)?.as_slice());
         Ok(())
     }
 
@@ -146,15 +157,17 @@ impl Fmi2Model for Simulation {
         seed: &[f64],
         result: &mut [f64],
     ) -> Result<(), String> {
-        Simulation::directional_derivative(self, unknowns, knowns, seed, result).map_err(message)
+        self.0
+            .directional_derivative(unknowns, knowns, seed, result)
+            .map_err(message)
     }
 
     fn write_state(&self, w: &mut Writer) {
-        self.write_body(w);
+        self.0.write_body(w);
     }
 
-    fn read_state(r: &mut Reader) -> Result<Simulation, SnapshotError> {
-        Simulation::read_body(r)
+    fn read_state(r: &mut Reader) -> Result<BearingRotor, SnapshotError> {
+        Simulation::read_body(r).map(BearingRotor)
     }
 }
 
@@ -192,17 +205,17 @@ mod tests {
         let mut simulation = Simulation::new();
         simulation.initialize(0.25).unwrap();
         assert_eq!(
-            SavedInstance::<Simulation>::from_bytes(&simulation.to_bytes(GUID)).unwrap_err(),
+            SavedInstance::<BearingRotor>::from_bytes(&simulation.to_bytes(GUID)).unwrap_err(),
             SnapshotError::WrongMagic
         );
     }
 
     #[test]
     fn unknown_and_mistyped_references_are_named() {
-        assert!(lookup_typed::<Simulation>(9999, ValueType::Real)
+        assert!(lookup_typed::<BearingRotor>(9999, ValueType::Real)
             .unwrap_err()
             .contains("9999"));
-        let e = lookup_typed::<Simulation>(var::BEARING_BALL_COUNT, ValueType::Real).unwrap_err();
+        let e = lookup_typed::<BearingRotor>(var::BEARING_BALL_COUNT, ValueType::Real).unwrap_err();
         assert!(
             e.contains("bearing.ballCount") && e.contains("Integer"),
             "{e}"

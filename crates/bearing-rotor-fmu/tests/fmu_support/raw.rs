@@ -3,6 +3,8 @@
 //! `fmi` crate's safe API does not offer or checks itself (input
 //! derivatives, FMU-state handles, bad pointers).
 #![allow(dead_code, non_camel_case_types)]
+// The raw C functions of the loaded library.
+#![allow(unsafe_code)]
 
 use std::ffi::CString;
 

@@ -3,6 +3,8 @@
 //! every argument (NULL arrays, nx and ni, non-finite states), and that the
 //! derivatives, event indicators and directional derivatives are those of
 //! the library's model.
+// These tests call the loaded library's C functions directly.
+#![allow(unsafe_code)]
 
 mod fmu_support;
 
