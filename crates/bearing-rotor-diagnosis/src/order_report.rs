@@ -14,7 +14,7 @@ use crate::report::{line_excess_words, write_lines_and_decision};
 use crate::{BandChoice, OrderAnalysis};
 
 /// The tachometer column order tracking reads from a result file.
-pub const ANGLE_COLUMN: &str = "shaft.angle";
+pub const ANGLE_COLUMN: &str = bearing_rotor::variables::names::SHAFT_ANGLE;
 
 fn line_json(l: &LabelledLine) -> Value {
     match l.combination {

@@ -8,7 +8,7 @@ use std::borrow::Cow;
 use std::f64::consts::TAU;
 
 use bearing_rotor::model::{BearingGeometry, FaultFrequencies, RollingKinematics};
-use bearing_rotor::variables::{self, Causality};
+use bearing_rotor::variables::{self, names, Causality};
 use bearing_rotor_scenario::Scenario;
 
 use thiserror::Error;
@@ -24,12 +24,12 @@ use crate::{
 /// The defect depth parameters, set to 0 for the baseline: both races and
 /// the ball of each bearing.
 pub const DEFECT_DEPTHS: [&str; 6] = [
-    "bearing1.outer.depth",
-    "bearing1.inner.depth",
-    "bearing2.outer.depth",
-    "bearing2.inner.depth",
-    "bearing1.ball.depth",
-    "bearing2.ball.depth",
+    names::BEARING1_OUTER_DEPTH,
+    names::BEARING1_INNER_DEPTH,
+    names::BEARING2_OUTER_DEPTH,
+    names::BEARING2_INNER_DEPTH,
+    names::BEARING1_BALL_DEPTH,
+    names::BEARING2_BALL_DEPTH,
 ];
 
 /// The bearing geometry a scenario sets (both bearings share it,
@@ -41,11 +41,11 @@ pub fn scenario_geometry(scenario: &Scenario) -> Result<BearingGeometry, String>
             .ok_or_else(|| format!("the variable table has no start value for {name}"))
     };
     Ok(BearingGeometry {
-        pitch_diameter_m: value("bearing.pitchDiameter")?,
-        ball_diameter_m: value("bearing.ballDiameter")?,
-        ball_count: value("bearing.ballCount")? as usize,
-        contact_stiffness: value("bearing.contactStiffness")?,
-        clearance_m: value("bearing.clearance")?,
+        pitch_diameter_m: value(names::BEARING_PITCH_DIAMETER)?,
+        ball_diameter_m: value(names::BEARING_BALL_DIAMETER)?,
+        ball_count: value(names::BEARING_BALL_COUNT)? as usize,
+        contact_stiffness: value(names::BEARING_CONTACT_STIFFNESS)?,
+        clearance_m: value(names::BEARING_CLEARANCE)?,
     })
 }
 
@@ -58,13 +58,13 @@ pub fn scenario_frequencies(scenario: &Scenario) -> Result<FaultFrequencies, Str
             .ok_or_else(|| format!("the variable table has no start value for {name}"))
     };
     let kinematics = RollingKinematics {
-        cage_lag: value("bearing.cageLag")?,
-        contact_angle_rad: value("bearing.contactAngle")?,
+        cage_lag: value(names::BEARING_CAGE_LAG)?,
+        contact_angle_rad: value(names::BEARING_CONTACT_ANGLE)?,
     };
     Ok(FaultFrequencies::with_kinematics(
         &scenario_geometry(scenario)?,
         &kinematics,
-        value("shaft.speed")?,
+        value(names::SHAFT_SPEED)?,
     ))
 }
 
@@ -129,11 +129,11 @@ pub fn simulate_baseline(
 /// The masses and dampings whose decay times bound the start-up transient:
 /// the rotor and the two pedestals and resonators.
 const DECAYING_PARTS: [(&str, &str); 5] = [
-    ("rotor.mass", "rotor.damping"),
-    ("pedestal1.mass", "pedestal1.damping"),
-    ("pedestal2.mass", "pedestal2.damping"),
-    ("resonator1.mass", "resonator1.damping"),
-    ("resonator2.mass", "resonator2.damping"),
+    (names::ROTOR_MASS, names::ROTOR_DAMPING),
+    (names::PEDESTAL1_MASS, names::PEDESTAL1_DAMPING),
+    (names::PEDESTAL2_MASS, names::PEDESTAL2_DAMPING),
+    (names::RESONATOR1_MASS, names::RESONATOR1_DAMPING),
+    (names::RESONATOR2_MASS, names::RESONATOR2_DAMPING),
 ];
 
 /// The slowest decay time of `scenario`'s parts [s]: 2m/c of a mass m on
@@ -354,13 +354,15 @@ pub fn check_record_matches(
             stop_time_s: scenario.stop_time,
         });
     }
-    let constant_speed = scenario
-        .inputs
-        .as_ref()
-        .is_none_or(|table| !table.columns.iter().any(|(name, _)| name == "shaft.speed"));
+    let constant_speed = scenario.inputs.as_ref().is_none_or(|table| {
+        !table
+            .columns
+            .iter()
+            .any(|(name, _)| name == names::SHAFT_SPEED)
+    });
     if let (Some(speed), Some(scenario_rad_s), true) = (
         &measurement.speed,
-        scenario.value_of("shaft.speed"),
+        scenario.value_of(names::SHAFT_SPEED),
         constant_speed,
     ) {
         let record_rad_s = speed.mean_rad_s(record.sample_rate_hz);

@@ -69,7 +69,6 @@ pub mod exports {
 
 mod export_macro;
 
-
 pub use model::Fmi2Model;
 
 // The FFI-free vocabulary shared with the model library and the generator,

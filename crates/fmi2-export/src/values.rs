@@ -11,23 +11,81 @@ use crate::model::Fmi2Model;
 use crate::types::{fmi2Boolean, fmi2False, fmi2Integer, fmi2Real, fmi2String, fmi2True};
 use crate::variables::{ValueType, Variable};
 
-/// One FMI value type.
+/// A value of the model's own type, read and written through the
+/// [`Fmi2Model`] method of its FMI 2.0 type (the FMI 3.0 types reuse
+/// them, see `fmi3::values`).
+pub trait ModelValue: Sized {
+    const TYPE: ValueType;
+    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<Self, String>;
+    fn write<M: Fmi2Model>(model: &mut M, v: &'static Variable, value: Self) -> Result<(), String>;
+}
+
+impl ModelValue for f64 {
+    const TYPE: ValueType = ValueType::Real;
+    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<f64, String> {
+        model.get_real(v)
+    }
+    fn write<M: Fmi2Model>(model: &mut M, v: &'static Variable, value: f64) -> Result<(), String> {
+        model.set_real(v, value)
+    }
+}
+
+impl ModelValue for i32 {
+    const TYPE: ValueType = ValueType::Integer;
+    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<i32, String> {
+        model.get_integer(v)
+    }
+    fn write<M: Fmi2Model>(model: &mut M, v: &'static Variable, value: i32) -> Result<(), String> {
+        model.set_integer(v, value)
+    }
+}
+
+impl ModelValue for bool {
+    const TYPE: ValueType = ValueType::Boolean;
+    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<bool, String> {
+        model.get_boolean(v)
+    }
+    fn write<M: Fmi2Model>(model: &mut M, v: &'static Variable, value: bool) -> Result<(), String> {
+        model.set_boolean(v, value)
+    }
+}
+
+impl ModelValue for String {
+    const TYPE: ValueType = ValueType::String;
+    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<String, String> {
+        model.get_string(v)
+    }
+    fn write<M: Fmi2Model>(
+        model: &mut M,
+        v: &'static Variable,
+        value: String,
+    ) -> Result<(), String> {
+        model.set_string(v, &value)
+    }
+}
+
+/// One FMI value type: the C element type and the conversions between it
+/// and the model's type.
 pub trait ValueKind {
     /// The element type of the C arrays.
     type C: Copy;
     /// The type the model reads and writes.
-    type Value;
-    const TYPE: ValueType;
+    type Value: ModelValue;
+    const TYPE: ValueType = <Self::Value as ModelValue>::TYPE;
     /// The names of the getter and setter, for the log.
     const GET: &'static str;
     const SET: &'static str;
 
-    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<Self::Value, String>;
+    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<Self::Value, String> {
+        Self::Value::read(model, v)
+    }
     fn write<M: Fmi2Model>(
         model: &mut M,
         v: &'static Variable,
         value: Self::Value,
-    ) -> Result<(), String>;
+    ) -> Result<(), String> {
+        Self::Value::write(model, v, value)
+    }
 
     /// The C value of a model value; strings are kept alive in `strings`
     /// (the instance's buffer) and handed out as pointers into it.
@@ -40,6 +98,26 @@ pub trait ValueKind {
     unsafe fn from_c(value: Self::C) -> Result<Self::Value, String>;
 }
 
+/// A string handed to the master (both versions' strings are C strings):
+/// kept alive in `strings`, the instance's buffer, until the next call.
+pub fn string_to_c(value: String, strings: &mut Vec<CString>) -> Result<*const c_char, String> {
+    let c = CString::new(value).map_err(|_| "a string value holds a NUL byte".to_string())?;
+    // The pointer stays valid while the CString lives in the buffer:
+    // moving the CString into the vector does not move its bytes.
+    let pointer: *const c_char = c.as_ptr();
+    strings.push(c);
+    Ok(pointer)
+}
+
+/// A string the master passed.
+///
+/// # Safety
+/// `value` is NULL or points to a NUL-terminated string.
+pub unsafe fn string_from_c(value: *const c_char) -> Result<String, String> {
+    // SAFETY: NULL or NUL-terminated, by the caller's guarantee.
+    unsafe { optional_string(value) }.ok_or_else(|| "a string value is NULL".to_string())
+}
+
 pub struct Real;
 pub struct Integer;
 pub struct Boolean;
@@ -48,16 +126,9 @@ pub struct Str;
 impl ValueKind for Real {
     type C = fmi2Real;
     type Value = f64;
-    const TYPE: ValueType = ValueType::Real;
     const GET: &'static str = "fmi2GetReal";
     const SET: &'static str = "fmi2SetReal";
 
-    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<f64, String> {
-        model.get_real(v)
-    }
-    fn write<M: Fmi2Model>(model: &mut M, v: &'static Variable, value: f64) -> Result<(), String> {
-        model.set_real(v, value)
-    }
     fn to_c(value: f64, _: &mut Vec<CString>) -> Result<fmi2Real, String> {
         Ok(value)
     }
@@ -69,16 +140,9 @@ impl ValueKind for Real {
 impl ValueKind for Integer {
     type C = fmi2Integer;
     type Value = i32;
-    const TYPE: ValueType = ValueType::Integer;
     const GET: &'static str = "fmi2GetInteger";
     const SET: &'static str = "fmi2SetInteger";
 
-    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<i32, String> {
-        model.get_integer(v)
-    }
-    fn write<M: Fmi2Model>(model: &mut M, v: &'static Variable, value: i32) -> Result<(), String> {
-        model.set_integer(v, value)
-    }
     fn to_c(value: i32, _: &mut Vec<CString>) -> Result<fmi2Integer, String> {
         Ok(value)
     }
@@ -90,16 +154,9 @@ impl ValueKind for Integer {
 impl ValueKind for Boolean {
     type C = fmi2Boolean;
     type Value = bool;
-    const TYPE: ValueType = ValueType::Boolean;
     const GET: &'static str = "fmi2GetBoolean";
     const SET: &'static str = "fmi2SetBoolean";
 
-    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<bool, String> {
-        model.get_boolean(v)
-    }
-    fn write<M: Fmi2Model>(model: &mut M, v: &'static Variable, value: bool) -> Result<(), String> {
-        model.set_boolean(v, value)
-    }
     fn to_c(value: bool, _: &mut Vec<CString>) -> Result<fmi2Boolean, String> {
         Ok(if value { fmi2True } else { fmi2False })
     }
@@ -112,30 +169,14 @@ impl ValueKind for Boolean {
 impl ValueKind for Str {
     type C = fmi2String;
     type Value = String;
-    const TYPE: ValueType = ValueType::String;
     const GET: &'static str = "fmi2GetString";
     const SET: &'static str = "fmi2SetString";
 
-    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<String, String> {
-        model.get_string(v)
-    }
-    fn write<M: Fmi2Model>(
-        model: &mut M,
-        v: &'static Variable,
-        value: String,
-    ) -> Result<(), String> {
-        model.set_string(v, &value)
-    }
     fn to_c(value: String, strings: &mut Vec<CString>) -> Result<fmi2String, String> {
-        let c = CString::new(value).map_err(|_| "a string value holds a NUL byte".to_string())?;
-        // The pointer stays valid while the CString lives in the buffer:
-        // moving the CString into the vector does not move its bytes.
-        let pointer: *const c_char = c.as_ptr();
-        strings.push(c);
-        Ok(pointer)
+        string_to_c(value, strings)
     }
     unsafe fn from_c(value: fmi2String) -> Result<String, String> {
-        // SAFETY: NULL or NUL-terminated, by the caller's guarantee.
-        unsafe { optional_string(value) }.ok_or_else(|| "a string value is NULL".to_string())
+        // SAFETY: the caller's guarantee is the callee's.
+        unsafe { string_from_c(value) }
     }
 }

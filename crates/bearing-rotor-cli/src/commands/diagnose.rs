@@ -35,11 +35,13 @@ use bearing_rotor_diagnosis::{
 };
 use bearing_rotor_scenario::Scenario;
 
-use super::record_files::{flag, read_record, RecordFile, RecordOptions, ShaftColumn};
+use super::record_files::{
+    flag, read_record, RecordFile, RecordFileError, RecordOptions, ShaftColumn,
+};
 use crate::plot;
 use crate::Failure;
 
-/// Envelope diagnosis of one signal: the defect (outer / inner / none) and
+/// Envelope diagnosis of one signal: the defect (outer / inner / ball / none) and
 /// the load (stationary / rotating).
 ///
 /// With a scenario: a simulated record, compared with the same scenario
@@ -288,8 +290,8 @@ fn read(
         constant_speed,
     };
     read_record(path, &options).map_err(|e| match e {
-        Ok(input) => input_failure(&input, args),
-        Err(message) => Failure::Runtime(message),
+        RecordFileError::Input(input) => input_failure(&input, args),
+        other => Failure::Runtime(other.to_string()),
     })
 }
 

@@ -3,10 +3,11 @@
 //! CSV or Parquet, fmpy's CSV), a measurement's CSV or Parquet with or
 //! without a time column, or a MATLAB `.mat` file.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
-use bearing_rotor_diagnosis::{Field, InputError, Measurement, Record, Speed};
+use bearing_rotor_diagnosis::{Field, InputError, Measurement, Record, RecordError, Speed};
 use bearing_rotor_scenario::results::signal_file::{read_signal, SignalRequest, TimeBase};
+use bearing_rotor_scenario::results::ReadError;
 
 /// A column read with the signal, and what it holds.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -37,14 +38,30 @@ pub struct RecordFile {
     pub scenario_json: Option<String>,
 }
 
+/// Why a record file was not read.
+#[derive(Debug, thiserror::Error)]
+pub enum RecordFileError {
+    /// The file, or the columns asked for.
+    #[error(transparent)]
+    Read(#[from] ReadError),
+    /// The samples of the signal column cannot be analysed.
+    #[error("{}: column '{column}': {error}", path.display())]
+    Samples {
+        path: PathBuf,
+        column: String,
+        error: RecordError,
+    },
+    /// A speed or angle column that does not fit the record, refused by
+    /// [`Measurement::new`]: the caller names the option it came from.
+    #[error(transparent)]
+    Input(InputError),
+}
+
 /// Reads the signal (and the shaft column) of `path` once, checked.
-/// A speed or angle column that does not fit is refused by
-/// [`Measurement::new`]: the caller names it (`Err(Ok(..))`); anything
-/// else is a message (`Err(Err(..))`).
 pub fn read_record(
     path: &Path,
     options: &RecordOptions<'_>,
-) -> Result<RecordFile, Result<InputError, String>> {
+) -> Result<RecordFile, RecordFileError> {
     let (companion, optional) = match options.shaft {
         Some(ShaftColumn::Speed(name)) => (Some(name), false),
         Some(ShaftColumn::Angle { name, required }) => (Some(name), !required),
@@ -59,14 +76,11 @@ pub fn read_record(
             companion,
             companion_optional: optional,
         },
-    )
-    .map_err(Err)?;
-    let in_file = |e: bearing_rotor_diagnosis::RecordError| {
-        Err(format!(
-            "{}: column '{}': {e}",
-            path.display(),
-            options.signal
-        ))
+    )?;
+    let in_file = |error: RecordError| RecordFileError::Samples {
+        path: path.to_path_buf(),
+        column: options.signal.to_string(),
+        error,
     };
     let record = match &read.time_base {
         TimeBase::Column { time, quantum } => {
@@ -80,7 +94,8 @@ pub fn read_record(
         (_, _, Some(w)) => Some(Speed::Constant(w)),
         _ => None,
     };
-    let measurement = Measurement::new(record, options.unit, speed).map_err(Ok)?;
+    let measurement =
+        Measurement::new(record, options.unit, speed).map_err(RecordFileError::Input)?;
     Ok(RecordFile {
         measurement,
         scenario_json: read.scenario_json,

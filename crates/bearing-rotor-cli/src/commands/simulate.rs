@@ -35,7 +35,9 @@ pub struct Args {
 
 fn result_file(text: &str) -> Result<PathBuf, String> {
     let path = PathBuf::from(text);
-    Format::of(&path).map(|_| path)
+    Format::of(&path)
+        .map(|_| path)
+        .map_err(|e| e.problem.to_string())
 }
 
 /// Simulates and writes the result file.
@@ -71,7 +73,7 @@ fn create_sink(
     outputs: &[&'static Variable],
     scenario_json: &str,
 ) -> Result<Box<dyn ResultSink>, String> {
-    let format = Format::of(path.with_extension("").as_path())?;
+    let format = Format::of(path.with_extension("").as_path()).map_err(|e| e.to_string())?;
     let file = File::create(path).map_err(|e| format!("cannot create {}: {e}", path.display()))?;
     let out = BufWriter::with_capacity(1 << 20, file);
     let names: Vec<&str> = outputs.iter().map(|v| v.name).collect();

@@ -9,7 +9,7 @@
 
 use std::io::BufRead;
 
-use super::ResultColumns;
+use super::{Problem, ReadError, ResultColumns};
 
 /// Splits a CSV line into fields, removing surrounding double quotes
 /// (and un-doubling `""` inside them) and surrounding spaces.
@@ -51,7 +51,7 @@ fn significant_digits(text: &str) -> usize {
 /// The time column is the one named `time`, or else the first column.
 ///
 /// Errors say what to fix: a missing column lists the columns the file has.
-pub fn read_columns(reader: impl BufRead, wanted: &[&str]) -> Result<ResultColumns, String> {
+pub fn read_columns(reader: impl BufRead, wanted: &[&str]) -> Result<ResultColumns, Problem> {
     read_columns_timed(reader, None, wanted)
 }
 
@@ -61,13 +61,13 @@ pub fn read_columns_timed(
     reader: impl BufRead,
     time_column: Option<&str>,
     wanted: &[&str],
-) -> Result<ResultColumns, String> {
+) -> Result<ResultColumns, Problem> {
     let mut lines = reader.lines().enumerate();
     let header = loop {
         match lines.next() {
-            None => return Err("the file is empty: expected a header line `time,…`".into()),
+            None => return Err(Problem::Empty),
             Some((_, line)) => {
-                let line = line.map_err(|e| format!("cannot read the file: {e}"))?;
+                let line = line.map_err(Problem::Io)?;
                 if !line.trim().is_empty() {
                     break fields(&line);
                 }
@@ -76,48 +76,48 @@ pub fn read_columns_timed(
     };
     let time_index = match time_column {
         None => header.iter().position(|h| h == "time").unwrap_or(0),
-        Some(name) => header.iter().position(|h| h == name).ok_or_else(|| {
-            format!(
-                "the file has no time column '{name}'; its columns are: {}",
-                header.join(", ")
-            )
-        })?,
+        Some(name) => {
+            header
+                .iter()
+                .position(|h| h == name)
+                .ok_or_else(|| Problem::NoTimeColumn {
+                    name: name.to_string(),
+                    columns: header.clone(),
+                })?
+        }
     };
     let mut indices = Vec::new();
     for name in wanted {
-        let index = header.iter().position(|h| h == name).ok_or_else(|| {
-            format!(
-                "the file has no column '{name}'; its columns are: {}",
-                header.join(", ")
-            )
-        })?;
+        let index = header
+            .iter()
+            .position(|h| h == name)
+            .ok_or_else(|| Problem::NoColumn {
+                name: name.to_string(),
+                columns: header.clone(),
+            })?;
         indices.push(index);
     }
     let mut time = Vec::new();
     let mut time_digits = 0;
     let mut columns = vec![Vec::new(); wanted.len()];
     for (number, line) in lines {
-        let line = line.map_err(|e| format!("cannot read the file: {e}"))?;
+        let line = line.map_err(Problem::Io)?;
         if line.trim().is_empty() {
             continue;
         }
         let row = fields(&line);
         if row.len() != header.len() {
-            return Err(format!(
-                "line {}: {} fields where the header has {}",
-                number + 1,
-                row.len(),
-                header.len()
-            ));
+            return Err(Problem::FieldCount {
+                line: number + 1,
+                found: row.len(),
+                expected: header.len(),
+            });
         }
-        let parse = |index: usize| -> Result<f64, String> {
-            row[index].parse::<f64>().map_err(|_| {
-                format!(
-                    "line {}: '{}' in column '{}' is not a number",
-                    number + 1,
-                    row[index],
-                    header[index]
-                )
+        let parse = |index: usize| -> Result<f64, Problem> {
+            row[index].parse::<f64>().map_err(|_| Problem::NotANumber {
+                line: number + 1,
+                column: header[index].clone(),
+                text: row[index].clone(),
             })
         };
         time.push(parse(time_index)?);
@@ -144,11 +144,10 @@ pub fn read_columns_timed(
 }
 
 /// The column names of a CSV file's header.
-pub fn header(path: &std::path::Path) -> Result<Vec<String>, String> {
-    let file =
-        std::fs::File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+pub fn header(path: &std::path::Path) -> Result<Vec<String>, ReadError> {
+    let file = std::fs::File::open(path).map_err(|e| ReadError::new(path, Problem::Open(e)))?;
     for line in std::io::BufReader::new(file).lines() {
-        let line = line.map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        let line = line.map_err(|e| ReadError::new(path, Problem::Io(e)))?;
         if !line.trim().is_empty() {
             return Ok(fields(&line));
         }
@@ -162,11 +161,10 @@ pub fn read_file_timed(
     path: &std::path::Path,
     time_column: Option<&str>,
     wanted: &[&str],
-) -> Result<ResultColumns, String> {
-    let file =
-        std::fs::File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+) -> Result<ResultColumns, ReadError> {
+    let file = std::fs::File::open(path).map_err(|e| ReadError::new(path, Problem::Open(e)))?;
     read_columns_timed(std::io::BufReader::new(file), time_column, wanted)
-        .map_err(|e| format!("{}: {e}", path.display()))
+        .map_err(|problem| ReadError::new(path, problem))
 }
 
 #[cfg(test)]
@@ -194,12 +192,16 @@ mod tests {
 
     #[test]
     fn a_missing_column_names_the_columns_there_are() {
-        let e = read_columns("time,x\n0,1\n".as_bytes(), &["resonator2.ay"]).unwrap_err();
+        let e = read_columns("time,x\n0,1\n".as_bytes(), &["resonator2.ay"])
+            .unwrap_err()
+            .to_string();
         assert!(
             e.contains("no column 'resonator2.ay'") && e.contains("time, x"),
             "{e}"
         );
-        let e = read_columns("time,x\n0,abc\n".as_bytes(), &["x"]).unwrap_err();
+        let e = read_columns("time,x\n0,abc\n".as_bytes(), &["x"])
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("line 2") && e.contains("abc"), "{e}");
     }
 }

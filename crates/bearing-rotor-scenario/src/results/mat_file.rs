@@ -10,52 +10,51 @@ use std::path::Path;
 
 use matfile::{MatFile, NumericData};
 
+use super::{Problem, ReadError};
+
 /// The `.mat` file at `path`, parsed.
-pub fn open(path: &Path) -> Result<MatFile, String> {
-    let file = File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+pub fn open(path: &Path) -> Result<MatFile, ReadError> {
+    let file = File::open(path).map_err(|e| ReadError::new(path, Problem::Open(e)))?;
     MatFile::parse(BufReader::new(file)).map_err(|e| {
-        format!(
-            "{}: not a readable MATLAB level-5 .mat file ({e}); files saved with -v7.3 are HDF5: \
-             save them with -v7 or export the signal to CSV",
-            path.display()
+        ReadError::new(
+            path,
+            Problem::NotMat {
+                reason: e.to_string(),
+            },
         )
     })
 }
 
 /// The names of the variables in `mat`, for messages.
-pub fn names(mat: &MatFile) -> String {
-    mat.arrays()
-        .iter()
-        .map(|a| a.name())
-        .collect::<Vec<_>>()
-        .join(", ")
+pub fn names(mat: &MatFile) -> Vec<String> {
+    mat.arrays().iter().map(|a| a.name().to_string()).collect()
 }
 
 /// The values of vector variable `name` of the file at `path`, as f64.
-pub fn vector(mat: &MatFile, path: &Path, name: &str) -> Result<Vec<f64>, String> {
+pub fn vector(mat: &MatFile, path: &Path, name: &str) -> Result<Vec<f64>, ReadError> {
+    let refuse = |problem| ReadError::new(path, problem);
     let array = mat.find_by_name(name).ok_or_else(|| {
-        format!(
-            "{}: the file has no variable '{name}'; its variables are: {}",
-            path.display(),
-            names(mat)
-        )
+        refuse(Problem::NoVariable {
+            name: name.to_string(),
+            variables: names(mat),
+        })
     })?;
     let size = array.size();
     let non_singleton = size.iter().filter(|&&n| n > 1).count();
     if non_singleton > 1 {
-        return Err(format!(
-            "{}: variable '{name}' is a {} array: expected a vector (one signal)",
-            path.display(),
-            size.iter()
-                .map(usize::to_string)
-                .collect::<Vec<_>>()
-                .join(" × ")
-        ));
+        return Err(refuse(Problem::NotAVector {
+            name: name.to_string(),
+            size: size.to_vec(),
+        }));
     }
     fn widen<T: Copy + Into<f64>>(real: &[T]) -> Vec<f64> {
         real.iter().map(|&x| x.into()).collect()
     }
-    let complex = || format!("{}: variable '{name}' is complex", path.display());
+    let complex = || {
+        refuse(Problem::Complex {
+            name: name.to_string(),
+        })
+    };
     Ok(match array.data() {
         NumericData::Double { real, imag: None } => real.clone(),
         NumericData::Single { real, imag: None } => widen(real),

@@ -10,7 +10,8 @@
 //! * [`float_text`]: the number formatting of the CSV;
 //! * [`mat_file`]: MATLAB level-5 `.mat` files (read only);
 //! * [`signal_file`]: one signal to diagnose, with its time base, from
-//!   any of these.
+//!   any of these;
+//! * [`read_error`]: why a file was not read.
 //!
 //! [`ResultColumns`] is what a reader returns.
 
@@ -19,9 +20,11 @@ pub mod csv_writer;
 pub mod float_text;
 pub mod mat_file;
 pub mod parquet_file;
+pub mod read_error;
 pub mod signal_file;
 pub mod sink;
 
+pub use read_error::{Problem, ReadError};
 pub use sink::{ResultSink, SinkError};
 
 use std::path::Path;
@@ -48,15 +51,17 @@ pub enum Format {
 impl Format {
     /// `.csv` or `.parquet` (also `.pq`); anything else is refused with the
     /// extensions there are.
-    pub fn of(path: &Path) -> Result<Format, String> {
+    pub fn of(path: &Path) -> Result<Format, ReadError> {
         match path.extension().and_then(|e| e.to_str()) {
             Some(e) if e.eq_ignore_ascii_case("csv") => Ok(Format::Csv),
             Some(e) if e.eq_ignore_ascii_case("parquet") || e.eq_ignore_ascii_case("pq") => {
                 Ok(Format::Parquet)
             }
-            _ => Err(format!(
-                "{}: the file name must end in .csv or .parquet",
-                path.display()
+            _ => Err(ReadError::new(
+                path,
+                Problem::Extension {
+                    expected: ".csv or .parquet",
+                },
             )),
         }
     }
@@ -64,7 +69,7 @@ impl Format {
 
 /// Reads the time column and the columns named in `wanted` from a result
 /// file, CSV or Parquet by its extension.
-pub fn read_file(path: &Path, wanted: &[&str]) -> Result<ResultColumns, String> {
+pub fn read_file(path: &Path, wanted: &[&str]) -> Result<ResultColumns, ReadError> {
     read_file_timed(path, None, wanted)
 }
 
@@ -74,7 +79,7 @@ pub fn read_file_timed(
     path: &Path,
     time_column: Option<&str>,
     wanted: &[&str],
-) -> Result<ResultColumns, String> {
+) -> Result<ResultColumns, ReadError> {
     match Format::of(path)? {
         Format::Csv => csv_reader::read_file_timed(path, time_column, wanted),
         Format::Parquet => parquet_file::read_file_timed(path, time_column, wanted),

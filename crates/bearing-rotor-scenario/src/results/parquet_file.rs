@@ -19,7 +19,7 @@ use parquet::file::writer::SerializedFileWriter;
 use parquet::schema::types::Type;
 
 use super::sink::{ResultSink, SinkError};
-use super::ResultColumns;
+use super::{Problem, ReadError, ResultColumns};
 
 /// Rows per row group: 2^17 samples, about 1 MB per column.
 const ROW_GROUP_ROWS: usize = 1 << 17;
@@ -151,9 +151,10 @@ pub fn read_file_timed(
     path: &Path,
     time_column: Option<&str>,
     wanted: &[&str],
-) -> Result<ResultColumns, String> {
-    let in_file = |e: parquet::errors::ParquetError| format!("{}: {e}", path.display());
-    let file = File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+) -> Result<ResultColumns, ReadError> {
+    let refuse = |problem| ReadError::new(path, problem);
+    let in_file = |e| refuse(Problem::Parquet(e));
+    let file = File::open(path).map_err(|e| refuse(Problem::Open(e)))?;
     let reader = SerializedFileReader::new(file).map_err(in_file)?;
     let schema = reader.metadata().file_metadata().schema_descr_ptr();
     let names: Vec<String> = schema
@@ -163,11 +164,10 @@ pub fn read_file_timed(
         .collect();
     let index_of = |name: &str| {
         names.iter().position(|n| n == name).ok_or_else(|| {
-            format!(
-                "{}: the file has no column '{name}'; its columns are: {}",
-                path.display(),
-                names.join(", ")
-            )
+            refuse(Problem::NoColumn {
+                name: name.to_string(),
+                columns: names.clone(),
+            })
         })
     };
     let time_index = match time_column {
@@ -179,18 +179,16 @@ pub fn read_file_timed(
         .map(|name| index_of(name))
         .collect::<Result<Vec<_>, _>>()?;
     let rows = reader.metadata().file_metadata().num_rows() as usize;
-    let mut read_column = |index: usize| -> Result<Vec<f64>, String> {
+    let mut read_column = |index: usize| -> Result<Vec<f64>, ReadError> {
         let mut values = Vec::with_capacity(rows);
         for g in 0..reader.num_row_groups() {
             let group = reader.get_row_group(g).map_err(in_file)?;
             let ColumnReader::DoubleColumnReader(mut column) =
                 group.get_column_reader(index).map_err(in_file)?
             else {
-                return Err(format!(
-                    "{}: column '{}' is not float64",
-                    path.display(),
-                    names[index]
-                ));
+                return Err(refuse(Problem::NotFloat64 {
+                    column: names[index].clone(),
+                }));
             };
             let group_rows = group.metadata().num_rows() as usize;
             let mut buffer = Vec::with_capacity(group_rows);
@@ -218,10 +216,15 @@ pub fn read_file_timed(
     })
 }
 
+/// The Parquet file at `path`, opened for reading.
+fn open(path: &Path) -> Result<SerializedFileReader<File>, ReadError> {
+    let file = File::open(path).map_err(|e| ReadError::new(path, Problem::Open(e)))?;
+    SerializedFileReader::new(file).map_err(|e| ReadError::new(path, Problem::Parquet(e)))
+}
+
 /// The column names of a Parquet file.
-pub fn column_names(path: &Path) -> Result<Vec<String>, String> {
-    let file = File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
-    let reader = SerializedFileReader::new(file).map_err(|e| format!("{}: {e}", path.display()))?;
+pub fn column_names(path: &Path) -> Result<Vec<String>, ReadError> {
+    let reader = open(path)?;
     let schema = reader.metadata().file_metadata().schema_descr_ptr();
     Ok(schema
         .columns()
@@ -231,9 +234,8 @@ pub fn column_names(path: &Path) -> Result<Vec<String>, String> {
 }
 
 /// The key-value metadata of a Parquet file.
-pub fn read_metadata(path: &Path) -> Result<Vec<(String, String)>, String> {
-    let file = File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
-    let reader = SerializedFileReader::new(file).map_err(|e| format!("{}: {e}", path.display()))?;
+pub fn read_metadata(path: &Path) -> Result<Vec<(String, String)>, ReadError> {
+    let reader = open(path)?;
     Ok(reader
         .metadata()
         .file_metadata()
@@ -269,7 +271,9 @@ mod tests {
         assert_eq!(back.columns, vec![b, a]);
         assert!(back.time_quantum.iter().all(|&q| q == 0.0));
         assert_eq!(read_metadata(&path).unwrap(), metadata);
-        let e = read_file_timed(&path, None, &["c"]).unwrap_err();
+        let e = read_file_timed(&path, None, &["c"])
+            .unwrap_err()
+            .to_string();
         assert!(
             e.contains("no column 'c'") && e.contains("time, a, b"),
             "{e}"

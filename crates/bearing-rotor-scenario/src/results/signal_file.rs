@@ -10,7 +10,7 @@
 
 use std::path::Path;
 
-use super::{csv_reader, mat_file, parquet_file, Format};
+use super::{csv_reader, mat_file, parquet_file, Format, Problem, ReadError};
 
 /// What to read.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -60,14 +60,16 @@ pub fn is_mat(path: &Path) -> bool {
 
 /// Reads the signal (and companion) of `request` from a CSV, Parquet or
 /// `.mat` file, by its extension.
-pub fn read_signal(path: &Path, request: &SignalRequest<'_>) -> Result<SignalColumns, String> {
+pub fn read_signal(path: &Path, request: &SignalRequest<'_>) -> Result<SignalColumns, ReadError> {
     if is_mat(path) {
         return read_mat(path, request);
     }
     let format = Format::of(path).map_err(|_| {
-        format!(
-            "{}: the file name must end in .csv, .parquet or .mat",
-            path.display()
+        ReadError::new(
+            path,
+            Problem::Extension {
+                expected: ".csv, .parquet or .mat",
+            },
         )
     })?;
     let companion = match request.companion {
@@ -92,11 +94,11 @@ pub fn read_signal(path: &Path, request: &SignalRequest<'_>) -> Result<SignalCol
         None => {
             let read = super::read_file_timed(path, request.time_column, &wanted)?;
             if read.time == read.columns[0] && request.time_column != Some(request.signal) {
-                return Err(format!(
-                    "{}: the file has no time column (its first column is the signal '{}'): \
-                     give the sample rate",
-                    path.display(),
-                    request.signal
+                return Err(ReadError::new(
+                    path,
+                    Problem::SignalAsTime {
+                        signal: request.signal.to_string(),
+                    },
                 ));
             }
             (
@@ -127,7 +129,7 @@ pub fn read_signal(path: &Path, request: &SignalRequest<'_>) -> Result<SignalCol
 
 /// A `.mat` file's variables: the signal, the companion, and the time
 /// variable when named (else the sample rate must be given).
-fn read_mat(path: &Path, request: &SignalRequest<'_>) -> Result<SignalColumns, String> {
+fn read_mat(path: &Path, request: &SignalRequest<'_>) -> Result<SignalColumns, ReadError> {
     let mat = mat_file::open(path)?;
     let signal = mat_file::vector(&mat, path, request.signal)?;
     let companion = match request.companion {
@@ -145,11 +147,11 @@ fn read_mat(path: &Path, request: &SignalRequest<'_>) -> Result<SignalColumns, S
             }
         }
         (None, None) => {
-            return Err(format!(
-                "{}: a .mat file has no time column by default: give the sample rate \
-                 (or name the time variable); its variables are: {}",
-                path.display(),
-                mat_file::names(&mat)
+            return Err(ReadError::new(
+                path,
+                Problem::MatWithoutTime {
+                    variables: mat_file::names(&mat),
+                },
             ))
         }
     };
@@ -181,7 +183,7 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join("one.csv");
         std::fs::write(&path, "acc\n0.5\n-0.25\n0.125\n").unwrap();
-        let e = read_signal(&path, &request("acc")).unwrap_err();
+        let e = read_signal(&path, &request("acc")).unwrap_err().to_string();
         assert!(
             e.contains("no time column") && e.contains("sample rate"),
             "{e}"
@@ -196,14 +198,18 @@ mod tests {
         .unwrap();
         assert_eq!(read.time_base, TimeBase::Rate(1000.0));
         assert_eq!(read.signal, vec![0.5, -0.25, 0.125]);
-        let e = read_signal(&dir.join("x.txt"), &request("acc")).unwrap_err();
+        let e = read_signal(&dir.join("x.txt"), &request("acc"))
+            .unwrap_err()
+            .to_string();
         assert!(e.contains(".mat"), "{e}");
     }
 
     #[test]
     fn a_mat_variable_is_read_with_the_given_rate() {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/small_v5.mat");
-        let e = read_signal(&path, &request("X001_DE_time")).unwrap_err();
+        let e = read_signal(&path, &request("X001_DE_time"))
+            .unwrap_err()
+            .to_string();
         assert!(
             e.contains("sample rate") && e.contains("X001_DE_time"),
             "{e}"
@@ -218,7 +224,9 @@ mod tests {
         .unwrap();
         assert_eq!(read.signal.len(), 12_000);
         assert!(read.signal.iter().all(|x| x.is_finite()));
-        let e = read_signal(&path, &request("X001_FE")).unwrap_err();
+        let e = read_signal(&path, &request("X001_FE"))
+            .unwrap_err()
+            .to_string();
         assert!(
             e.contains("no variable 'X001_FE'") && e.contains("X001RPM"),
             "{e}"
