@@ -23,13 +23,13 @@ pyo3::create_exception!(
 pub fn scenario_error(e: ScenarioError) -> PyErr {
     match e.kind {
         ScenarioErrorKind::UnknownName | ScenarioErrorKind::MissingField => {
-            PyKeyError::new_err(e.message)
+            PyKeyError::new_err(e.to_string())
         }
-        ScenarioErrorKind::WrongType => PyTypeError::new_err(e.message),
+        ScenarioErrorKind::WrongType => PyTypeError::new_err(e.to_string()),
         ScenarioErrorKind::InvalidValue | ScenarioErrorKind::Syntax => {
-            PyValueError::new_err(e.message)
+            PyValueError::new_err(e.to_string())
         }
-        ScenarioErrorKind::Io => PyOSError::new_err(e.message),
+        ScenarioErrorKind::Io => PyOSError::new_err(e.to_string()),
     }
 }
 

@@ -1,5 +1,5 @@
-//! Why a scenario was refused: a message naming the offending field (its
-//! path in the file) and saying what is wrong, and the kind of mistake, so
+//! Why a scenario was refused: the offending field (its path in the file),
+//! what is wrong with it, and the kind of mistake, so
 //! that a front end can raise the fitting error (the Python package: a
 //! `KeyError` for an unknown or missing name, a `TypeError` for a wrong
 //! type, a `ValueError` for a bad value).
@@ -24,34 +24,67 @@ pub enum ScenarioErrorKind {
     Io,
 }
 
-/// A refused scenario.
+/// A refused scenario: which field, and what is wrong with it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ScenarioError {
     pub kind: ScenarioErrorKind,
-    /// `field: what is wrong`, as the command line prints it.
-    pub message: String,
+    /// Where the scenario came from (its file, a sweep's case), when known.
+    pub source: Option<String>,
+    /// The path of the offending field in the scenario
+    /// (`parameters.bearing1.outer.depth`, `gear_mesh.teeth`), when one
+    /// field is to blame.
+    pub field: Option<String>,
+    /// What is wrong, in words.
+    pub problem: String,
 }
 
 impl ScenarioError {
-    pub fn new(kind: ScenarioErrorKind, message: impl Into<String>) -> ScenarioError {
+    /// An error of the scenario as a whole.
+    pub fn new(kind: ScenarioErrorKind, problem: impl Into<String>) -> ScenarioError {
         ScenarioError {
             kind,
-            message: message.into(),
+            source: None,
+            field: None,
+            problem: problem.into(),
         }
     }
 
-    /// The same error with `prefix: ` before its message (the file name).
-    pub fn within(self, prefix: impl fmt::Display) -> ScenarioError {
+    /// An error of the field at `field`.
+    pub fn at(
+        kind: ScenarioErrorKind,
+        field: impl Into<String>,
+        problem: impl Into<String>,
+    ) -> ScenarioError {
         ScenarioError {
-            kind: self.kind,
-            message: format!("{prefix}: {}", self.message),
+            field: Some(field.into()),
+            ..ScenarioError::new(kind, problem)
+        }
+    }
+
+    /// The same error, said to come from `source` (a file name; an outer
+    /// source goes first).
+    pub fn within(self, source: impl fmt::Display) -> ScenarioError {
+        let source = match self.source {
+            Some(inner) => format!("{source}: {inner}"),
+            None => source.to_string(),
+        };
+        ScenarioError {
+            source: Some(source),
+            ..self
         }
     }
 }
 
+/// `source: field: problem`, as the command line prints it.
 impl fmt::Display for ScenarioError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.message)
+        if let Some(source) = &self.source {
+            write!(f, "{source}: ")?;
+        }
+        if let Some(field) = &self.field {
+            write!(f, "{field}: ")?;
+        }
+        f.write_str(&self.problem)
     }
 }
 
@@ -61,6 +94,6 @@ impl std::error::Error for ScenarioError {}
 /// message.
 impl From<ScenarioError> for String {
     fn from(e: ScenarioError) -> String {
-        e.message
+        e.to_string()
     }
 }

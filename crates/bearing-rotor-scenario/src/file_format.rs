@@ -139,7 +139,7 @@ pub fn read(text: &str) -> Result<ScenarioFile, ScenarioError> {
             };
             match path.as_str() {
                 "." => ScenarioError::new(kind, message),
-                _ => ScenarioError::new(kind, format!("{path}: {message}")),
+                _ => ScenarioError::at(kind, path, message),
             }
         })?;
     json.end().map_err(syntax_error)?;

@@ -39,16 +39,18 @@ impl GearMesh {
     pub fn from_file(file: &GearMeshFile) -> Result<GearMesh, ScenarioError> {
         let teeth = match file.teeth {
             None => {
-                return Err(ScenarioError::new(
+                return Err(ScenarioError::at(
                     ScenarioErrorKind::MissingField,
-                    "gear_mesh.teeth: missing",
+                    "gear_mesh.teeth",
+                    "missing",
                 ))
             }
             Some(Number::Integer(z)) if (1..=MAX_TEETH).contains(&z) => z as u32,
             Some(_) => {
-                return Err(ScenarioError::new(
+                return Err(ScenarioError::at(
                     ScenarioErrorKind::InvalidValue,
-                    format!("gear_mesh.teeth: must be an integer from 1 to {MAX_TEETH}"),
+                    "gear_mesh.teeth",
+                    format!("must be an integer from 1 to {MAX_TEETH}"),
                 ))
             }
         };

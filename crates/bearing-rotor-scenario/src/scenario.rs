@@ -36,7 +36,7 @@ fn field_error(
     field: &str,
     message: impl std::fmt::Display,
 ) -> ScenarioError {
-    ScenarioError::new(kind, format!("{field}: {message}"))
+    ScenarioError::at(kind, field, message.to_string())
 }
 
 fn missing(field: &str) -> ScenarioError {
@@ -315,5 +315,20 @@ mod tests {
             let e = Scenario::parse(text).unwrap_err().to_string();
             assert!(e.contains(field), "{text}: {e}");
         }
+    }
+
+    #[test]
+    fn the_offending_field_is_named_apart_from_the_problem() {
+        let text = r#"{"stop_time": 1, "output_interval": 0.1, "inputs": {"time": [0, 1], "shaft.speed": [1]}}"#;
+        let e = Scenario::parse(text).unwrap_err();
+        assert_eq!(e.kind, ScenarioErrorKind::InvalidValue, "{e}");
+        assert_eq!(e.field.as_deref(), Some("inputs.shaft.speed"), "{e}");
+        assert!(!e.problem.contains("inputs.shaft.speed"), "{e}");
+        let e = e.within("case.json");
+        assert_eq!(e.source.as_deref(), Some("case.json"));
+        assert!(
+            e.to_string().starts_with("case.json: inputs.shaft.speed: "),
+            "{e}"
+        );
     }
 }
