@@ -332,7 +332,9 @@ impl Model {
         let healthy = self
             .balls
             .restoring_forces(&self.params.bearing, cages, relative);
-        if self.defect_count == 0 {
+        // Without a race defect or a ball defect in either bearing the
+        // healthy forces are the whole of Eq. 3.
+        if !self.defective.contains(&true) {
             return healthy;
         }
         let mut forces = healthy;
