@@ -332,7 +332,9 @@ impl Model {
         let healthy = self
             .balls
             .restoring_forces(&self.params.bearing, cages, relative);
-        if self.defect_count == 0 {
+        // A bearing is defective through a race defect or its ball defect:
+        // a ball defect alone must reach the forces too.
+        if !self.defective.iter().any(|&d| d) {
             return healthy;
         }
         let mut forces = healthy;

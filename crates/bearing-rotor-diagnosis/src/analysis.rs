@@ -152,9 +152,10 @@ pub struct Analysis {
     pub label_tolerance_hz: f64,
     pub evidence: Evidence,
     pub decision: Decision,
-    /// Against a simulated twin, when neither the band energy nor the
-    /// lines showed the defect: the combs of the record minus its twin
-    /// (the decision then rests on them).
+    /// Against a simulated twin the record differs from beyond rounding:
+    /// the combs of the record minus its twin (the decision rests on them
+    /// when neither the band energy nor the lines showed the defect, and
+    /// they tell a ball defect from a race when they did).
     pub residual_combs: Option<CombEvidence>,
 }
 

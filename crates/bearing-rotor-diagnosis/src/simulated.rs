@@ -14,6 +14,7 @@ use bearing_rotor_scenario::Scenario;
 use thiserror::Error;
 
 use crate::analysis::Baseline;
+use crate::comb::CombFamily;
 use crate::decision::{decide_by_combs, Grounds};
 use crate::measurement::Measurement;
 use crate::{
@@ -231,9 +232,13 @@ pub fn diagnose_record(
         .baseline
         .twin_difference_ratio()
         .is_some_and(|ratio| ratio > TWIN_ROUNDING);
-    if let (Some(twin), true, Defect::None) = (twin, differs, analysis.decision.defect) {
-        // The defect changed the record but neither its band energy nor
-        // its lines show it: what it added is the record minus its twin.
+    if let (Some(twin), true) = (twin, differs) {
+        // What the defect added is the record minus its twin. When neither
+        // the band energy nor the lines showed it, the residual's comb is
+        // the evidence; when they did, their decision weighs the outer
+        // against the inner family only (the lines labelled with a race's
+        // frequencies), and a ball defect's impacts raise those lines too:
+        // the residual's comb tells a ball from a race.
         let residual = Record {
             samples: record
                 .samples
@@ -246,7 +251,21 @@ pub fn diagnose_record(
         let of_residual = analyse_skipping(&residual, None, &frequencies, settings, skip)
             .map_err(|e| format!("the residual from the simulated twin: {e}"))?;
         let combs = of_residual.evidence.combs;
-        analysis.decision = decide_by_combs(&combs, Grounds::TwinResidual);
+        match analysis.decision.defect {
+            Defect::None => {
+                analysis.decision = decide_by_combs(&combs, Grounds::TwinResidual);
+            }
+            Defect::Outer | Defect::Inner => {
+                if combs
+                    .significant()
+                    .is_some_and(|comb| comb.family == CombFamily::Ball)
+                {
+                    let grounds = analysis.decision.grounds.unwrap_or(Grounds::TwinResidual);
+                    analysis.decision = decide_by_combs(&combs, grounds);
+                }
+            }
+            Defect::Ball => {}
+        }
         analysis.residual_combs = Some(combs);
     }
     Ok(analysis)
