@@ -1,6 +1,6 @@
 """The CWRU drive-end preset against the measured records (docs/results/CWRU_RIG.md).
 
-    .venv/bin/python scripts/cwru_compare.py --data DIR [--cli target/release/bearing-rotor] [-o docs/cwru]
+    .venv/bin/python scripts/cwru_compare.py --data DIR [--cli target/release/bearing-rotor] [-o docs/results/cwru]
 
 DIR holds the Case Western Reserve University bearing data set's .mat files
 (not in the repository): records 105 (inner race, 0.007 in), 130 (outer race
@@ -12,7 +12,10 @@ their envelope spectra drawn side by side with the fault families marked
 (``OUT/cwru_<kind>.png``). ``OUT/lines.md`` gets the table of the
 families' line heights relative to each family's first line, simulated
 against measured, and the frequencies the measured lines sit at;
-``OUT/diagnosis.md`` what ``bearing-rotor diagnose`` says on each record.
+``OUT/diagnosis.md`` what ``bearing-rotor diagnose`` says on each record:
+the simulated one with its scenario (against its defect-free twin), the
+measured file whole, at its own rate, with the bearing's geometry and the
+file's rpm (as ``benches/cwru.py`` runs it).
 """
 
 from __future__ import annotations
@@ -178,13 +181,14 @@ def main(argv=None) -> int:
                 departures.append((kind, key.upper(), at_m / fr_meas["fs"], fr_meas[key] / fr_meas["fs"],
                                    fr_sim[key] / fr_sim["fs"]))
             sim_verdict = diagnose(args.cli, [scenario, record], {"signal": "resonator1.ay"})
-            meas_csv = tmp / f"{kind}_measured.csv"
-            np.savetxt(meas_csv, np.column_stack([np.arange(len(x_meas)) / FS, x_meas]), delimiter=",",
-                       header="time,DE", comments="")
-            meas_verdict = diagnose(args.cli, [meas_csv], {"signal": "DE", "balls": GEOMETRY["balls"],
-                                                           "ball-diameter": GEOMETRY["ball_diameter"],
-                                                           "pitch-diameter": GEOMETRY["pitch_diameter"],
-                                                           "speed": rpm * 2 * math.pi / 60})
+            # The whole measured file at its own rate, as benches/cwru.py
+            # diagnoses it (its table in docs/results/diagnosis/cwru.md).
+            meas_verdict = diagnose(args.cli, [args.data / name], {"signal": f"{prefix}_DE_time",
+                                                                   "sample-rate": rate,
+                                                                   "balls": GEOMETRY["balls"],
+                                                                   "ball-diameter": GEOMETRY["ball_diameter"],
+                                                                   "pitch-diameter": GEOMETRY["pitch_diameter"],
+                                                                   "speed": rpm * 2 * math.pi / 60})
             verdicts.append((kind, sim_verdict, meas_verdict))
             print(f"{kind}: done", file=sys.stderr)
     text = ["| record | line | simulated [Hz] | simulated height | measured [Hz] | measured height |",
