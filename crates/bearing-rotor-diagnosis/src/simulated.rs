@@ -248,8 +248,14 @@ pub fn diagnose_record(
                 .collect(),
             ..record.clone()
         };
-        let of_residual = analyse_skipping(&residual, None, &frequencies, settings, skip)
-            .map_err(|e| format!("the residual from the simulated twin: {e}"))?;
+        let of_residual = match analyse_skipping(&residual, None, &frequencies, settings, skip) {
+            Ok(of_residual) => of_residual,
+            // A race verdict stands on the record's own evidence; the
+            // residual would only refine it (a residual whose kurtogram
+            // finds no usable band must not turn a verdict into a refusal).
+            Err(_) if !matches!(analysis.decision.defect, Defect::None) => return Ok(analysis),
+            Err(e) => return Err(format!("the residual from the simulated twin: {e}")),
+        };
         let combs = of_residual.evidence.combs;
         match analysis.decision.defect {
             Defect::None => {
