@@ -66,6 +66,11 @@ def test_a_given_baseline_band_and_a_list(weight_outer):
     # Only the twin is compared sample by sample: how much the defect changed the signal.
     assert given["analysed"].pop("twin_difference_ratio") is None
     assert simulated["analysed"].pop("twin_difference_ratio") > 0.1
+    # The residual from the twin exists only against the twin; it holds
+    # the outer defect's comb (the twin carries none).
+    assert given["evidence"].pop("twin_residual_combs") is None
+    residual = simulated["evidence"].pop("twin_residual_combs")
+    assert max(residual["families"], key=lambda f: -f["log10_p_value"])["family"] == "outer"
     assert given == simulated
     banded = bearing_rotor.diagnose(list(signal), rate, scenario=weight_outer.scenario, band=(10000.0, 18000.0))
     assert banded["band"]["low_hz"] == 10000.0 and banded["band"]["high_hz"] == 18000.0
