@@ -7,8 +7,20 @@
 use bearing_rotor::model::state::{
     State, CAGE_ANGLE, PEDESTAL_X, PEDESTAL_Y, RESONATOR_DEFLECTION, ROTOR_X, ROTOR_Y, VELOCITY,
 };
-use bearing_rotor::model::Inputs;
+use bearing_rotor::model::{Inputs, Model};
 use bearing_rotor::Simulation;
+
+/// The resultant [x, y] of bearing `bearing`'s ball loads in state `y`:
+/// what its bearing force must be.
+fn ball_load_sum(model: &Model, y: &State, bearing: usize) -> [f64; 2] {
+    let loads = model.ball_loads(y, bearing);
+    let mut sum = [0.0; 2];
+    for (q, angle) in loads.forces().iter().zip(loads.angle_rad) {
+        sum[0] += q * angle.cos();
+        sum[1] += q * angle.sin();
+    }
+    sum
+}
 
 /// The bearing forces equal the sum of the ball loads (which go through
 /// every bearing's windows) with the defect on either bearing or both;
@@ -34,12 +46,7 @@ fn bearing_forces_sum_the_ball_loads_whichever_bearing_has_the_defect() {
             y[CAGE_ANGLE] = k as f64 * 0.05;
             let forces = model.bearing_forces(&y);
             for (bearing, force) in forces.iter().enumerate() {
-                let loads = model.ball_loads(&y, bearing);
-                let mut sum = [0.0; 2];
-                for (q, angle) in loads.forces().iter().zip(loads.angle_rad) {
-                    sum[0] += q * angle.cos();
-                    sum[1] += q * angle.sin();
-                }
+                let sum = ball_load_sum(&model, &y, bearing);
                 for axis in 0..2 {
                     assert!(
                         (force[axis] - sum[axis]).abs() <= 1e-9 * (1.0 + sum[axis].abs()),
@@ -105,12 +112,7 @@ fn a_ball_defect_alone_reaches_the_bearing_forces() {
                     healthy[other]
                 );
             }
-            let loads = model.ball_loads(&y, bearing);
-            let mut sum = [0.0; 2];
-            for (q, angle) in loads.forces().iter().zip(loads.angle_rad) {
-                sum[0] += q * angle.cos();
-                sum[1] += q * angle.sin();
-            }
+            let sum = ball_load_sum(&model, &y, bearing);
             for axis in 0..2 {
                 assert!(
                     (forces[bearing][axis] - sum[axis]).abs() <= 1e-9 * (1.0 + sum[axis].abs()),
