@@ -8,6 +8,7 @@ use crate::decision::{decide, Decision, Evidence};
 use crate::envelope::analytic_signal;
 use crate::envelope_spectrum::{amplitude_spectrum, AmplitudeSpectrum};
 use crate::families::{combinations, label, LabelledLine};
+use crate::fourier::Fourier;
 use crate::kurtogram::{fast_kurtogram, BandLimits, Kurtogram};
 use crate::peaks::find_peaks;
 use crate::prewhiten::cepstral_prewhitening;
@@ -254,6 +255,27 @@ pub fn analyse_skipping(
     settings: &Settings,
     skip: Skip,
 ) -> Result<Analysis, AnalysisError> {
+    analyse_with(
+        &mut Fourier::new(),
+        record,
+        baseline,
+        frequencies,
+        settings,
+        skip,
+    )
+}
+
+/// [`analyse_skipping`] with the transforms planned by `fourier`: a caller
+/// that analyses several records of one length (a record and its residual)
+/// plans each transform once.
+pub fn analyse_with(
+    fourier: &mut Fourier,
+    record: &Record,
+    baseline: Option<&Record>,
+    frequencies: &FaultFrequencies,
+    settings: &Settings,
+    skip: Skip,
+) -> Result<Analysis, AnalysisError> {
     if frequencies.shaft_hz.is_nan() || frequencies.shaft_hz <= 0.0 {
         return Err(AnalysisError::NoSpeed);
     }
@@ -283,7 +305,7 @@ pub fn analyse_skipping(
     let whitened;
     let demodulated_record = if prewhitened {
         whitened = Record {
-            samples: cepstral_prewhitening(x),
+            samples: cepstral_prewhitening(fourier, x),
             ..analysed.clone()
         };
         &whitened
@@ -297,11 +319,26 @@ pub fn analyse_skipping(
         band_analytic,
         baseline_band_mean_square,
         baseline_envelope,
-    } = demodulate(demodulated_record, baseline, settings, skip.seconds, max_hz)?;
+    } = demodulate(
+        fourier,
+        demodulated_record,
+        baseline,
+        settings,
+        skip.seconds,
+        max_hz,
+    )?;
     let envelope: Vec<f64> = band_analytic.iter().map(|z| z.norm()).collect();
-    let spectrum = amplitude_spectrum(&envelope, fs, max_hz);
-    let baseline_spectrum = baseline_envelope.map(|e| amplitude_spectrum(&e, fs, max_hz));
-    let combs = comb_evidence(&envelope, &spectrum, fs, frequencies, settings, max_hz);
+    let spectrum = amplitude_spectrum(fourier, &envelope, fs, max_hz);
+    let baseline_spectrum = baseline_envelope.map(|e| amplitude_spectrum(fourier, &e, fs, max_hz));
+    let combs = comb_evidence(
+        fourier,
+        &envelope,
+        &spectrum,
+        fs,
+        frequencies,
+        settings,
+        max_hz,
+    );
     let label_tolerance_hz = 0.5 * spectrum.resolution_hz;
     // Without a baseline the lines are labelled at the observed
     // fundamentals of the families whose combs stand out.
@@ -354,6 +391,7 @@ pub fn analyse_skipping(
 /// The combs of the families in the squared envelope spectrum of
 /// `envelope` (sampled at `rate`, in Hz or in samples per revolution).
 pub(super) fn comb_evidence(
+    fourier: &mut Fourier,
     envelope: &[f64],
     envelope_spectrum: &AmplitudeSpectrum,
     rate: f64,
@@ -362,7 +400,7 @@ pub(super) fn comb_evidence(
     max_hz: f64,
 ) -> CombEvidence {
     let squared: Vec<f64> = envelope.iter().map(|a| a * a).collect();
-    let spectrum = amplitude_spectrum(&squared, rate, max_hz * 1.05);
+    let spectrum = amplitude_spectrum(fourier, &squared, rate, max_hz * 1.05);
     // The background is judged over +- half a shaft order (at least 20
     // resolution bins): wide against one line, narrow against the
     // background's slope.
@@ -415,6 +453,7 @@ pub(super) struct Demodulated {
 /// the settings give it), band-passes `analysed` and the `baseline` (less
 /// its first `skip_s`) through it, and takes the analytic signal.
 pub(super) fn demodulate(
+    fourier: &mut Fourier,
     analysed: &Record,
     baseline: Option<&Record>,
     settings: &Settings,
@@ -433,7 +472,7 @@ pub(super) fn demodulate(
                 min_bandwidth_hz: 2.0 * max_hz,
                 min_low_edge_hz: max_hz.max(settings.min_carrier_hz),
             };
-            let kurtogram = fast_kurtogram(x, fs, limits).ok_or_else(|| {
+            let kurtogram = fast_kurtogram(fourier, x, fs, limits).ok_or_else(|| {
                 AnalysisError::NoBand(format!(
                     "no band of at least {:.0} Hz above {:.0} Hz carries any signal; \
                      check the signal column and the sample rate ({fs} Hz)",
@@ -469,14 +508,14 @@ pub(super) fn demodulate(
             let y = filter.filtfilt(&settled.samples);
             let mean_square = y.iter().map(|v| v * v).sum::<f64>() / y.len() as f64;
             let same_length = &y[..y.len().min(x.len())];
-            let envelope = analytic_signal(same_length)
+            let envelope = analytic_signal(fourier, same_length)
                 .iter()
                 .map(|z| z.norm())
                 .collect();
             (Some(mean_square), Some(envelope))
         }
     };
-    let band_analytic = analytic_signal(&band_passed);
+    let band_analytic = analytic_signal(fourier, &band_passed);
     Ok(Demodulated {
         band_hz,
         band_choice,

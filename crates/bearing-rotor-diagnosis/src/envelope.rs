@@ -9,26 +9,27 @@
 //! last few carrier periods are slightly distorted; the diagnosis works on
 //! records thousands of periods long.
 
-use realfft::RealFftPlanner;
 use rustfft::num_complex::Complex;
-use rustfft::FftPlanner;
+
+use crate::fourier::Fourier;
 
 /// The analytic signal of `x` (same length). Empty input gives empty output.
 ///
 /// ```
 /// use bearing_rotor_diagnosis::envelope::analytic_signal;
+/// use bearing_rotor_diagnosis::fourier::Fourier;
 /// let n = 256;
 /// let x: Vec<f64> = (0..n).map(|k| (2.0 * std::f64::consts::PI * 8.0 * k as f64 / n as f64).cos()).collect();
-/// let z = analytic_signal(&x);
+/// let z = analytic_signal(&mut Fourier::new(), &x);
 /// // cos becomes cos + i sin: unit magnitude everywhere.
 /// assert!(z.iter().all(|c| (c.norm() - 1.0).abs() < 1e-9));
 /// ```
-pub fn analytic_signal(x: &[f64]) -> Vec<Complex<f64>> {
+pub fn analytic_signal(fourier: &mut Fourier, x: &[f64]) -> Vec<Complex<f64>> {
     let n = x.len();
     if n == 0 {
         return Vec::new();
     }
-    let forward = RealFftPlanner::<f64>::new().plan_fft_forward(n);
+    let forward = fourier.real_forward(n);
     let mut input = x.to_vec();
     let mut half = forward.make_output_vec();
     forward
@@ -46,15 +47,16 @@ pub fn analytic_signal(x: &[f64]) -> Vec<Complex<f64>> {
         };
         spectrum[k] = value * (weight * scale);
     }
-    FftPlanner::<f64>::new()
-        .plan_fft_inverse(n)
-        .process(&mut spectrum);
+    fourier.complex_inverse(n).process(&mut spectrum);
     spectrum
 }
 
 /// The envelope |x + i H{x}| of `x`.
-pub fn envelope(x: &[f64]) -> Vec<f64> {
-    analytic_signal(x).iter().map(|z| z.norm()).collect()
+pub fn envelope(fourier: &mut Fourier, x: &[f64]) -> Vec<f64> {
+    analytic_signal(fourier, x)
+        .iter()
+        .map(|z| z.norm())
+        .collect()
 }
 
 #[cfg(test)]
@@ -73,7 +75,7 @@ mod tests {
                 (1.0 + 0.5 * (2.0 * PI * 10.0 * t).cos()) * (2.0 * PI * 1000.0 * t).cos()
             })
             .collect();
-        let e = envelope(&x);
+        let e = envelope(&mut Fourier::new(), &x);
         for (k, &value) in e.iter().enumerate() {
             let t = k as f64 / fs;
             let expected = 1.0 + 0.5 * (2.0 * PI * 10.0 * t).cos();
@@ -90,6 +92,8 @@ mod tests {
         let x: Vec<f64> = (0..n)
             .map(|k| (2.0 * PI * 50.0 * k as f64 / n as f64).sin())
             .collect();
-        assert!(envelope(&x).iter().all(|e| (e - 1.0).abs() < 1e-9));
+        assert!(envelope(&mut Fourier::new(), &x)
+            .iter()
+            .all(|e| (e - 1.0).abs() < 1e-9));
     }
 }

@@ -8,7 +8,7 @@
 //! the record length the decision needs (see [`super::decision`]). Padding
 //! by 4 keeps the scalloping error below 1 %.
 
-use realfft::RealFftPlanner;
+use crate::fourier::Fourier;
 
 /// A one-sided amplitude spectrum on a uniform frequency grid from 0 Hz.
 #[derive(Debug, Clone, PartialEq)]
@@ -58,14 +58,16 @@ pub const ZERO_PADDING: usize = 4;
 ///
 /// ```
 /// use bearing_rotor_diagnosis::envelope_spectrum::amplitude_spectrum;
+/// use bearing_rotor_diagnosis::fourier::Fourier;
 /// let fs = 1000.0;
 /// let x: Vec<f64> = (0..2000).map(|k| 3.0 + 0.2 * (2.0 * std::f64::consts::PI * 12.3 * k as f64 / fs).cos()).collect();
-/// let s = amplitude_spectrum(&x, fs, 100.0);
+/// let s = amplitude_spectrum(&mut Fourier::new(), &x, fs, 100.0);
 /// let k = s.nearest_bin(12.3);
 /// assert!((s.amplitude[k] - 0.2).abs() < 0.002);
 /// assert!(s.amplitude[0] < 0.01); // the mean (3.0) is removed
 /// ```
 pub fn amplitude_spectrum(
+    fourier: &mut Fourier,
     x: &[f64],
     sample_rate_hz: f64,
     max_frequency_hz: f64,
@@ -81,7 +83,7 @@ pub fn amplitude_spectrum(
         window_sum += w;
         *slot = (value - mean) * w;
     }
-    let fft = RealFftPlanner::<f64>::new().plan_fft_forward(padded);
+    let fft = fourier.real_forward(padded);
     let mut spectrum = fft.make_output_vec();
     fft.process(&mut buffer, &mut spectrum)
         .expect("buffer lengths come from the plan");
@@ -109,7 +111,7 @@ mod tests {
                 1.0 * (2.0 * PI * 10.69 * t).cos() + 0.05 * (2.0 * PI * 13.87 * t + 1.0).cos()
             })
             .collect();
-        let s = amplitude_spectrum(&x, fs, 50.0);
+        let s = amplitude_spectrum(&mut Fourier::new(), &x, fs, 50.0);
         let peak_near = |f: f64| {
             let lo = s.nearest_bin(f - 0.2);
             let hi = s.nearest_bin(f + 0.2);

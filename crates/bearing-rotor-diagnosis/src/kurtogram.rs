@@ -17,9 +17,9 @@
 //! envelope at its own (decimated) rate, with ideal band edges, at a cost of
 //! one FFT per level.
 
-use realfft::RealFftPlanner;
 use rustfft::num_complex::Complex;
-use rustfft::FftPlanner;
+
+use crate::fourier::Fourier;
 
 /// One cell of the kurtogram: a band and the kurtosis of its envelope.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -93,6 +93,7 @@ pub fn complex_kurtosis(c: &[Complex<f64>]) -> Option<f64> {
 /// signal is identically zero).
 ///
 /// ```
+/// use bearing_rotor_diagnosis::fourier::Fourier;
 /// use bearing_rotor_diagnosis::kurtogram::{fast_kurtogram, BandLimits};
 /// // Bursts of a 3 kHz tone every 10 ms, plus a steady 500 Hz tone.
 /// let fs = 16000.0;
@@ -103,10 +104,15 @@ pub fn complex_kurtosis(c: &[Complex<f64>]) -> Option<f64> {
 ///         + (2.0 * std::f64::consts::PI * 500.0 * t).sin()
 /// }).collect();
 /// let limits = BandLimits { min_bandwidth_hz: 400.0, min_low_edge_hz: 100.0 };
-/// let k = fast_kurtogram(&x, fs, limits).unwrap();
+/// let k = fast_kurtogram(&mut Fourier::new(), &x, fs, limits).unwrap();
 /// assert!(k.best.low_hz <= 3000.0 && 3000.0 <= k.best.high_hz);
 /// ```
-pub fn fast_kurtogram(x: &[f64], sample_rate_hz: f64, limits: BandLimits) -> Option<Kurtogram> {
+pub fn fast_kurtogram(
+    fourier: &mut Fourier,
+    x: &[f64],
+    sample_rate_hz: f64,
+    limits: BandLimits,
+) -> Option<Kurtogram> {
     let n = x.len();
     if n < 2 * MIN_BAND_SAMPLES {
         return None;
@@ -122,7 +128,7 @@ pub fn fast_kurtogram(x: &[f64], sample_rate_hz: f64, limits: BandLimits) -> Opt
         input[k] *= w;
         input[n - 1 - k] *= w;
     }
-    let forward = RealFftPlanner::<f64>::new().plan_fft_forward(n);
+    let forward = fourier.real_forward(n);
     let mut spectrum = forward.make_output_vec();
     forward
         .process(&mut input, &mut spectrum)
@@ -137,7 +143,6 @@ pub fn fast_kurtogram(x: &[f64], sample_rate_hz: f64, limits: BandLimits) -> Opt
     }
     let floor_per_bin = allowed.iter().map(|z| z.norm_sqr()).sum::<f64>() / allowed.len() as f64;
     let nyquist = sample_rate_hz / 2.0;
-    let mut planner = FftPlanner::<f64>::new();
     let mut cells = Vec::new();
     // Level k (2^k bands) and level k + log2 3 (3·2^k bands).
     for k in 0.. {
@@ -166,7 +171,7 @@ pub fn fast_kurtogram(x: &[f64], sample_rate_hz: f64, limits: BandLimits) -> Opt
                 let mut band = spectrum[first..end].to_vec();
                 let power: f64 = band.iter().map(|z| z.norm_sqr()).sum();
                 let snr = power / (floor_per_bin * band.len() as f64);
-                planner.plan_fft_inverse(band.len()).process(&mut band);
+                fourier.complex_inverse(band.len()).process(&mut band);
                 if let Some(kurtosis) = complex_kurtosis(&band) {
                     let weight = snr / (1.0 + snr);
                     cells.push(BandKurtosis {
@@ -219,7 +224,7 @@ mod tests {
             min_bandwidth_hz: 1000.0,
             min_low_edge_hz: 10.0,
         };
-        let k = fast_kurtogram(&x, 50_000.0, limits).unwrap();
+        let k = fast_kurtogram(&mut Fourier::new(), &x, 50_000.0, limits).unwrap();
         assert!(k.best.kurtosis < 0.5, "{:?}", k.best);
         assert!(k
             .cells

@@ -36,6 +36,8 @@
 //! that the command line and Python name their own options;
 //! [`shaft_line`] refines a given speed from the signal's shaft line.
 //!
+//! [`fourier`] plans each transform length once per analysis.
+//!
 //! Everything here is computation on slices and simulations: no files, no
 //! printing. Reading result files is `bearing-rotor-scenario`'s job,
 //! pictures are the command line's.
@@ -47,6 +49,7 @@ pub mod decision;
 pub mod envelope;
 pub mod envelope_spectrum;
 pub mod families;
+pub mod fourier;
 pub mod input_error;
 pub mod kurtogram;
 pub mod measured;
@@ -64,7 +67,8 @@ pub mod simulated;
 pub mod skip;
 
 pub use analysis::{
-    analyse, analyse_skipping, Analysis, AnalysisError, BandChoice, Baseline, Settings,
+    analyse, analyse_skipping, analyse_with, Analysis, AnalysisError, BandChoice, Baseline,
+    Settings,
 };
 pub use decision::{Decision, Defect, Evidence, Load};
 pub use input_error::{Field, InputError, Problem};

@@ -22,6 +22,7 @@ use crate::analysis::{
 use crate::decision::{decide, Decision, Evidence};
 use crate::envelope_spectrum::{amplitude_spectrum, AmplitudeSpectrum};
 use crate::families::{combinations, label, LabelledLine};
+use crate::fourier::Fourier;
 use crate::order_tracking::{check_angle, low_pass, resample_to_angle, samples_per_revolution};
 use crate::peaks::find_peaks;
 use crate::record::{fast_fft_length, Record, RecordError};
@@ -125,6 +126,7 @@ pub fn analyse_orders_skipping(
         .into());
     }
     let shaft_hz_range = speed_range(angle, fs);
+    let mut fourier = Fourier::new();
     let max_order = settings.harmonics_examined * orders.outer_race_hz.max(orders.inner_race_hz);
     let Demodulated {
         band_hz,
@@ -134,6 +136,7 @@ pub fn analyse_orders_skipping(
         baseline_envelope,
         ..
     } = demodulate(
+        &mut fourier,
         &analysed,
         baseline,
         settings,
@@ -145,7 +148,7 @@ pub fn analyse_orders_skipping(
     let spr = samples_per_revolution(anti_alias_cutoff_hz, shaft_hz_range.0);
     let smooth = low_pass(&envelope, fs, anti_alias_cutoff_hz);
     let resampled = resample_to_angle(&smooth, angle, spr);
-    let spectrum = amplitude_spectrum(&resampled, spr as f64, max_order);
+    let spectrum = amplitude_spectrum(&mut fourier, &resampled, spr as f64, max_order);
     // The baseline is tracked with the record's angle: exact for a
     // simulated twin (the same speed input), an approximation for a given
     // healthy record at the same speed.
@@ -154,6 +157,7 @@ pub fn analyse_orders_skipping(
         .map(|e| {
             let smooth = low_pass(&e, fs, anti_alias_cutoff_hz);
             amplitude_spectrum(
+                &mut fourier,
                 &resample_to_angle(&smooth, angle, spr),
                 spr as f64,
                 max_order,
@@ -169,7 +173,13 @@ pub fn analyse_orders_skipping(
         })
         .collect();
     let combs = comb_evidence(
-        &resampled, &spectrum, spr as f64, &orders, settings, max_order,
+        &mut fourier,
+        &resampled,
+        &spectrum,
+        spr as f64,
+        &orders,
+        settings,
+        max_order,
     );
     let evidence = Evidence::gather(
         &analysed.samples,

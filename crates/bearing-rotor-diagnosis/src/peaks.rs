@@ -91,7 +91,7 @@ mod tests {
                 (2.0 * PI * 10.7 * t).cos() + 0.3 * (2.0 * PI * 21.4 * t).cos()
             })
             .collect();
-        let s = amplitude_spectrum(&x, fs, 60.0);
+        let s = amplitude_spectrum(&mut crate::fourier::Fourier::new(), &x, fs, 60.0);
         let peaks = find_peaks(&s, 1.0, 60.0);
         assert_eq!(peaks.len(), 2, "{peaks:?}");
         assert!((peaks[0].frequency_hz - 10.7).abs() < 0.01);

@@ -17,21 +17,20 @@
 //! by discrete/random separation needs a delay and a filter length, both
 //! tied to the machine.
 
-use realfft::RealFftPlanner;
+use crate::fourier::Fourier;
 
 /// `x` whitened: Fourier transform, every bin divided by its magnitude
 /// (bins of zero magnitude stay zero), inverse transform. The mean is
 /// removed and the result has unit mean square (Parseval), whatever the
 /// scale of `x`.
-pub fn cepstral_prewhitening(x: &[f64]) -> Vec<f64> {
+pub fn cepstral_prewhitening(fourier: &mut Fourier, x: &[f64]) -> Vec<f64> {
     let n = x.len();
     if n < 2 {
         return vec![0.0; n];
     }
     let mean = x.iter().sum::<f64>() / n as f64;
     let mut buffer: Vec<f64> = x.iter().map(|v| v - mean).collect();
-    let mut planner = RealFftPlanner::<f64>::new();
-    let forward = planner.plan_fft_forward(n);
+    let forward = fourier.real_forward(n);
     let mut spectrum = forward.make_output_vec();
     forward
         .process(&mut buffer, &mut spectrum)
@@ -53,7 +52,7 @@ pub fn cepstral_prewhitening(x: &[f64]) -> Vec<f64> {
         let last = spectrum.len() - 1;
         spectrum[last].im = 0.0;
     }
-    let inverse = planner.plan_fft_inverse(n);
+    let inverse = fourier.real_inverse(n);
     let mut out = inverse.make_output_vec();
     inverse
         .process(&mut spectrum, &mut out)
@@ -103,7 +102,7 @@ mod tests {
             let m4 = y.iter().map(|v| v.powi(4)).sum::<f64>() / y.len() as f64;
             m4 / (m2 * m2) - 3.0
         };
-        let w = cepstral_prewhitening(&x);
+        let w = cepstral_prewhitening(&mut Fourier::new(), &x);
         assert!(kurtosis(&x) < 0.0, "a tone: {}", kurtosis(&x));
         assert!(kurtosis(&w) > 3.0, "whitened: {}", kurtosis(&w));
         let mean_square = w.iter().map(|v| v * v).sum::<f64>() / w.len() as f64;

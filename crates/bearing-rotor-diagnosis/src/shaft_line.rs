@@ -10,6 +10,7 @@
 use std::f64::consts::TAU;
 
 use crate::envelope_spectrum::amplitude_spectrum;
+use crate::fourier::Fourier;
 use crate::Record;
 
 /// The search window around the given shaft frequency, as a fraction of
@@ -27,7 +28,12 @@ pub const PROMINENCE: f64 = 8.0;
 /// out (see the module); `None` otherwise, and the given speed stands.
 pub fn refined_speed(record: &Record, given_rad_s: f64) -> Option<f64> {
     let given_hz = given_rad_s.abs() / TAU;
-    let spectrum = amplitude_spectrum(&record.samples, record.sample_rate_hz, 1.5 * given_hz);
+    let spectrum = amplitude_spectrum(
+        &mut Fourier::new(),
+        &record.samples,
+        record.sample_rate_hz,
+        1.5 * given_hz,
+    );
     let bin = |hz: f64| spectrum.nearest_bin(hz);
     let (low, high) = (
         bin(given_hz * (1.0 - SEARCH_FRACTION)),

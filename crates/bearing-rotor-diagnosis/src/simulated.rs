@@ -16,10 +16,10 @@ use thiserror::Error;
 use crate::analysis::Baseline;
 use crate::comb::CombFamily;
 use crate::decision::{decide_by_combs, Grounds};
+use crate::fourier::Fourier;
 use crate::measurement::Measurement;
 use crate::{
-    analyse_orders_skipping, analyse_skipping, Analysis, Defect, OrderAnalysis, Record, Settings,
-    Skip,
+    analyse_orders_skipping, analyse_with, Analysis, Defect, OrderAnalysis, Record, Settings, Skip,
 };
 
 /// The defect depth parameters, set to 0 for the baseline: both races and
@@ -221,8 +221,18 @@ pub fn diagnose_record(
     let frequencies = scenario_frequencies(scenario)?;
     let baseline = baseline_or_twin(scenario, record, baseline, signal)?;
     let skip = scenario_skip(scenario, settings);
-    let mut analysis = analyse_skipping(record, Some(&baseline), &frequencies, settings, skip)
-        .map_err(|e| e.to_string())?;
+    // The record, its twin and the residual share their lengths: each
+    // transform is planned once for the three.
+    let mut fourier = Fourier::new();
+    let mut analysis = analyse_with(
+        &mut fourier,
+        record,
+        Some(&baseline),
+        &frequencies,
+        settings,
+        skip,
+    )
+    .map_err(|e| e.to_string())?;
     let twin = match &baseline {
         Cow::Owned(twin) => Some(twin.clone()),
         Cow::Borrowed(_) => None,
@@ -248,14 +258,15 @@ pub fn diagnose_record(
                 .collect(),
             ..record.clone()
         };
-        let of_residual = match analyse_skipping(&residual, None, &frequencies, settings, skip) {
-            Ok(of_residual) => of_residual,
-            // A race verdict stands on the record's own evidence; the
-            // residual would only refine it (a residual whose kurtogram
-            // finds no usable band must not turn a verdict into a refusal).
-            Err(_) if !matches!(analysis.decision.defect, Defect::None) => return Ok(analysis),
-            Err(e) => return Err(format!("the residual from the simulated twin: {e}")),
-        };
+        let of_residual =
+            match analyse_with(&mut fourier, &residual, None, &frequencies, settings, skip) {
+                Ok(of_residual) => of_residual,
+                // A race verdict stands on the record's own evidence; the
+                // residual would only refine it (a residual whose kurtogram
+                // finds no usable band must not turn a verdict into a refusal).
+                Err(_) if !matches!(analysis.decision.defect, Defect::None) => return Ok(analysis),
+                Err(e) => return Err(format!("the residual from the simulated twin: {e}")),
+            };
         let combs = of_residual.evidence.combs;
         match analysis.decision.defect {
             Defect::None => {

@@ -16,6 +16,7 @@ use bearing_rotor::Simulation;
 use bearing_rotor_diagnosis::butterworth::BandPass;
 use bearing_rotor_diagnosis::envelope::envelope;
 use bearing_rotor_diagnosis::envelope_spectrum::amplitude_spectrum;
+use bearing_rotor_diagnosis::fourier::Fourier;
 
 /// Depth and width of the test's ball defect: deep enough to unload a
 /// loaded ball completely at the middle of each window.
@@ -196,7 +197,12 @@ fn the_envelope_spectrum_shows_twice_bsf_with_ftf_sidebands() {
         }
     }
     let band = BandPass::butterworth(4, 8000.0, 20000.0, fs).unwrap();
-    let spectrum = amplitude_spectrum(&envelope(&band.filtfilt(&x)), fs, 60.0);
+    let spectrum = amplitude_spectrum(
+        &mut Fourier::new(),
+        &envelope(&mut Fourier::new(), &band.filtfilt(&x)),
+        fs,
+        60.0,
+    );
     let mut floor: Vec<f64> = spectrum.amplitude[spectrum.nearest_bin(1.0)..].to_vec();
     floor.sort_by(f64::total_cmp);
     let median = floor[floor.len() / 2];

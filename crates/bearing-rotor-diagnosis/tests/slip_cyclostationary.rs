@@ -10,6 +10,7 @@ mod diagnosis_common;
 
 use bearing_rotor::model::FaultFrequencies;
 use bearing_rotor_diagnosis::envelope_spectrum::amplitude_spectrum;
+use bearing_rotor_diagnosis::fourier::Fourier;
 use bearing_rotor_diagnosis::{analyse, Record, Settings};
 use diagnosis_common::scenario;
 
@@ -39,7 +40,7 @@ fn resonator(slip: f64) -> Vec<f64> {
 /// within 2 Hz (the Hann main lobe of the 1.5 s record is ±1.3 Hz) of a
 /// harmonic of f_o.
 fn harmonic_fraction(x: &[f64], f_o: f64) -> f64 {
-    let s = amplitude_spectrum(x, FS, 16_500.0);
+    let s = amplitude_spectrum(&mut Fourier::new(), x, FS, 16_500.0);
     let (mut near, mut total) = (0.0, 0.0);
     for (k, a) in s.amplitude.iter().enumerate() {
         let f = s.frequency(k);

@@ -1,0 +1,65 @@
+//! The Fourier transforms of one analysis, each length planned once.
+//!
+//! Planning a transform computes its twiddle factors: for the long,
+//! zero-padded envelope spectra that costs about as much as the transform
+//! itself. One analysis transforms the same lengths several times (the
+//! record in the kurtogram, the pre-whitening and the analytic signal; the
+//! envelope, the baseline's envelope and the squared envelope in their
+//! spectra), so an analysis owns one [`Fourier`] and hands it to every step.
+//! Each analysis has its own: nothing is shared between threads.
+
+use std::sync::Arc;
+
+use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
+use rustfft::{Fft, FftPlanner};
+
+/// A cache of planned FFTs by length and direction.
+///
+/// ```
+/// use bearing_rotor_diagnosis::fourier::Fourier;
+/// let mut fourier = Fourier::new();
+/// let first = fourier.real_forward(1000);
+/// let again = fourier.real_forward(1000);
+/// assert!(std::sync::Arc::ptr_eq(&first, &again)); // planned once
+/// ```
+pub struct Fourier {
+    real: RealFftPlanner<f64>,
+    complex: FftPlanner<f64>,
+}
+
+impl Fourier {
+    /// A planner that has planned nothing yet.
+    pub fn new() -> Self {
+        Fourier {
+            real: RealFftPlanner::new(),
+            complex: FftPlanner::new(),
+        }
+    }
+
+    /// The real-to-complex transform of `n` samples.
+    pub fn real_forward(&mut self, n: usize) -> Arc<dyn RealToComplex<f64>> {
+        self.real.plan_fft_forward(n)
+    }
+
+    /// The complex-to-real transform back to `n` samples.
+    pub fn real_inverse(&mut self, n: usize) -> Arc<dyn ComplexToReal<f64>> {
+        self.real.plan_fft_inverse(n)
+    }
+
+    /// The complex inverse transform of `n` points (unnormalized).
+    pub fn complex_inverse(&mut self, n: usize) -> Arc<dyn Fft<f64>> {
+        self.complex.plan_fft_inverse(n)
+    }
+}
+
+impl Default for Fourier {
+    fn default() -> Self {
+        Fourier::new()
+    }
+}
+
+impl std::fmt::Debug for Fourier {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Fourier")
+    }
+}
