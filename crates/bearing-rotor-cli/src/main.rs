@@ -56,6 +56,14 @@ impl From<String> for Failure {
     }
 }
 
+/// A simulated scenario that could not be diagnosed fails the command; the
+/// library's error says which parameter, signal or analysis step.
+impl From<bearing_rotor_diagnosis::simulated::SimulatedError> for Failure {
+    fn from(e: bearing_rotor_diagnosis::simulated::SimulatedError) -> Failure {
+        Failure::Runtime(e.to_string())
+    }
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let name = cli.command.name();

@@ -9,6 +9,7 @@ use std::f64::consts::TAU;
 
 use bearing_rotor::model::{BearingGeometry, FaultFrequencies, RollingKinematics};
 use bearing_rotor::variables::{self, names, Causality};
+use bearing_rotor::SimError;
 use bearing_rotor_scenario::Scenario;
 
 use thiserror::Error;
@@ -19,8 +20,38 @@ use crate::decision::{decide_by_combs, Grounds};
 use crate::fourier::Fourier;
 use crate::measurement::Measurement;
 use crate::{
-    analyse_orders_skipping, analyse_with, Analysis, Defect, OrderAnalysis, Record, Settings, Skip,
+    analyse_orders_skipping, analyse_with, Analysis, AnalysisError, Defect, OrderAnalysis, Record,
+    RecordError, Settings, Skip,
 };
+
+/// Why a simulated scenario could not be diagnosed.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum SimulatedError {
+    /// A parameter the diagnosis reads has no start value.
+    #[error("the variable table has no start value for {name}")]
+    NoStartValue { name: String },
+    /// The signal to diagnose is not one of the model's outputs.
+    #[error("'{signal}' is not an output of the model; outputs are {}", outputs.join(", "))]
+    NotAnOutput {
+        signal: String,
+        outputs: Vec<&'static str>,
+    },
+    /// The simulation refused a value or failed to integrate.
+    #[error("simulation failed: {0}")]
+    Simulation(#[source] SimError),
+    /// The simulated signal is not a record the analysis takes.
+    #[error(transparent)]
+    Record(#[from] RecordError),
+    /// The defect-free twin could not be simulated.
+    #[error("defect-free baseline: {0}")]
+    Baseline(#[source] Box<SimulatedError>),
+    /// The analysis of the record refused it.
+    #[error(transparent)]
+    Analysis(#[from] AnalysisError),
+    /// The analysis of the record's difference from its twin refused it.
+    #[error("the residual from the simulated twin: {0}")]
+    Residual(#[source] AnalysisError),
+}
 
 /// The defect depth parameters, set to 0 for the baseline: both races and
 /// the ball of each bearing.
@@ -35,11 +66,13 @@ pub const DEFECT_DEPTHS: [&str; 6] = [
 
 /// The bearing geometry a scenario sets (both bearings share it,
 /// `docs/design/MODEL.md`).
-pub fn scenario_geometry(scenario: &Scenario) -> Result<BearingGeometry, String> {
+pub fn scenario_geometry(scenario: &Scenario) -> Result<BearingGeometry, SimulatedError> {
     let value = |name: &str| {
         scenario
             .value_of(name)
-            .ok_or_else(|| format!("the variable table has no start value for {name}"))
+            .ok_or_else(|| SimulatedError::NoStartValue {
+                name: name.to_string(),
+            })
     };
     Ok(BearingGeometry {
         pitch_diameter_m: value(names::BEARING_PITCH_DIAMETER)?,
@@ -52,11 +85,13 @@ pub fn scenario_geometry(scenario: &Scenario) -> Result<BearingGeometry, String>
 
 /// The fault frequencies at the scenario's shaft speed (at t = 0 when the
 /// speed follows an input table), shifted by its cage lag and contact angle.
-pub fn scenario_frequencies(scenario: &Scenario) -> Result<FaultFrequencies, String> {
+pub fn scenario_frequencies(scenario: &Scenario) -> Result<FaultFrequencies, SimulatedError> {
     let value = |name: &str| {
         scenario
             .value_of(name)
-            .ok_or_else(|| format!("the variable table has no start value for {name}"))
+            .ok_or_else(|| SimulatedError::NoStartValue {
+                name: name.to_string(),
+            })
     };
     let kinematics = RollingKinematics {
         cage_lag: value(names::BEARING_CAGE_LAG)?,
@@ -85,21 +120,18 @@ pub fn defect_free(scenario: &Scenario, sample_rate_hz: f64, stop_time_s: f64) -
 }
 
 /// Refuses a signal name that is not an output of the model, listing them.
-pub fn check_signal_name(signal: &str) -> Result<(), String> {
+pub fn check_signal_name(signal: &str) -> Result<(), SimulatedError> {
     match variables::by_name(signal) {
         Some(v) if v.causality == Causality::Output => Ok(()),
-        _ => Err(format!(
-            "'{signal}' is not an output of the model; outputs are {}",
-            variables::outputs()
-                .map(|v| v.name)
-                .collect::<Vec<_>>()
-                .join(", ")
-        )),
+        _ => Err(SimulatedError::NotAnOutput {
+            signal: signal.to_string(),
+            outputs: variables::outputs().map(|v| v.name).collect(),
+        }),
     }
 }
 
 /// Simulates `scenario` and returns output `signal` as a record.
-pub fn simulate_signal(scenario: &Scenario, signal: &str) -> Result<Record, String> {
+pub fn simulate_signal(scenario: &Scenario, signal: &str) -> Result<Record, SimulatedError> {
     check_signal_name(signal)?;
     let mut time = Vec::with_capacity(scenario.sample_count());
     let mut values = Vec::with_capacity(scenario.sample_count());
@@ -111,9 +143,9 @@ pub fn simulate_signal(scenario: &Scenario, signal: &str) -> Result<Record, Stri
             },
             |_| {},
         )
-        .map_err(|e| format!("simulation failed: {e}"))?;
+        .map_err(SimulatedError::Simulation)?;
     let exact = vec![0.0; time.len()];
-    Record::from_time_series(&time, &exact, &values).map_err(|e| e.to_string())
+    Ok(Record::from_time_series(&time, &exact, &values)?)
 }
 
 /// `signal` of `scenario` without defects, on the grid of `record`.
@@ -121,10 +153,10 @@ pub fn simulate_baseline(
     scenario: &Scenario,
     record: &Record,
     signal: &str,
-) -> Result<Record, String> {
+) -> Result<Record, SimulatedError> {
     let end = record.start_time_s + (record.samples.len() - 1) as f64 / record.sample_rate_hz;
     let reference = defect_free(scenario, record.sample_rate_hz, end);
-    simulate_signal(&reference, signal).map_err(|e| format!("defect-free baseline: {e}"))
+    simulate_signal(&reference, signal).map_err(|e| SimulatedError::Baseline(Box::new(e)))
 }
 
 /// The masses and dampings whose decay times bound the start-up transient:
@@ -172,7 +204,7 @@ fn baseline_or_twin<'a>(
     record: &Record,
     given: Option<&'a Record>,
     signal: &str,
-) -> Result<Cow<'a, Record>, String> {
+) -> Result<Cow<'a, Record>, SimulatedError> {
     Ok(match given {
         Some(b) => Cow::Borrowed(b),
         None => Cow::Owned(simulate_baseline(scenario, record, signal)?),
@@ -217,7 +249,7 @@ pub fn diagnose_record(
     baseline: Option<&Record>,
     settings: &Settings,
     signal: &str,
-) -> Result<Analysis, String> {
+) -> Result<Analysis, SimulatedError> {
     let frequencies = scenario_frequencies(scenario)?;
     let baseline = baseline_or_twin(scenario, record, baseline, signal)?;
     let skip = scenario_skip(scenario, settings);
@@ -231,8 +263,7 @@ pub fn diagnose_record(
         &frequencies,
         settings,
         skip,
-    )
-    .map_err(|e| e.to_string())?;
+    )?;
     let twin = match &baseline {
         Cow::Owned(twin) => Some(twin.clone()),
         Cow::Borrowed(_) => None,
@@ -265,7 +296,7 @@ pub fn diagnose_record(
                 // residual would only refine it (a residual whose kurtogram
                 // finds no usable band must not turn a verdict into a refusal).
                 Err(_) if !matches!(analysis.decision.defect, Defect::None) => return Ok(analysis),
-                Err(e) => return Err(format!("the residual from the simulated twin: {e}")),
+                Err(e) => return Err(SimulatedError::Residual(e)),
             };
         let combs = of_residual.evidence.combs;
         match analysis.decision.defect {
@@ -305,7 +336,7 @@ pub fn diagnose_orders(
     baseline: Option<&Record>,
     settings: &Settings,
     signal: &str,
-) -> Result<OrderAnalysis, String> {
+) -> Result<OrderAnalysis, SimulatedError> {
     let geometry = scenario_geometry(scenario)?;
     let baseline = baseline_or_twin(scenario, record, baseline, signal)?;
     let skip = scenario_skip(scenario, settings);
@@ -316,8 +347,7 @@ pub fn diagnose_orders(
         &FaultFrequencies::new(&geometry, TAU),
         settings,
         skip,
-    )
-    .map_err(|e| e.to_string())?;
+    )?;
     analysis.baseline = source(record, baseline, &skip);
     Ok(analysis)
 }

@@ -205,7 +205,7 @@ pub fn diagnose<'py>(
                 _ => diagnose_record(&scenario, record, baseline.as_ref(), &settings, &name)
                     .map(|a| diagnosis_json(&a, &name)),
             }
-            .map_err(PyValueError::new_err)
+            .map_err(|e| PyValueError::new_err(e.to_string()))
         }
         Machine::Measured { geometry } => {
             let baseline = baseline.as_ref();

@@ -22,7 +22,8 @@ pub fn scenario_frequencies<'py>(
     origin: Option<&str>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let scenario = scenario_input::parse(json, origin)?;
-    let f = simulated::scenario_frequencies(&scenario).map_err(PyValueError::new_err)?;
+    let f = simulated::scenario_frequencies(&scenario)
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
     json_py::to_python(py, &frequencies_json(&f))
 }
 

@@ -13,7 +13,7 @@ pub fn select(names: Option<Vec<String>>) -> PyResult<Vec<&'static Variable>> {
     };
     let mut chosen: Vec<&'static Variable> = Vec::with_capacity(names.len());
     for name in &names {
-        check_signal_name(name).map_err(PyKeyError::new_err)?;
+        check_signal_name(name).map_err(|e| PyKeyError::new_err(e.to_string()))?;
         let v = variables::by_name(name).expect("checked to be an output");
         if chosen.iter().any(|c| c.name == v.name) {
             return Err(PyValueError::new_err(format!(

@@ -77,8 +77,9 @@ pub const SIGNAL: &str = bearing_rotor::variables::names::RESONATOR1_AY;
 pub fn run_case(case: &PaperCase) -> Result<Analysis, String> {
     let scenario =
         Scenario::parse(case.scenario_json).map_err(|e| format!("{}: {e}", case.figure))?;
-    let record = simulate_signal(&scenario, SIGNAL)?;
+    let record = simulate_signal(&scenario, SIGNAL).map_err(|e| format!("{}: {e}", case.figure))?;
     diagnose_record(&scenario, &record, None, &Settings::default(), SIGNAL)
+        .map_err(|e| format!("{}: {e}", case.figure))
 }
 
 fn report_row(case: &PaperCase, a: &Analysis) -> String {
