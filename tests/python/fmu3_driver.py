@@ -1,14 +1,12 @@
 """Driving the FMI 3.0 FMU by hand through fmpy's FMU3Slave and FMU3Model,
 with a logger that keeps the messages (FMI 3.0's logger formats nothing)."""
 
-import shutil
-import tempfile
-
-from fmpy import extract, read_model_description
 from fmpy.fmi3 import FMU3Model, FMU3Slave
 
+from fmu_unpacked import KeptLog, Unpacked
 
-class Logged:
+
+class Logged(KeptLog):
     """One instance (Co-Simulation or Model Exchange) whose log messages
     are kept in `messages`."""
 
@@ -34,12 +32,6 @@ class Logged:
     def _log(self, environment, status, category, message):
         self.messages.append(message.decode("utf-8"))
 
-    def logged(self, *needles):
-        return any(all(n in m for n in needles) for m in self.messages)
-
-    def vr(self, name):
-        return self.variables[name].valueReference
-
     def set(self, values):
         for name, value in values.items():
             if self.variables[name].type == "Int32":
@@ -59,18 +51,8 @@ class Logged:
         self.fmu.freeInstance()
 
 
-class UnpackedFmu3:
-    """The FMU extracted once into a temporary directory."""
-
-    def __init__(self, fmu_path):
-        self.model_description = read_model_description(fmu_path)
-        self.directory = extract(fmu_path, tempfile.mkdtemp())
+class UnpackedFmu3(Unpacked):
+    """The FMI 3.0 FMU extracted once; `instance` instantiates it."""
 
     def instance(self, name, **kwargs):
         return Logged(self.directory, self.model_description, name, **kwargs)
-
-    def outputs(self):
-        return [v.name for v in self.model_description.modelVariables if v.causality == "output"]
-
-    def close(self):
-        shutil.rmtree(self.directory, ignore_errors=True)

@@ -2,10 +2,6 @@
 keeps the messages (formatted by fmpy's native logger proxy, which applies
 printf formatting to them)."""
 
-import shutil
-import tempfile
-
-from fmpy import extract, read_model_description
 from fmpy.fmi2 import (
     FMU2Slave,
     fmi2CallbackAllocateMemoryTYPE,
@@ -17,8 +13,10 @@ from fmpy.fmi1 import calloc, free
 from fmpy.logging import addLoggerProxy
 from ctypes import byref
 
+from fmu_unpacked import KeptLog, Unpacked
 
-class LoggedSlave:
+
+class LoggedSlave(KeptLog):
     """One FMU2Slave instance whose log messages are kept in `messages`."""
 
     def __init__(self, unzip_dir, model_description, name, guid=None, logging_on=False, instantiate=True):
@@ -47,12 +45,6 @@ class LoggedSlave:
     def _log(self, component, instance_name, status, category, message):
         self.messages.append(message.decode("utf-8"))
 
-    def logged(self, *needles):
-        return any(all(n in m for n in needles) for m in self.messages)
-
-    def vr(self, name):
-        return self.variables[name].valueReference
-
     def set(self, values):
         for name, value in values.items():
             if self.variables[name].type == "Integer":
@@ -73,18 +65,8 @@ class LoggedSlave:
         self.slave.freeInstance()
 
 
-class UnpackedFmu:
-    """The FMU extracted once into a temporary directory."""
-
-    def __init__(self, fmu_path):
-        self.model_description = read_model_description(fmu_path)
-        self.directory = extract(fmu_path, tempfile.mkdtemp())
+class UnpackedFmu(Unpacked):
+    """The FMI 2.0 FMU extracted once; `slave` instantiates it."""
 
     def slave(self, name, **kwargs):
         return LoggedSlave(self.directory, self.model_description, name, **kwargs)
-
-    def outputs(self):
-        return [v.name for v in self.model_description.modelVariables if v.causality == "output"]
-
-    def close(self):
-        shutil.rmtree(self.directory, ignore_errors=True)
