@@ -15,7 +15,7 @@ use bearing_rotor::variables as var;
 use bearing_rotor::Simulation;
 use bearing_rotor_diagnosis::butterworth::BandPass;
 use bearing_rotor_diagnosis::envelope::envelope;
-use bearing_rotor_diagnosis::envelope_spectrum::amplitude_spectrum;
+use bearing_rotor_diagnosis::envelope_spectrum::{amplitude_spectrum, AmplitudeSpectrum};
 use bearing_rotor_diagnosis::fourier::Fourier;
 
 /// Depth and width of the test's ball defect: deep enough to unload a
@@ -182,11 +182,10 @@ fn under_a_rotating_load_the_dips_follow_fs_minus_ftf() {
     }
 }
 
-#[test]
-fn the_envelope_spectrum_shows_twice_bsf_with_ftf_sidebands() {
+/// The envelope spectrum (8-20 kHz band, 3 s at 50 kHz after 0.5 s) of
+/// `resonator1.ay` of `sim`.
+fn envelope_spectrum_of(mut sim: Simulation) -> AmplitudeSpectrum {
     let fs = 50_000.0;
-    let mut sim = ball_case(&[("bearing.clearance", 0.0)]);
-    let f = frequencies(&mut sim);
     let (skip, duration) = (0.5, 3.0);
     let n = (duration * fs) as usize;
     let mut x = Vec::with_capacity(n);
@@ -197,26 +196,46 @@ fn the_envelope_spectrum_shows_twice_bsf_with_ftf_sidebands() {
         }
     }
     let band = BandPass::butterworth(4, 8000.0, 20000.0, fs).unwrap();
-    let spectrum = amplitude_spectrum(
-        &mut Fourier::new(),
-        &envelope(&mut Fourier::new(), &band.filtfilt(&x)),
-        fs,
-        60.0,
-    );
+    let mut fourier = Fourier::new();
+    let envelope = envelope(&mut fourier, &band.filtfilt(&x));
+    amplitude_spectrum(&mut fourier, &envelope, fs, 60.0)
+}
+
+#[test]
+fn the_envelope_spectrum_shows_twice_bsf_with_ftf_sidebands() {
+    let mut sim = ball_case(&[("bearing.clearance", 0.0)]);
+    let f = frequencies(&mut sim);
+    let spectrum = envelope_spectrum_of(sim);
+    // The same machine without the ball defect: its lines are the
+    // varying compliance's, and whatever the solver's steps leave.
+    let twin = envelope_spectrum_of(ball_case(&[
+        ("bearing.clearance", 0.0),
+        ("bearing1.ball.depth", 0.0),
+    ]));
     let mut floor: Vec<f64> = spectrum.amplitude[spectrum.nearest_bin(1.0)..].to_vec();
     floor.sort_by(f64::total_cmp);
     let median = floor[floor.len() / 2];
     let line = 2.0 * f.ball_spin_hz;
-    let at = |hz: f64| spectrum.max_near(hz, 0.3);
     for (name, hz) in [
         ("2 BSF", line),
         ("2 BSF - FTF", line - f.cage_hz),
         ("2 BSF + FTF", line + f.cage_hz),
     ] {
-        let a = at(hz);
+        let a = spectrum.max_near(hz, 0.3);
         assert!(
             a > 5.0 * median,
             "{name} = {hz} Hz: {a} against a median {median}"
+        );
+        // The defect made the line, through the contact forces: 20 dB over
+        // the twin's at the same place, and of the size of impacts. The
+        // twin's envelope is silent (about 1e-12 m/s², no clearance, no
+        // noise), and a defect that changed only the solver's steps (its
+        // windows are step boundaries) leaves lines of about 1e-9 m/s²
+        // there; the impacts of this defect ring at 3e-3 m/s².
+        let without = twin.max_near(hz, 0.3);
+        assert!(
+            a > 10.0 * without && a > 1e-5,
+            "{name} = {hz} Hz: {a} m/s² with the ball defect, {without} m/s² without"
         );
         // A line there: the highest point within 0.3 FTF is on it (the comb
         // n FTF of the load-zone passages lies 0.47 and 0.53 FTF away).
