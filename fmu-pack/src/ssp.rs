@@ -139,7 +139,7 @@ fn parameter_value(v: &Variable, value: f64) -> Result<String, String> {
     if v.causality != Causality::Parameter {
         return Err(format!("{} is not a parameter", v.name));
     }
-    v.check_value(value)?;
+    v.check_value(value).map_err(|e| e.to_string())?;
     Ok(match v.value_type {
         ValueType::Integer => format!("<ssv:Integer value=\"{}\"/>", value as i64),
         _ => format!("<ssv:Real value=\"{value:?}\"/>"),

@@ -2,7 +2,7 @@
 
 use std::fmt;
 
-use crate::variables::{ValueReference, ValueType};
+use crate::variables::{ValueError, ValueReference, ValueType};
 
 /// Why a call on a [`Simulation`] was refused or failed.
 #[derive(Debug, Clone, PartialEq)]
@@ -21,6 +21,8 @@ pub enum SimError {
     /// A continuous state or state derivative: set only through the
     /// Model Exchange state vector.
     LocalNotSettable { name: &'static str },
+    /// The value is outside the bounds of the variable's table row.
+    OutOfRange(ValueError),
     /// The value is outside what the variable accepts; the message says why.
     InvalidValue {
         name: &'static str,
@@ -46,6 +48,7 @@ impl fmt::Display for SimError {
                 f,
                 "{name} is a continuous state or state derivative and cannot be set as a variable (Model Exchange sets the states with fmi2SetContinuousStates)"
             ),
+            SimError::OutOfRange(e) => write!(f, "{e}"),
             SimError::InvalidValue { reason, .. } => write!(f, "{reason}"),
             SimError::InvalidParameters(reason) => write!(f, "invalid parameters: {reason}"),
             SimError::InvalidStepSize(h) => write!(
@@ -59,4 +62,17 @@ impl fmt::Display for SimError {
     }
 }
 
-impl std::error::Error for SimError {}
+impl std::error::Error for SimError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            SimError::OutOfRange(e) => Some(e),
+            _ => None,
+        }
+    }
+}
+
+impl From<ValueError> for SimError {
+    fn from(e: ValueError) -> SimError {
+        SimError::OutOfRange(e)
+    }
+}

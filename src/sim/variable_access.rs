@@ -126,12 +126,7 @@ impl Simulation {
         if v.causality == Causality::Local {
             return Err(SimError::LocalNotSettable { name: v.name });
         }
-        v.check_value(value)
-            .map_err(|reason| SimError::InvalidValue {
-                name: v.name,
-                value,
-                reason,
-            })?;
+        v.check_value(value)?;
         let vr = v.value_reference;
         match v.value_type {
             ValueType::Integer => self.set_integer_value(vr, value),

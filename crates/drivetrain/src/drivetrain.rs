@@ -117,7 +117,7 @@ impl Drivetrain {
         if v.causality != Causality::Parameter {
             return Err(format!("{} is an output and cannot be set", v.name));
         }
-        v.check_value(value)?;
+        v.check_value(value).map_err(|e| e.to_string())?;
         match vr {
             var::MOTOR_START_SPEED => self.ramp.start = value,
             var::MOTOR_END_SPEED => self.ramp.end = value,
@@ -137,7 +137,7 @@ impl Drivetrain {
         if vr != var::GEAR_TEETH {
             return Err(format!("{} is not an Integer parameter", v.name));
         }
-        v.check_value(f64::from(value))?;
+        v.check_value(f64::from(value)).map_err(|e| e.to_string())?;
         self.mesh.teeth = value as u32;
         Ok(())
     }

@@ -2,6 +2,8 @@
 //! model generates its table (`VARIABLES`) from its `variables.json` with
 //! `fmu-build`; these are the types of its entries.
 
+use std::fmt;
+
 /// An FMI value reference.
 pub type ValueReference = u32;
 
@@ -62,33 +64,102 @@ pub struct Variable {
 impl Variable {
     /// Checks a value against the bounds of this variable: finite, within
     /// `[min, max]`, above zero where required, integral for Integers.
-    /// The error says why, in words fit for a user.
-    pub fn check_value(&self, value: f64) -> Result<(), String> {
+    /// The error names the variable, the value and the bound it breaks.
+    pub fn check_value(&self, value: f64) -> Result<(), ValueError> {
+        let name = self.name;
         if !value.is_finite() {
-            return Err(format!(
-                "{} must be a finite number, got {value}",
-                self.name
-            ));
+            return Err(ValueError::NotFinite { name, value });
         }
         if self.value_type == ValueType::Integer && value.fract() != 0.0 {
-            return Err(format!("{} must be an integer, got {value}", self.name));
+            return Err(ValueError::NotInteger { name, value });
         }
         if self.strictly_positive && value <= 0.0 {
-            return Err(format!("{} must be > 0, got {value}", self.name));
+            return Err(ValueError::NotPositive { name, value });
         }
         if let Some(min) = self.min {
             if value < min {
-                return Err(format!("{} must be >= {min}, got {value}", self.name));
+                return Err(ValueError::BelowMin { name, value, min });
             }
         }
         if let Some(max) = self.max {
             if value > max {
-                return Err(format!("{} must be <= {max}, got {value}", self.name));
+                return Err(ValueError::AboveMax { name, value, max });
             }
         }
         Ok(())
     }
 }
+
+/// Why [`Variable::check_value`] refused a value: each case names the
+/// variable and the value, and the bound it breaks. Display phrases it for
+/// a user (`bearing1.outer.depth must be >= 0, got -1`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ValueError {
+    /// NaN or infinite.
+    NotFinite { name: &'static str, value: f64 },
+    /// An Integer variable given a number with a fractional part.
+    NotInteger { name: &'static str, value: f64 },
+    /// Zero or negative where the variable must be strictly positive.
+    NotPositive { name: &'static str, value: f64 },
+    /// Below the variable's `min`.
+    BelowMin {
+        name: &'static str,
+        value: f64,
+        min: f64,
+    },
+    /// Above the variable's `max`.
+    AboveMax {
+        name: &'static str,
+        value: f64,
+        max: f64,
+    },
+}
+
+impl ValueError {
+    /// The name of the variable the value was for.
+    pub fn name(&self) -> &'static str {
+        match *self {
+            ValueError::NotFinite { name, .. }
+            | ValueError::NotInteger { name, .. }
+            | ValueError::NotPositive { name, .. }
+            | ValueError::BelowMin { name, .. }
+            | ValueError::AboveMax { name, .. } => name,
+        }
+    }
+
+    /// The value that was refused.
+    pub fn value(&self) -> f64 {
+        match *self {
+            ValueError::NotFinite { value, .. }
+            | ValueError::NotInteger { value, .. }
+            | ValueError::NotPositive { value, .. }
+            | ValueError::BelowMin { value, .. }
+            | ValueError::AboveMax { value, .. } => value,
+        }
+    }
+}
+
+impl fmt::Display for ValueError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ValueError::NotFinite { name, value } => {
+                write!(f, "{name} must be a finite number, got {value}")
+            }
+            ValueError::NotInteger { name, value } => {
+                write!(f, "{name} must be an integer, got {value}")
+            }
+            ValueError::NotPositive { name, value } => write!(f, "{name} must be > 0, got {value}"),
+            ValueError::BelowMin { name, value, min } => {
+                write!(f, "{name} must be >= {min}, got {value}")
+            }
+            ValueError::AboveMax { name, value, max } => {
+                write!(f, "{name} must be <= {max}, got {value}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for ValueError {}
 
 /// The value reference of `time`, the independent variable that FMI 3.0
 /// requires (section 2.4.7) and the table does not hold: 0, which no table
@@ -141,7 +212,9 @@ pub fn by_name(table: &'static [Variable], name: &str) -> Option<&'static Variab
 #[macro_export]
 macro_rules! variable_table {
     () => {
-        pub use $crate::variables::{Causality, ValueReference, ValueType, Variability, Variable};
+        pub use $crate::variables::{
+            Causality, ValueError, ValueReference, ValueType, Variability, Variable,
+        };
 
         /// The generated part: constants and the table.
         mod generated {
@@ -162,4 +235,66 @@ macro_rules! variable_table {
             $crate::variables::by_name(VARIABLES, name)
         }
     };
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const DEPTH: Variable = Variable {
+        name: "depth",
+        value_reference: 1,
+        value_type: ValueType::Real,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        start: Some(0.0),
+        min: Some(0.0),
+        max: Some(2.0),
+        strictly_positive: false,
+        unit: "m",
+        description: "",
+        state: None,
+        derivative_of: None,
+    };
+
+    #[test]
+    fn each_refusal_names_the_variable_the_value_and_the_bound() {
+        assert_eq!(DEPTH.check_value(1.0), Ok(()));
+        let e = DEPTH.check_value(-1.0).unwrap_err();
+        assert_eq!(
+            e,
+            ValueError::BelowMin {
+                name: "depth",
+                value: -1.0,
+                min: 0.0
+            }
+        );
+        assert_eq!((e.name(), e.value()), ("depth", -1.0));
+        assert_eq!(e.to_string(), "depth must be >= 0, got -1");
+        assert_eq!(
+            DEPTH.check_value(3.0).unwrap_err().to_string(),
+            "depth must be <= 2, got 3"
+        );
+        assert!(matches!(
+            DEPTH.check_value(f64::NAN),
+            Err(ValueError::NotFinite { name: "depth", .. })
+        ));
+        let teeth = Variable {
+            value_type: ValueType::Integer,
+            strictly_positive: true,
+            min: None,
+            ..DEPTH
+        };
+        assert_eq!(
+            teeth.check_value(1.5).unwrap_err().to_string(),
+            "depth must be an integer, got 1.5"
+        );
+        assert_eq!(
+            teeth.check_value(0.0).unwrap_err(),
+            ValueError::NotPositive {
+                name: "depth",
+                value: 0.0
+            }
+        );
+    }
 }
