@@ -1,13 +1,14 @@
 //! BearingRotor as an FMI model: [`BearingRotor`], the simulation behind
-//! the generic instance of `fmi2-export`. Every method hands the
-//! simulation's own error, which names the variable and the value, to the
-//! master's log.
+//! the generic instance of `fmi2-export`. Every method hands on the
+//! simulation's own error, which names the variable and the value, as its
+//! type: the layer phrases the master's log message from it.
 
 use bearing_rotor::generated::{GUID, INSTANTIATION_TOKEN};
 use bearing_rotor::model::{EVENT_INDICATOR_COUNT, STATE_COUNT};
 use bearing_rotor::snapshot::FORMAT_VERSION;
 use bearing_rotor::variables::{self as var, ValueReference, Variable};
 use bearing_rotor::{SimError, Simulation};
+use fmi2_export::error::{ModelError, NotSettable};
 use fmi2_export::snapshot::{Reader, SnapshotError, Writer};
 use fmi2_export::Fmi2Model;
 
@@ -17,9 +18,15 @@ use fmi2_export::Fmi2Model;
 #[derive(Debug, Clone)]
 pub struct BearingRotor(pub Simulation);
 
-/// The simulation's own words.
-fn message(e: SimError) -> String {
-    e.to_string()
+/// The simulation's error as the layer's: a value out of its table row's
+/// bounds and an output set are the layer's own kinds; every other
+/// refusal or failure is kept as the simulation's type.
+fn model_error(e: SimError) -> ModelError {
+    match e {
+        SimError::OutOfRange(e) => ModelError::InvalidValue(e),
+        SimError::NotSettable { name } => ModelError::NotSettable(NotSettable::Output { name }),
+        other => ModelError::simulation(other),
+    }
 }
 
 impl Fmi2Model for BearingRotor {
@@ -46,23 +53,23 @@ impl Fmi2Model for BearingRotor {
 
     /// The tolerance of fmi2SetupExperiment is the `solver.tolerance`
     /// parameter.
-    fn set_tolerance(&mut self, tolerance: f64) -> Result<(), String> {
+    fn set_tolerance(&mut self, tolerance: f64) -> Result<(), ModelError> {
         self.0
             .set_real(var::SOLVER_TOLERANCE, tolerance)
-            .map_err(message)
+            .map_err(model_error)
     }
 
     /// Checks the parameters together and puts the system at rest.
-    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
-        self.0.initialize(start_time).map_err(message)
+    fn initialize(&mut self, start_time: f64) -> Result<(), ModelError> {
+        self.0.initialize(start_time).map_err(model_error)
     }
 
-    fn apply_parameters(&mut self) -> Result<(), String> {
-        self.0.apply_parameters().map_err(message)
+    fn apply_parameters(&mut self) -> Result<(), ModelError> {
+        self.0.apply_parameters().map_err(model_error)
     }
 
-    fn do_step(&mut self, step_size: f64) -> Result<(), String> {
-        self.0.do_step(step_size).map_err(message)
+    fn do_step(&mut self, step_size: f64) -> Result<(), ModelError> {
+        self.0.do_step(step_size).map_err(model_error)
     }
 
     fn step_report(&self) -> Option<String> {
@@ -80,20 +87,20 @@ impl Fmi2Model for BearingRotor {
 
     // The layer has looked the variable up and checked its type: read and
     // write it directly instead of looking it up again by value reference.
-    fn get_real(&self, v: &'static Variable) -> Result<f64, String> {
+    fn get_real(&self, v: &'static Variable) -> Result<f64, ModelError> {
         Ok(self.0.value(v))
     }
 
-    fn set_real(&mut self, v: &'static Variable, value: f64) -> Result<(), String> {
-        self.0.set_value(v, value).map_err(message)
+    fn set_real(&mut self, v: &'static Variable, value: f64) -> Result<(), ModelError> {
+        self.0.set_value(v, value).map_err(model_error)
     }
 
-    fn get_integer(&self, v: &'static Variable) -> Result<i32, String> {
+    fn get_integer(&self, v: &'static Variable) -> Result<i32, ModelError> {
         Ok(self.0.value(v) as i32)
     }
 
-    fn set_integer(&mut self, v: &'static Variable, value: i32) -> Result<(), String> {
-        self.0.set_value(v, f64::from(value)).map_err(message)
+    fn set_integer(&mut self, v: &'static Variable, value: i32) -> Result<(), ModelError> {
+        self.0.set_value(v, f64::from(value)).map_err(model_error)
     }
 
     /// First derivatives of `shaft.speed`, `load.Fx` and `load.Fy` (the
@@ -102,7 +109,7 @@ impl Fmi2Model for BearingRotor {
     fn set_input_derivatives(
         &mut self,
         derivatives: &[(ValueReference, i32, f64)],
-    ) -> Result<(), String> {
+    ) -> Result<(), ModelError> {
         let (mut speed_rate, mut force_rate) = self.0.input_rates();
         for &(vr, _order, value) in derivatives {
             match vr {
@@ -112,8 +119,8 @@ impl Fmi2Model for BearingRotor {
                 _ => unreachable!("the inputs are shaft.speed, load.Fx and load.Fy"),
             }
         }
-        self.0.set_speed_rate(speed_rate).map_err(message)?;
-        self.0.set_force_rate(force_rate).map_err(message)
+        self.0.set_speed_rate(speed_rate).map_err(model_error)?;
+        self.0.set_force_rate(force_rate).map_err(model_error)
     }
 
     // Model Exchange (FMI 2.0 section 3): the 18 states of model::state,
@@ -122,31 +129,31 @@ impl Fmi2Model for BearingRotor {
     const CONTINUOUS_STATES: usize = STATE_COUNT;
     const EVENT_INDICATORS: usize = EVENT_INDICATOR_COUNT;
 
-    fn set_time(&mut self, time: f64) -> Result<(), String> {
-        self.0.set_time(time).map_err(message)
+    fn set_time(&mut self, time: f64) -> Result<(), ModelError> {
+        self.0.set_time(time).map_err(model_error)
     }
 
-    fn get_continuous_states(&self, x: &mut [f64]) -> Result<(), String> {
+    fn get_continuous_states(&self, x: &mut [f64]) -> Result<(), ModelError> {
         x.copy_from_slice(self.0.state().as_slice());
         Ok(())
     }
 
-    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
-        self.0.set_continuous_states(x).map_err(message)
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
+        self.0.set_continuous_states(x).map_err(model_error)
     }
 
-    fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
-        dx.copy_from_slice(self.0.state_derivatives().map_err(message)?.as_slice());
+    fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), ModelError> {
+        dx.copy_from_slice(self.0.state_derivatives().map_err(model_error)?.as_slice());
         Ok(())
     }
 
-    fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), String> {
-        z.copy_from_slice(&self.0.event_indicators().map_err(message)?);
+    fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), ModelError> {
+        z.copy_from_slice(&self.0.event_indicators().map_err(model_error)?);
         Ok(())
     }
 
-    fn get_nominals(&mut self, nominals: &mut [f64]) -> Result<(), String> {
-        nominals.copy_from_slice(self.0.state_nominals().map_err(message)?.as_slice());
+    fn get_nominals(&mut self, nominals: &mut [f64]) -> Result<(), ModelError> {
+        nominals.copy_from_slice(self.0.state_nominals().map_err(model_error)?.as_slice());
         Ok(())
     }
 
@@ -156,10 +163,10 @@ impl Fmi2Model for BearingRotor {
         knowns: &[ValueReference],
         seed: &[f64],
         result: &mut [f64],
-    ) -> Result<(), String> {
+    ) -> Result<(), ModelError> {
         self.0
             .directional_derivative(unknowns, knowns, seed, result)
-            .map_err(message)
+            .map_err(model_error)
     }
 
     fn write_state(&self, w: &mut Writer) {
@@ -173,6 +180,7 @@ impl Fmi2Model for BearingRotor {
 
 #[cfg(test)]
 mod tests {
+    use fmi2_export::error::ArgumentError;
     use fmi2_export::state_machine::{FmiState, Standard};
     use fmi2_export::variable_access::{check_settable, lookup_typed};
     use fmi2_export::variables::ValueType;
@@ -189,11 +197,16 @@ mod tests {
             assert!(check_settable(fixed, state, Standard::Fmi2).is_ok());
             assert!(check_settable(tunable, state, Standard::Fmi2).is_ok());
             assert!(check_settable(input, state, Standard::Fmi2).is_ok());
-            assert!(check_settable(output, state, Standard::Fmi2)
-                .unwrap_err()
-                .contains("resonator1.ay"));
+            assert_eq!(
+                check_settable(output, state, Standard::Fmi2),
+                Err(NotSettable::Output {
+                    name: "resonator1.ay"
+                })
+            );
         }
-        let e = check_settable(fixed, FmiState::StepComplete, Standard::Fmi2).unwrap_err();
+        let e = check_settable(fixed, FmiState::StepComplete, Standard::Fmi2)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("rotor.mass") && e.contains("fixed"), "{e}");
         assert!(check_settable(tunable, FmiState::StepComplete, Standard::Fmi2).is_ok());
         assert!(check_settable(input, FmiState::StepComplete, Standard::Fmi2).is_ok());
@@ -212,13 +225,41 @@ mod tests {
 
     #[test]
     fn unknown_and_mistyped_references_are_named() {
-        assert!(lookup_typed::<BearingRotor>(9999, ValueType::Real)
+        assert_eq!(
+            lookup_typed::<BearingRotor>(9999, ValueType::Real).unwrap_err(),
+            ArgumentError::UnknownValueReference(9999)
+        );
+        let e = lookup_typed::<BearingRotor>(var::BEARING_BALL_COUNT, ValueType::Real)
             .unwrap_err()
-            .contains("9999"));
-        let e = lookup_typed::<BearingRotor>(var::BEARING_BALL_COUNT, ValueType::Real).unwrap_err();
+            .to_string();
         assert!(
             e.contains("bearing.ballCount") && e.contains("Integer"),
             "{e}"
         );
+    }
+}
+
+#[cfg(test)]
+mod error_tests {
+    use super::*;
+
+    #[test]
+    fn the_simulation_error_reaches_the_layer_as_its_type() {
+        let mut model = BearingRotor::instantiate();
+        let depth = var::by_name("bearing1.outer.depth").unwrap();
+        let e = model.set_real(depth, -1.0).unwrap_err();
+        assert!(
+            matches!(&e, ModelError::InvalidValue(v) if v.name() == "bearing1.outer.depth" && v.value() == -1.0),
+            "{e:?}"
+        );
+        let e = model.do_step(-1.0).unwrap_err();
+        let ModelError::Simulation(source) = &e else {
+            panic!("{e:?}")
+        };
+        assert_eq!(
+            source.downcast_ref::<SimError>(),
+            Some(&SimError::InvalidStepSize(-1.0))
+        );
+        assert_eq!(e.to_string(), SimError::InvalidStepSize(-1.0).to_string());
     }
 }

@@ -4,7 +4,8 @@
 
 use drivetrain::generated::{GUID, INSTANTIATION_TOKEN};
 use drivetrain::variables::{self as var, Causality, ValueType, Variable};
-use drivetrain::Drivetrain;
+use drivetrain::{Drivetrain, DrivetrainError};
+use fmi2_export::error::{ModelError, NotSettable};
 use fmi2_export::snapshot::{Reader, SnapshotError, Writer};
 use fmi2_export::Fmi2Model;
 
@@ -25,8 +26,21 @@ fn parameters() -> impl Iterator<Item = &'static Variable> {
         .filter(|v| v.causality == Causality::Parameter)
 }
 
-fn invalid(message: String) -> SnapshotError {
-    SnapshotError::InvalidField(message)
+fn invalid(message: impl ToString) -> SnapshotError {
+    SnapshotError::InvalidField(message.to_string())
+}
+
+/// The drivetrain's error as the layer's: a value out of its table row's
+/// bounds and an output set are the layer's own kinds; every other
+/// refusal is kept as the drivetrain's type.
+fn model_error(e: DrivetrainError) -> ModelError {
+    match e {
+        DrivetrainError::OutOfRange(e) => ModelError::InvalidValue(e),
+        DrivetrainError::NotSettable { name } => {
+            ModelError::NotSettable(NotSettable::Output { name })
+        }
+        other => ModelError::simulation(other),
+    }
 }
 
 impl Fmi2Model for DrivetrainFmu {
@@ -45,31 +59,35 @@ impl Fmi2Model for DrivetrainFmu {
         self.0.time()
     }
 
-    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
-        self.0.initialize(start_time)
+    fn initialize(&mut self, start_time: f64) -> Result<(), ModelError> {
+        self.0.initialize(start_time).map_err(model_error)
     }
 
-    fn do_step(&mut self, step_size: f64) -> Result<(), String> {
-        self.0.do_step(step_size)
+    fn do_step(&mut self, step_size: f64) -> Result<(), ModelError> {
+        self.0.do_step(step_size).map_err(model_error)
     }
 
     // The drivetrain's getters match on the value reference without a table
     // lookup; its setters look the variable up again for its range, off the
     // step path.
-    fn get_real(&self, v: &'static Variable) -> Result<f64, String> {
-        self.0.get_real(v.value_reference)
+    fn get_real(&self, v: &'static Variable) -> Result<f64, ModelError> {
+        self.0.get_real(v.value_reference).map_err(model_error)
     }
 
-    fn set_real(&mut self, v: &'static Variable, value: f64) -> Result<(), String> {
-        self.0.set_real(v.value_reference, value)
+    fn set_real(&mut self, v: &'static Variable, value: f64) -> Result<(), ModelError> {
+        self.0
+            .set_real(v.value_reference, value)
+            .map_err(model_error)
     }
 
-    fn get_integer(&self, v: &'static Variable) -> Result<i32, String> {
-        self.0.get_integer(v.value_reference)
+    fn get_integer(&self, v: &'static Variable) -> Result<i32, ModelError> {
+        self.0.get_integer(v.value_reference).map_err(model_error)
     }
 
-    fn set_integer(&mut self, v: &'static Variable, value: i32) -> Result<(), String> {
-        self.0.set_integer(v.value_reference, value)
+    fn set_integer(&mut self, v: &'static Variable, value: i32) -> Result<(), ModelError> {
+        self.0
+            .set_integer(v.value_reference, value)
+            .map_err(model_error)
     }
 
     fn write_state(&self, w: &mut Writer) {
@@ -147,5 +165,29 @@ mod tests {
         let body = w.into_bytes();
         let e = DrivetrainFmu::read_state(&mut Reader::new(&body)).unwrap_err();
         assert!(e.to_string().contains("motor.rampTime"), "{e}");
+    }
+}
+
+#[cfg(test)]
+mod error_tests {
+    use super::*;
+
+    #[test]
+    fn the_drivetrain_error_reaches_the_layer_as_its_type() {
+        let mut model = DrivetrainFmu::instantiate();
+        let ramp_time = var::by_name("motor.rampTime").unwrap();
+        let e = model.set_real(ramp_time, 0.0).unwrap_err();
+        assert!(
+            matches!(&e, ModelError::InvalidValue(v) if v.name() == "motor.rampTime"),
+            "{e:?}"
+        );
+        let e = model.do_step(0.0).unwrap_err();
+        let ModelError::Simulation(source) = &e else {
+            panic!("{e:?}")
+        };
+        assert_eq!(
+            source.downcast_ref::<DrivetrainError>(),
+            Some(&DrivetrainError::InvalidStepSize(0.0))
+        );
     }
 }

@@ -3,6 +3,7 @@
 //! time, computed in closed form (no state is integrated, so any step
 //! sequence gives the same outputs at the same time).
 
+use crate::error::DrivetrainError;
 use crate::mesh::GearMesh;
 use crate::profile::SpeedRamp;
 use crate::variables::{self as var, Causality, ValueReference, Variable};
@@ -30,9 +31,17 @@ fn start(vr: ValueReference) -> f64 {
         .expect("every parameter of the table has a start value")
 }
 
-/// The variable of `vr`, or the message naming the unknown reference.
-fn variable(vr: ValueReference) -> Result<&'static Variable, String> {
-    var::by_value_reference(vr).ok_or_else(|| format!("unknown value reference {vr}"))
+/// The variable of `vr`, or the error naming the unknown reference.
+fn variable(vr: ValueReference) -> Result<&'static Variable, DrivetrainError> {
+    var::by_value_reference(vr).ok_or(DrivetrainError::UnknownValueReference(vr))
+}
+
+/// The refusal of `vr` for a call on another kind of variable.
+fn wrong_kind(vr: ValueReference, kind: &'static str) -> DrivetrainError {
+    match variable(vr) {
+        Ok(v) => DrivetrainError::WrongKind { name: v.name, kind },
+        Err(e) => e,
+    }
 }
 
 impl Drivetrain {
@@ -66,9 +75,9 @@ impl Drivetrain {
     }
 
     /// Starts at `start_time` with the shaft angle 0.
-    pub fn initialize(&mut self, start_time: f64) -> Result<(), String> {
+    pub fn initialize(&mut self, start_time: f64) -> Result<(), DrivetrainError> {
         if !start_time.is_finite() {
-            return Err(format!("the start time must be finite, got {start_time}"));
+            return Err(DrivetrainError::StartTimeNotFinite(start_time));
         }
         self.start_time = start_time;
         self.time = start_time;
@@ -77,9 +86,9 @@ impl Drivetrain {
 
     /// Puts the clock where a saved state had it: both times finite, `time`
     /// not before `start_time`.
-    pub fn restore_clock(&mut self, start_time: f64, time: f64) -> Result<(), String> {
+    pub fn restore_clock(&mut self, start_time: f64, time: f64) -> Result<(), DrivetrainError> {
         if !(start_time.is_finite() && time.is_finite() && time >= start_time) {
-            return Err(format!("start time {start_time}, time {time}"));
+            return Err(DrivetrainError::InvalidClock { start_time, time });
         }
         self.start_time = start_time;
         self.time = time;
@@ -87,11 +96,9 @@ impl Drivetrain {
     }
 
     /// Advances the time by `h`; the outputs follow in closed form.
-    pub fn do_step(&mut self, h: f64) -> Result<(), String> {
+    pub fn do_step(&mut self, h: f64) -> Result<(), DrivetrainError> {
         if !(h.is_finite() && h > 0.0) {
-            return Err(format!(
-                "communication step size must be a positive finite number, got {h}"
-            ));
+            return Err(DrivetrainError::InvalidStepSize(h));
         }
         self.time += h;
         Ok(())
@@ -112,12 +119,12 @@ impl Drivetrain {
 
     /// Sets a Real parameter after checking it against the table (finite,
     /// within its bounds, > 0 where required); the error names it.
-    pub fn set_real(&mut self, vr: ValueReference, value: f64) -> Result<(), String> {
+    pub fn set_real(&mut self, vr: ValueReference, value: f64) -> Result<(), DrivetrainError> {
         let v = variable(vr)?;
         if v.causality != Causality::Parameter {
-            return Err(format!("{} is an output and cannot be set", v.name));
+            return Err(DrivetrainError::NotSettable { name: v.name });
         }
-        v.check_value(value).map_err(|e| e.to_string())?;
+        v.check_value(value)?;
         match vr {
             var::MOTOR_START_SPEED => self.ramp.start = value,
             var::MOTOR_END_SPEED => self.ramp.end = value,
@@ -126,23 +133,26 @@ impl Drivetrain {
             var::GEAR_MEAN_FORCE => self.mesh.mean_force = value,
             var::GEAR_FORCE_VARIATION => self.mesh.force_variation = value,
             var::GEAR_FORCE_ANGLE => self.mesh.force_angle = value,
-            _ => return Err(format!("{} is not a Real parameter", v.name)),
+            _ => return Err(wrong_kind(vr, "a Real parameter")),
         }
         Ok(())
     }
 
     /// Sets the Integer parameter `gear.teeth` (1 to 1000).
-    pub fn set_integer(&mut self, vr: ValueReference, value: i32) -> Result<(), String> {
+    pub fn set_integer(&mut self, vr: ValueReference, value: i32) -> Result<(), DrivetrainError> {
         let v = variable(vr)?;
         if vr != var::GEAR_TEETH {
-            return Err(format!("{} is not an Integer parameter", v.name));
+            return Err(DrivetrainError::WrongKind {
+                name: v.name,
+                kind: "an Integer parameter",
+            });
         }
-        v.check_value(f64::from(value)).map_err(|e| e.to_string())?;
+        v.check_value(f64::from(value))?;
         self.mesh.teeth = value as u32;
         Ok(())
     }
 
-    pub fn get_real(&self, vr: ValueReference) -> Result<f64, String> {
+    pub fn get_real(&self, vr: ValueReference) -> Result<f64, DrivetrainError> {
         Ok(match vr {
             var::SHAFT_SPEED => self.speed(),
             var::SHAFT_ANGLE => self.angle(),
@@ -155,14 +165,14 @@ impl Drivetrain {
             var::GEAR_MEAN_FORCE => self.mesh.mean_force,
             var::GEAR_FORCE_VARIATION => self.mesh.force_variation,
             var::GEAR_FORCE_ANGLE => self.mesh.force_angle,
-            _ => return Err(format!("{} is not a Real variable", variable(vr)?.name)),
+            _ => return Err(wrong_kind(vr, "a Real variable")),
         })
     }
 
-    pub fn get_integer(&self, vr: ValueReference) -> Result<i32, String> {
+    pub fn get_integer(&self, vr: ValueReference) -> Result<i32, DrivetrainError> {
         match vr {
             var::GEAR_TEETH => Ok(self.mesh.teeth as i32),
-            _ => Err(format!("{} is not an Integer variable", variable(vr)?.name)),
+            _ => Err(wrong_kind(vr, "an Integer variable")),
         }
     }
 }
@@ -170,6 +180,7 @@ impl Drivetrain {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::variables::ValueError;
 
     #[test]
     fn start_values_are_the_run_up_of_the_example() {
@@ -193,18 +204,33 @@ mod tests {
         let mut d = Drivetrain::new();
         let before = d.clone();
         let e = d.set_real(var::MOTOR_RAMP_TIME, 0.0).unwrap_err();
+        assert_eq!(
+            e,
+            DrivetrainError::OutOfRange(ValueError::NotPositive {
+                name: "motor.rampTime",
+                value: 0.0
+            })
+        );
+        let e = e.to_string();
         assert!(e.contains("motor.rampTime must be > 0, got 0"), "{e}");
-        let e = d.set_real(var::MOTOR_END_SPEED, f64::NAN).unwrap_err();
+        let e = d
+            .set_real(var::MOTOR_END_SPEED, f64::NAN)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("motor.endSpeed must be a finite number"), "{e}");
-        let e = d.set_integer(var::GEAR_TEETH, 0).unwrap_err();
+        let e = d.set_integer(var::GEAR_TEETH, 0).unwrap_err().to_string();
         assert!(e.contains("gear.teeth must be >= 1, got 0"), "{e}");
-        let e = d.set_real(var::GEAR_FORCE_VARIATION, -1.0).unwrap_err();
+        let e = d
+            .set_real(var::GEAR_FORCE_VARIATION, -1.0)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("gear.forceVariation must be >= 0"), "{e}");
-        let e = d.set_real(var::SHAFT_SPEED, 1.0).unwrap_err();
+        let e = d.set_real(var::SHAFT_SPEED, 1.0).unwrap_err().to_string();
         assert!(e.contains("shaft.speed is an output"), "{e}");
         let e = d.set_real(999, 1.0).unwrap_err();
-        assert!(e.contains("unknown value reference 999"), "{e}");
-        let e = d.do_step(-1e-3).unwrap_err();
+        assert_eq!(e, DrivetrainError::UnknownValueReference(999));
+        assert_eq!(e.to_string(), "unknown value reference 999");
+        let e = d.do_step(-1e-3).unwrap_err().to_string();
         assert!(e.contains("-0.001"), "{e}");
         assert_eq!(d, before);
     }

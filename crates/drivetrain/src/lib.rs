@@ -7,14 +7,17 @@
 //!
 //! The code flows one way, as in bearing-rotor: [`profile`] and [`mesh`]
 //! (pure, closed-form physics) → [`drivetrain`] (the model with its
-//! parameters, set and read by value reference); the crate
+//! parameters, set and read by value reference, refusing with a typed
+//! [`error`]); the crate
 //! `drivetrain-fmu` makes it an FMU, so this one links no FMI code. The
 //! variables are defined once, in `modelDescription/variables.json`.
 
 pub mod drivetrain;
+pub mod error;
 pub mod generated;
 pub mod mesh;
 pub mod profile;
 pub mod variables;
 
 pub use drivetrain::Drivetrain;
+pub use error::DrivetrainError;

@@ -5,17 +5,27 @@
 use std::ffi::CStr;
 use std::os::raw::c_char;
 
-/// The `n` elements at `ptr`; NULL is allowed only for `n = 0`.
+use crate::error::ArgumentError;
+
+/// The `n` elements at `ptr`; NULL is allowed only for `n = 0`
+/// (`argument` names the array in the error).
 ///
 /// # Safety
 /// Unless NULL, `ptr` points to `n` initialized elements that stay valid
 /// and unaliased by writes for `'a`.
-pub unsafe fn input_slice<'a, T>(ptr: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+pub unsafe fn input_slice<'a, T>(
+    ptr: *const T,
+    n: usize,
+    argument: &'static str,
+) -> Result<&'a [T], ArgumentError> {
     if n == 0 {
         return Ok(&[]);
     }
     if ptr.is_null() {
-        return Err(format!("{what} is NULL while its length is {n}"));
+        return Err(ArgumentError::NullArray {
+            argument,
+            length: n,
+        });
     }
     // SAFETY: non-null, and the caller guarantees n valid elements.
     Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
@@ -29,13 +39,16 @@ pub unsafe fn input_slice<'a, T>(ptr: *const T, n: usize, what: &str) -> Result<
 pub unsafe fn output_slice<'a, T>(
     ptr: *mut T,
     n: usize,
-    what: &str,
-) -> Result<&'a mut [T], String> {
+    argument: &'static str,
+) -> Result<&'a mut [T], ArgumentError> {
     if n == 0 {
         return Ok(&mut []);
     }
     if ptr.is_null() {
-        return Err(format!("{what} is NULL while its length is {n}"));
+        return Err(ArgumentError::NullArray {
+            argument,
+            length: n,
+        });
     }
     // SAFETY: non-null, and the caller guarantees n writable elements.
     Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })

@@ -12,6 +12,7 @@
 
 use std::fmt;
 
+use crate::error::{ArgumentError, FmiError, ModelError, NotSettable};
 use crate::types::{fmi2Discard, fmi2Error, fmi2OK, fmi2Status, fmi2Warning};
 
 /// A call that did what it was asked.
@@ -25,7 +26,7 @@ pub enum Completed {
 }
 
 /// A call that did not do what it was asked.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug)]
 pub enum CallError {
     /// fmi2Discard: the call has no answer here (a status query of a kind
     /// that does not apply); the instance stays usable (logged in category
@@ -33,17 +34,10 @@ pub enum CallError {
     Discard(String),
     /// fmi2Error: the call was refused or failed; the instance enters the
     /// error state (logged in category `logStatusError`).
-    Error(String),
+    Error(FmiError),
 }
 
 impl CallError {
-    /// The message for the log.
-    pub fn message(&self) -> &str {
-        match self {
-            CallError::Discard(m) | CallError::Error(m) => m,
-        }
-    }
-
     /// The status the call returns.
     pub fn status(&self) -> fmi2Status {
         match self {
@@ -63,24 +57,47 @@ impl Completed {
     }
 }
 
+/// The message for the log.
 impl fmt::Display for CallError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.message())
+        match self {
+            CallError::Discard(message) => f.write_str(message),
+            CallError::Error(e) => write!(f, "{e}"),
+        }
     }
 }
 
-impl std::error::Error for CallError {}
-
-/// The layer's and the model's own failures are messages: an error.
-impl From<String> for CallError {
-    fn from(message: String) -> CallError {
-        CallError::Error(message)
+impl std::error::Error for CallError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            CallError::Discard(_) => None,
+            CallError::Error(e) => Some(e),
+        }
     }
 }
 
-impl From<&str> for CallError {
-    fn from(message: &str) -> CallError {
-        CallError::Error(message.to_string())
+/// Every failure of the layer or the model is an fmi2Error.
+impl From<FmiError> for CallError {
+    fn from(e: FmiError) -> CallError {
+        CallError::Error(e)
+    }
+}
+
+impl From<ModelError> for CallError {
+    fn from(e: ModelError) -> CallError {
+        CallError::Error(FmiError::Model(e))
+    }
+}
+
+impl From<ArgumentError> for CallError {
+    fn from(e: ArgumentError) -> CallError {
+        CallError::Error(FmiError::Argument(e))
+    }
+}
+
+impl From<NotSettable> for CallError {
+    fn from(e: NotSettable) -> CallError {
+        CallError::Error(e.into())
     }
 }
 

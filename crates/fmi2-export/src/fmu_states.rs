@@ -13,6 +13,7 @@
 //! The consequence: a state belongs to the instance that made it; to move
 //! a state to another instance or process, serialize it.
 
+use crate::error::ArgumentError;
 use crate::model::Fmi2Model;
 use crate::snapshot::{self, Reader, SnapshotError, Writer};
 use crate::state_machine::FmiState;
@@ -104,7 +105,11 @@ impl<M> FmuStates<M> {
     /// Stores `saved` in the state `handle` if that is one of ours, or in
     /// a new one if `handle` is 0 (FMI 2.0 section 2.1.8: a non-NULL
     /// `*FMUstate` is reused). Returns the handle.
-    pub fn store(&mut self, handle: Handle, saved: SavedInstance<M>) -> Result<Handle, String> {
+    pub fn store(
+        &mut self,
+        handle: Handle,
+        saved: SavedInstance<M>,
+    ) -> Result<Handle, ArgumentError> {
         if handle == 0 {
             let boxed = Box::new(saved);
             let handle = Self::handle_of(&boxed);
@@ -117,9 +122,9 @@ impl<M> FmuStates<M> {
     }
 
     /// The state behind `handle`.
-    pub fn get(&self, handle: Handle) -> Result<&SavedInstance<M>, String> {
+    pub fn get(&self, handle: Handle) -> Result<&SavedInstance<M>, ArgumentError> {
         if handle == 0 {
-            return Err("FMUstate is NULL".to_string());
+            return Err(ArgumentError::NullFmuState);
         }
         self.position(handle)
             .map(|i| &*self.owned[i])
@@ -127,7 +132,7 @@ impl<M> FmuStates<M> {
     }
 
     /// Frees the state behind `handle`; 0 is ignored (section 2.1.8).
-    pub fn free(&mut self, handle: Handle) -> Result<(), String> {
+    pub fn free(&mut self, handle: Handle) -> Result<(), ArgumentError> {
         if handle == 0 {
             return Ok(());
         }
@@ -146,10 +151,8 @@ impl<M> FmuStates<M> {
     }
 }
 
-fn unknown(handle: Handle) -> String {
-    format!(
-        "FMUstate {handle:#x} is not a state of this instance (never returned by its fmi2GetFMUstate or fmi2DeSerializeFMUstate, or already freed)"
-    )
+fn unknown(handle: Handle) -> ArgumentError {
+    ArgumentError::UnknownFmuState(handle)
 }
 
 #[cfg(test)]
@@ -177,10 +180,12 @@ mod tests {
         assert_eq!(states.get(a).unwrap().start_time, 0.5);
         assert_eq!(states.get(b).unwrap().start_time, 1.0);
         states.free(a).unwrap();
-        assert!(states
-            .get(a)
-            .unwrap_err()
-            .contains("not a state of this instance"));
+        let e = states.get(a).unwrap_err();
+        assert_eq!(e, ArgumentError::UnknownFmuState(a));
+        assert!(
+            e.to_string().contains("not a state of this instance"),
+            "{e}"
+        );
         assert!(states.free(a).is_err());
         states.free(0).unwrap();
         assert_eq!(states.len(), 1);

@@ -6,6 +6,7 @@ use std::any::Any;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use crate::call_result::{CallError, CallResult, Completed};
+use crate::error::FmiError;
 use crate::instance::Instance;
 use crate::log_category::LogCategory;
 use crate::model::Fmi2Model;
@@ -56,10 +57,10 @@ pub unsafe fn with_instance<M: Fmi2Model>(
                 (Standard::Fmi3, Interface::ModelExchange) => "FMI 3.0 section 3.2",
                 (Standard::Fmi3, Interface::CoSimulation) => "FMI 3.0 section 4.2",
             };
-            return Err(CallError::Error(format!(
-                "not allowed in state {:?} ({section})",
-                instance.state
-            )));
+            return Err(CallError::Error(FmiError::NotAllowedInState {
+                state: instance.state,
+                section,
+            }));
         }
         body(instance)
     }));
@@ -85,7 +86,8 @@ pub unsafe fn with_instance<M: Fmi2Model>(
             );
             return fmi2Discard;
         }
-        Ok(Err(CallError::Error(message))) => message,
+        // The message is phrased here, at the boundary, from the error.
+        Ok(Err(CallError::Error(e))) => e.to_string(),
         Err(payload) => format!("internal error: {}", panic_message(payload.as_ref())),
     };
     // Reporting must not unwind either.

@@ -6,6 +6,7 @@
 use std::ffi::CString;
 
 use crate::call_result::{CallError, CallResult, Completed};
+use crate::error::{ArgumentError, FmiError, ModelError};
 use crate::fmu_states::{FmuStates, Handle, SavedInstance};
 use crate::log_category::LogCategory;
 use crate::logger::Logger;
@@ -106,20 +107,24 @@ impl<M: Fmi2Model> Instance<M> {
         stop_time: Option<f64>,
     ) -> CallResult {
         if !start_time.is_finite() {
-            return Err(format!("startTime must be finite, got {start_time}").into());
+            return Err(ArgumentError::NotFinite {
+                argument: "startTime",
+                value: start_time,
+            }
+            .into());
         }
         if let Some(stop) = stop_time {
             if !(stop.is_finite() && stop >= start_time) {
-                return Err(format!(
+                return Err(FmiError::Refused(format!(
                     "stopTime must be finite and not before startTime {start_time}, got {stop}"
-                )
+                ))
                 .into());
             }
         }
         if let Some(tolerance) = tolerance {
             self.model
                 .set_tolerance(tolerance)
-                .map_err(|e| format!("tolerance: {e}"))?;
+                .map_err(FmiError::Tolerance)?;
         }
         self.start_time = start_time;
         self.stop_time = stop_time;
@@ -162,7 +167,7 @@ impl<M: Fmi2Model> Instance<M> {
     }
 
     /// In initialization mode the outputs follow the values set so far.
-    fn bring_outputs_up_to_date(&mut self) -> Result<(), String> {
+    fn bring_outputs_up_to_date(&mut self) -> Result<(), ModelError> {
         if self.state == FmiState::InitializationMode && self.initialization_outdated {
             self.model.initialize(self.start_time)?;
             self.initialization_outdated = false;
@@ -196,7 +201,7 @@ impl<M: Fmi2Model> Instance<M> {
     pub fn set_values<K: ValueKind>(
         &mut self,
         vrs: &[ValueReference],
-        values: impl Iterator<Item = Result<K::Value, String>>,
+        values: impl Iterator<Item = Result<K::Value, ArgumentError>>,
     ) -> CallResult {
         let mut parameters_changed = false;
         for (&vr, value) in vrs.iter().zip(values) {
@@ -230,15 +235,15 @@ impl<M: Fmi2Model> Instance<M> {
         for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
             let v = lookup_typed::<M>(vr, ValueType::Real)?;
             if v.causality != Causality::Input {
-                return Err(format!(
+                return Err(FmiError::Refused(format!(
                     "{} is not an input: only inputs have derivatives to set",
                     v.name
-                )
+                ))
                 .into());
             }
             check_settable(v, self.state, self.standard)?;
             if !(1..=M::MAX_INPUT_DERIVATIVE_ORDER).contains(&order) {
-                return Err(CallError::Error(match M::MAX_INPUT_DERIVATIVE_ORDER {
+                return Err(CallError::Error(FmiError::Refused(match M::MAX_INPUT_DERIVATIVE_ORDER {
                     0 => format!(
                         "order {order} for {}: this FMU does not interpolate its inputs (canInterpolateInputs=\"false\")",
                         v.name
@@ -251,13 +256,13 @@ impl<M: Fmi2Model> Instance<M> {
                         "order {order} for {}: this FMU accepts derivatives of order 1 to {max}",
                         v.name
                     ),
-                }));
+                })));
             }
             if !value.is_finite() {
-                return Err(format!(
+                return Err(FmiError::Refused(format!(
                     "the derivative of {} must be a finite number, got {value}",
                     v.name
-                )
+                ))
                 .into());
             }
             derivatives.push((vr, order, value));
@@ -274,18 +279,18 @@ impl<M: Fmi2Model> Instance<M> {
         if !current_communication_point.is_finite()
             || (current_communication_point - time).abs() > communication_point_tolerance(time)
         {
-            return Err(format!(
+            return Err(FmiError::Refused(format!(
                 "currentCommunicationPoint {current_communication_point} is not the time of the FMU, {time}"
-            ).into());
+            )).into());
         }
         if let Some(stop) = self.stop_time {
             // Section 2.1.6: computing past a defined stopTime is an error.
             if time + step_size > stop + communication_point_tolerance(stop) {
-                return Err(format!(
+                return Err(FmiError::Refused(format!(
                     "the step to {} would pass the stopTime {stop} of {}",
                     time + step_size,
                     self.standard.setup_function()
-                )
+                ))
                 .into());
             }
         }
@@ -321,7 +326,7 @@ impl<M: Fmi2Model> Instance<M> {
 
     /// `fmi2GetFMUstate`: saves the instance into `existing` (one of its
     /// states) or, for 0, into a new state; returns the state's handle.
-    pub fn get_fmu_state(&mut self, existing: Handle) -> Result<Handle, String> {
+    pub fn get_fmu_state(&mut self, existing: Handle) -> Result<Handle, ArgumentError> {
         let saved = self.saved();
         self.fmu_states.store(existing, saved)
     }
@@ -336,12 +341,12 @@ impl<M: Fmi2Model> Instance<M> {
             _ => None,
         };
         if saved_interface.is_some_and(|i| i != self.interface) {
-            return Err(format!(
+            return Err(FmiError::Refused(format!(
                 "the FMU state was saved by a {:?} instance in state {:?}; this instance is {:?}",
                 saved_interface.unwrap(),
                 saved.fmi_state,
                 self.interface
-            )
+            ))
             .into());
         }
         self.restore(saved);
@@ -355,7 +360,7 @@ impl<M: Fmi2Model> Instance<M> {
     }
 
     /// The bytes of `fmi2SerializeFMUstate` for a state of this instance.
-    pub fn serialize_fmu_state(&self, handle: Handle) -> Result<Vec<u8>, String> {
+    pub fn serialize_fmu_state(&self, handle: Handle) -> Result<Vec<u8>, ArgumentError> {
         Ok(self.fmu_states.get(handle)?.to_bytes())
     }
 
@@ -365,8 +370,8 @@ impl<M: Fmi2Model> Instance<M> {
         &mut self,
         bytes: &[u8],
         existing: Handle,
-    ) -> Result<Handle, String> {
-        let saved = SavedInstance::from_bytes(bytes).map_err(|e| e.to_string())?;
+    ) -> Result<Handle, ArgumentError> {
+        let saved = SavedInstance::from_bytes(bytes).map_err(ArgumentError::InvalidFmuState)?;
         self.fmu_states.store(existing, saved)
     }
 
@@ -376,22 +381,22 @@ impl<M: Fmi2Model> Instance<M> {
     }
 
     /// Refuses a co-simulation function on a Model Exchange instance.
-    pub fn require_co_simulation(&self) -> Result<(), String> {
+    pub fn require_co_simulation(&self) -> Result<(), FmiError> {
         match self.interface {
             Interface::CoSimulation => Ok(()),
-            Interface::ModelExchange => {
-                Err("a Co-Simulation function, and this is a Model Exchange instance".to_string())
-            }
+            Interface::ModelExchange => Err(FmiError::Refused(
+                "a Co-Simulation function, and this is a Model Exchange instance".to_string(),
+            )),
         }
     }
 
     /// Refuses a Model Exchange function on a co-simulation instance.
-    pub fn require_model_exchange(&self) -> Result<(), String> {
+    pub fn require_model_exchange(&self) -> Result<(), FmiError> {
         match self.interface {
             Interface::ModelExchange => Ok(()),
-            Interface::CoSimulation => {
-                Err("a Model Exchange function, and this is a Co-Simulation instance".to_string())
-            }
+            Interface::CoSimulation => Err(FmiError::Refused(
+                "a Model Exchange function, and this is a Co-Simulation instance".to_string(),
+            )),
         }
     }
 
@@ -410,14 +415,18 @@ impl<M: Fmi2Model> Instance<M> {
     /// `fmi2SetTime`: time may not run backwards past the start time.
     pub fn set_time(&mut self, time: f64) -> CallResult {
         if !time.is_finite() {
-            return Err(format!("time must be finite, got {time}").into());
+            return Err(ArgumentError::NotFinite {
+                argument: "time",
+                value: time,
+            }
+            .into());
         }
         if time < self.start_time {
-            return Err(format!(
+            return Err(FmiError::Refused(format!(
                 "time {time} is before the startTime {} of {}",
                 self.start_time,
                 self.standard.setup_function()
-            )
+            ))
             .into());
         }
         self.model.set_time(time)?;
@@ -425,9 +434,17 @@ impl<M: Fmi2Model> Instance<M> {
     }
 
     /// Checks the `nx` or `ni` argument of a call against the model's count.
-    pub fn check_count(what: &str, given: usize, expected: usize) -> Result<(), String> {
+    pub fn check_count(
+        argument: &'static str,
+        given: usize,
+        expected: usize,
+    ) -> Result<(), ArgumentError> {
         if given != expected {
-            return Err(format!("{what} = {given}, but this FMU has {expected}"));
+            return Err(ArgumentError::CountMismatch {
+                argument,
+                given,
+                expected,
+            });
         }
         Ok(())
     }
@@ -479,10 +496,11 @@ impl<M: Fmi2Model> Instance<M> {
         result: &mut [f64],
     ) -> CallResult {
         if self.interface == Interface::CoSimulation {
-            return Err(
-                "not supported for Co-Simulation: the CoSimulation element declares providesDirectionalDerivative=\"false\""
-                    .into(),
-            );
+            return Err(FmiError::NotSupported(
+                "for Co-Simulation, the CoSimulation element declares providesDirectionalDerivative=\"false\""
+                    .to_string(),
+            )
+            .into());
         }
         self.bring_outputs_up_to_date()?;
         self.model
@@ -512,6 +530,7 @@ mod tests {
     use super::*;
     use crate::test_model::{Counter, GAIN, N, RATE, U, Y};
     use crate::values::{Boolean, Integer, Real, Str};
+    use crate::variables::ValueError;
 
     fn instance() -> Instance<Counter> {
         Instance::new(
@@ -557,6 +576,18 @@ mod tests {
         set_real(&mut i, GAIN, 3.0).unwrap();
         let e = set_real(&mut i, Y, 3.0).unwrap_err().to_string();
         assert!(e.contains("y is an output"), "{e}");
+        // The model's refusal arrives as its type, phrased only when logged.
+        let e = set_real(&mut i, U, f64::NAN).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                CallError::Error(FmiError::Model(ModelError::InvalidValue(
+                    ValueError::NotFinite { name: "u", .. }
+                )))
+            ),
+            "{e:?}"
+        );
+        assert_eq!(e.to_string(), "u must be a finite number, got NaN");
         let mut flags = [0];
         let e = i
             .get_values::<Boolean>(&[U], &mut flags)

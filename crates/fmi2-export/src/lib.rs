@@ -37,6 +37,7 @@
 
 pub mod c_args;
 pub mod call_result;
+pub mod error;
 pub mod fmi3;
 pub mod fmu_states;
 pub mod function_names;

@@ -5,6 +5,7 @@
 
 use std::ffi::CString;
 
+use crate::error::ArgumentError;
 use crate::fmi3::types::{fmi3LogMessageCallback, fmi3Status};
 use crate::log_category::LogCategory;
 use crate::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
@@ -79,20 +80,19 @@ impl Logger {
     /// `fmi2SetDebugLogging`: with no categories `logging_on` applies to all
     /// of them, otherwise to the named ones only (FMI 2.0 section 2.1.5).
     /// An unknown name is refused before anything changes.
-    pub fn set_debug_logging(&mut self, logging_on: bool, names: &[String]) -> Result<(), String> {
+    pub fn set_debug_logging(
+        &mut self,
+        logging_on: bool,
+        names: &[String],
+    ) -> Result<(), ArgumentError> {
         if names.is_empty() {
             self.enabled = [logging_on; LogCategory::ALL.len()];
             return Ok(());
         }
         let mut categories = Vec::with_capacity(names.len());
         for name in names {
-            let category = LogCategory::from_name(name).ok_or_else(|| {
-                let known: Vec<&str> = LogCategory::ALL.iter().map(|c| c.name()).collect();
-                format!(
-                    "unknown log category '{name}' (known: {})",
-                    known.join(", ")
-                )
-            })?;
+            let category = LogCategory::from_name(name)
+                .ok_or_else(|| ArgumentError::UnknownLogCategory { name: name.clone() })?;
             categories.push(category);
         }
         for category in categories {
@@ -177,7 +177,13 @@ mod tests {
         let e = logger
             .set_debug_logging(false, &["logCalls".into(), "nope".into()])
             .unwrap_err();
-        assert!(e.contains("nope"), "{e}");
+        assert_eq!(
+            e,
+            ArgumentError::UnknownLogCategory {
+                name: "nope".to_string()
+            }
+        );
+        assert!(e.to_string().contains("'nope' (known: "), "{e}");
         assert!(
             logger.is_enabled(LogCategory::Calls),
             "a refused call changes nothing"

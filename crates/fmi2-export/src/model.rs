@@ -11,22 +11,25 @@
 //! call, switched on by `MODEL_EXCHANGE`: a co-simulation-only model
 //! implements nothing more.
 
+use crate::error::ModelError;
 use crate::snapshot::{Reader, SnapshotError, Writer};
-use crate::variables::{ValueReference, Variable};
+use crate::variables::{ValueReference, ValueType, Variable};
 
 /// Why a Model Exchange method of a co-simulation-only model fails.
 const NO_MODEL_EXCHANGE: &str = "this FMU provides Co-Simulation only";
 
-/// The message for a type of variable the model does not have.
-fn no_variable(v: &Variable, kind: &str) -> String {
-    format!(
-        "{} (value reference {}) is not a variable of type {kind} in this model",
-        v.name, v.value_reference
-    )
+/// The refusal for a type of variable the model does not have.
+fn no_variable(v: &Variable, value_type: ValueType) -> ModelError {
+    ModelError::NotOfType {
+        name: v.name,
+        value_reference: v.value_reference,
+        value_type,
+    }
 }
 
-/// A model behind an FMI 2.0 or FMI 3.0 instance. Errors are messages
-/// for the master's log that name the variable and the value.
+/// A model behind an FMI 2.0 or FMI 3.0 instance. Errors are
+/// [`ModelError`]s that name the variable and the value; the layer phrases
+/// the master's log message from them.
 pub trait Fmi2Model: Clone + Sized + 'static {
     /// The `guid` of the generated modelDescription.xml, checked by
     /// `fmi2Instantiate` and written into every serialized FMU state.
@@ -63,23 +66,23 @@ pub trait Fmi2Model: Clone + Sized + 'static {
 
     /// The tolerance of `fmi2SetupExperiment`, when defined. A model with no
     /// error-controlled integrator may ignore it (FMI 2.0 section 2.1.6).
-    fn set_tolerance(&mut self, _tolerance: f64) -> Result<(), String> {
+    fn set_tolerance(&mut self, _tolerance: f64) -> Result<(), ModelError> {
         Ok(())
     }
 
     /// Checks the parameters together and computes the initial state and
     /// outputs at `start_time` (also called in initialization mode, so that
     /// outputs follow the values set so far).
-    fn initialize(&mut self, start_time: f64) -> Result<(), String>;
+    fn initialize(&mut self, start_time: f64) -> Result<(), ModelError>;
 
     /// Tunable parameters were set between steps: apply them now, so that
     /// an invalid combination is reported by the `fmi2Set…` call.
-    fn apply_parameters(&mut self) -> Result<(), String> {
+    fn apply_parameters(&mut self) -> Result<(), ModelError> {
         Ok(())
     }
 
     /// Advances the model by `step_size` from [`Fmi2Model::time`].
-    fn do_step(&mut self, step_size: f64) -> Result<(), String>;
+    fn do_step(&mut self, step_size: f64) -> Result<(), ModelError>;
 
     /// What to log in category `logSolver` after a step, if anything.
     fn step_report(&self) -> Option<String> {
@@ -97,34 +100,34 @@ pub trait Fmi2Model: Clone + Sized + 'static {
 
     /// The value of `v`, a Real variable of [`Fmi2Model::VARIABLES`] (the
     /// layer looked it up and checked its type).
-    fn get_real(&self, v: &'static Variable) -> Result<f64, String>;
+    fn get_real(&self, v: &'static Variable) -> Result<f64, ModelError>;
 
     /// Sets `v`, a Real variable of the table that may be set in the
     /// present state (checked by the layer); the model checks the value.
-    fn set_real(&mut self, v: &'static Variable, value: f64) -> Result<(), String>;
+    fn set_real(&mut self, v: &'static Variable, value: f64) -> Result<(), ModelError>;
 
-    fn get_integer(&self, v: &'static Variable) -> Result<i32, String> {
-        Err(no_variable(v, "Integer"))
+    fn get_integer(&self, v: &'static Variable) -> Result<i32, ModelError> {
+        Err(no_variable(v, ValueType::Integer))
     }
 
-    fn set_integer(&mut self, v: &'static Variable, _value: i32) -> Result<(), String> {
-        Err(no_variable(v, "Integer"))
+    fn set_integer(&mut self, v: &'static Variable, _value: i32) -> Result<(), ModelError> {
+        Err(no_variable(v, ValueType::Integer))
     }
 
-    fn get_boolean(&self, v: &'static Variable) -> Result<bool, String> {
-        Err(no_variable(v, "Boolean"))
+    fn get_boolean(&self, v: &'static Variable) -> Result<bool, ModelError> {
+        Err(no_variable(v, ValueType::Boolean))
     }
 
-    fn set_boolean(&mut self, v: &'static Variable, _value: bool) -> Result<(), String> {
-        Err(no_variable(v, "Boolean"))
+    fn set_boolean(&mut self, v: &'static Variable, _value: bool) -> Result<(), ModelError> {
+        Err(no_variable(v, ValueType::Boolean))
     }
 
-    fn get_string(&self, v: &'static Variable) -> Result<String, String> {
-        Err(no_variable(v, "String"))
+    fn get_string(&self, v: &'static Variable) -> Result<String, ModelError> {
+        Err(no_variable(v, ValueType::String))
     }
 
-    fn set_string(&mut self, v: &'static Variable, _value: &str) -> Result<(), String> {
-        Err(no_variable(v, "String"))
+    fn set_string(&mut self, v: &'static Variable, _value: &str) -> Result<(), ModelError> {
+        Err(no_variable(v, ValueType::String))
     }
 
     /// `fmi2SetRealInputDerivatives` after the layer checked every entry
@@ -135,8 +138,10 @@ pub trait Fmi2Model: Clone + Sized + 'static {
     fn set_input_derivatives(
         &mut self,
         _derivatives: &[(ValueReference, i32, f64)],
-    ) -> Result<(), String> {
-        Err("this FMU does not interpolate its inputs".to_string())
+    ) -> Result<(), ModelError> {
+        Err(ModelError::Unsupported(
+            "this FMU does not interpolate its inputs",
+        ))
     }
 
     /// Whether the model offers Model Exchange (FMI 2.0 section 3):
@@ -149,33 +154,33 @@ pub trait Fmi2Model: Clone + Sized + 'static {
     const EVENT_INDICATORS: usize = 0;
 
     /// `fmi2SetTime`.
-    fn set_time(&mut self, _time: f64) -> Result<(), String> {
-        Err(NO_MODEL_EXCHANGE.to_string())
+    fn set_time(&mut self, _time: f64) -> Result<(), ModelError> {
+        Err(ModelError::Unsupported(NO_MODEL_EXCHANGE))
     }
 
     /// `fmi2GetContinuousStates` into `x` (length checked by the layer).
-    fn get_continuous_states(&self, _x: &mut [f64]) -> Result<(), String> {
-        Err(NO_MODEL_EXCHANGE.to_string())
+    fn get_continuous_states(&self, _x: &mut [f64]) -> Result<(), ModelError> {
+        Err(ModelError::Unsupported(NO_MODEL_EXCHANGE))
     }
 
     /// `fmi2SetContinuousStates` (length checked; the model checks values).
-    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), String> {
-        Err(NO_MODEL_EXCHANGE.to_string())
+    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), ModelError> {
+        Err(ModelError::Unsupported(NO_MODEL_EXCHANGE))
     }
 
     /// `fmi2GetDerivatives` into `dx` at the current time, states and inputs.
-    fn get_derivatives(&mut self, _dx: &mut [f64]) -> Result<(), String> {
-        Err(NO_MODEL_EXCHANGE.to_string())
+    fn get_derivatives(&mut self, _dx: &mut [f64]) -> Result<(), ModelError> {
+        Err(ModelError::Unsupported(NO_MODEL_EXCHANGE))
     }
 
     /// `fmi2GetEventIndicators` into `z`.
-    fn get_event_indicators(&mut self, _z: &mut [f64]) -> Result<(), String> {
-        Err(NO_MODEL_EXCHANGE.to_string())
+    fn get_event_indicators(&mut self, _z: &mut [f64]) -> Result<(), ModelError> {
+        Err(ModelError::Unsupported(NO_MODEL_EXCHANGE))
     }
 
     /// `fmi2GetNominalsOfContinuousStates` into `nominals`.
-    fn get_nominals(&mut self, _nominals: &mut [f64]) -> Result<(), String> {
-        Err(NO_MODEL_EXCHANGE.to_string())
+    fn get_nominals(&mut self, _nominals: &mut [f64]) -> Result<(), ModelError> {
+        Err(ModelError::Unsupported(NO_MODEL_EXCHANGE))
     }
 
     /// `fmi2GetDirectionalDerivative`: `result[i]` = Σ_k ∂unknown_i/∂known_k ·
@@ -186,8 +191,10 @@ pub trait Fmi2Model: Clone + Sized + 'static {
         _knowns: &[ValueReference],
         _seed: &[f64],
         _result: &mut [f64],
-    ) -> Result<(), String> {
-        Err("not supported: the modelDescription.xml declares providesDirectionalDerivative=\"false\"".to_string())
+    ) -> Result<(), ModelError> {
+        Err(ModelError::Unsupported(
+            "not supported: the modelDescription.xml declares providesDirectionalDerivative=\"false\"",
+        ))
     }
 
     /// Appends the model's part of a serialized FMU state.

@@ -1,6 +1,7 @@
 //! A tiny model for the crate's own tests: `y` counts up at `rate * gain`
 //! per second plus the input `u`, so every kind of variable is there.
 
+use crate::error::ModelError;
 use crate::model::Fmi2Model;
 use crate::snapshot::{Reader, SnapshotError, Writer};
 use crate::variables::{Causality, ValueReference, ValueType, Variability, Variable};
@@ -111,17 +112,17 @@ impl Fmi2Model for Counter {
     fn time(&self) -> f64 {
         self.time
     }
-    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
+    fn initialize(&mut self, start_time: f64) -> Result<(), ModelError> {
         self.time = start_time;
         self.y = 0.0;
         Ok(())
     }
-    fn do_step(&mut self, step_size: f64) -> Result<(), String> {
+    fn do_step(&mut self, step_size: f64) -> Result<(), ModelError> {
         self.y += (self.rate * self.gain + self.u) * step_size;
         self.time += step_size;
         Ok(())
     }
-    fn get_real(&self, v: &'static Variable) -> Result<f64, String> {
+    fn get_real(&self, v: &'static Variable) -> Result<f64, ModelError> {
         Ok(match v.value_reference {
             RATE => self.rate,
             GAIN => self.gain,
@@ -129,10 +130,8 @@ impl Fmi2Model for Counter {
             _ => self.y,
         })
     }
-    fn set_real(&mut self, v: &'static Variable, value: f64) -> Result<(), String> {
-        if !value.is_finite() {
-            return Err(format!("{} must be finite, got {value}", v.name));
-        }
+    fn set_real(&mut self, v: &'static Variable, value: f64) -> Result<(), ModelError> {
+        v.check_value(value)?;
         match v.value_reference {
             RATE => self.rate = value,
             GAIN => self.gain = value,
@@ -140,10 +139,10 @@ impl Fmi2Model for Counter {
         }
         Ok(())
     }
-    fn get_integer(&self, _: &'static Variable) -> Result<i32, String> {
+    fn get_integer(&self, _: &'static Variable) -> Result<i32, ModelError> {
         Ok(self.n)
     }
-    fn set_integer(&mut self, _: &'static Variable, value: i32) -> Result<(), String> {
+    fn set_integer(&mut self, _: &'static Variable, value: i32) -> Result<(), ModelError> {
         self.n = value;
         Ok(())
     }

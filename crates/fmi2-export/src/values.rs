@@ -7,6 +7,7 @@ use std::ffi::CString;
 use std::os::raw::c_char;
 
 use crate::c_args::optional_string;
+use crate::error::{ArgumentError, ModelError};
 use crate::model::Fmi2Model;
 use crate::types::{fmi2Boolean, fmi2False, fmi2Integer, fmi2Real, fmi2String, fmi2True};
 use crate::variables::{ValueType, Variable};
@@ -16,50 +17,66 @@ use crate::variables::{ValueType, Variable};
 /// them, see `fmi3::values`).
 pub trait ModelValue: Sized {
     const TYPE: ValueType;
-    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<Self, String>;
-    fn write<M: Fmi2Model>(model: &mut M, v: &'static Variable, value: Self) -> Result<(), String>;
+    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<Self, ModelError>;
+    fn write<M: Fmi2Model>(
+        model: &mut M,
+        v: &'static Variable,
+        value: Self,
+    ) -> Result<(), ModelError>;
 }
 
 impl ModelValue for f64 {
     const TYPE: ValueType = ValueType::Real;
-    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<f64, String> {
+    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<f64, ModelError> {
         model.get_real(v)
     }
-    fn write<M: Fmi2Model>(model: &mut M, v: &'static Variable, value: f64) -> Result<(), String> {
+    fn write<M: Fmi2Model>(
+        model: &mut M,
+        v: &'static Variable,
+        value: f64,
+    ) -> Result<(), ModelError> {
         model.set_real(v, value)
     }
 }
 
 impl ModelValue for i32 {
     const TYPE: ValueType = ValueType::Integer;
-    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<i32, String> {
+    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<i32, ModelError> {
         model.get_integer(v)
     }
-    fn write<M: Fmi2Model>(model: &mut M, v: &'static Variable, value: i32) -> Result<(), String> {
+    fn write<M: Fmi2Model>(
+        model: &mut M,
+        v: &'static Variable,
+        value: i32,
+    ) -> Result<(), ModelError> {
         model.set_integer(v, value)
     }
 }
 
 impl ModelValue for bool {
     const TYPE: ValueType = ValueType::Boolean;
-    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<bool, String> {
+    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<bool, ModelError> {
         model.get_boolean(v)
     }
-    fn write<M: Fmi2Model>(model: &mut M, v: &'static Variable, value: bool) -> Result<(), String> {
+    fn write<M: Fmi2Model>(
+        model: &mut M,
+        v: &'static Variable,
+        value: bool,
+    ) -> Result<(), ModelError> {
         model.set_boolean(v, value)
     }
 }
 
 impl ModelValue for String {
     const TYPE: ValueType = ValueType::String;
-    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<String, String> {
+    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<String, ModelError> {
         model.get_string(v)
     }
     fn write<M: Fmi2Model>(
         model: &mut M,
         v: &'static Variable,
         value: String,
-    ) -> Result<(), String> {
+    ) -> Result<(), ModelError> {
         model.set_string(v, &value)
     }
 }
@@ -76,32 +93,35 @@ pub trait ValueKind {
     const GET: &'static str;
     const SET: &'static str;
 
-    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<Self::Value, String> {
+    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<Self::Value, ModelError> {
         Self::Value::read(model, v)
     }
     fn write<M: Fmi2Model>(
         model: &mut M,
         v: &'static Variable,
         value: Self::Value,
-    ) -> Result<(), String> {
+    ) -> Result<(), ModelError> {
         Self::Value::write(model, v, value)
     }
 
     /// The C value of a model value; strings are kept alive in `strings`
     /// (the instance's buffer) and handed out as pointers into it.
-    fn to_c(value: Self::Value, strings: &mut Vec<CString>) -> Result<Self::C, String>;
+    fn to_c(value: Self::Value, strings: &mut Vec<CString>) -> Result<Self::C, ArgumentError>;
 
     /// The model value of the C value the master passed.
     ///
     /// # Safety
     /// For strings, `value` is NULL or points to a NUL-terminated string.
-    unsafe fn from_c(value: Self::C) -> Result<Self::Value, String>;
+    unsafe fn from_c(value: Self::C) -> Result<Self::Value, ArgumentError>;
 }
 
 /// A string handed to the master (both versions' strings are C strings):
 /// kept alive in `strings`, the instance's buffer, until the next call.
-pub fn string_to_c(value: String, strings: &mut Vec<CString>) -> Result<*const c_char, String> {
-    let c = CString::new(value).map_err(|_| "a string value holds a NUL byte".to_string())?;
+pub fn string_to_c(
+    value: String,
+    strings: &mut Vec<CString>,
+) -> Result<*const c_char, ArgumentError> {
+    let c = CString::new(value).map_err(|_| ArgumentError::StringHoldsNul)?;
     // The pointer stays valid while the CString lives in the buffer:
     // moving the CString into the vector does not move its bytes.
     let pointer: *const c_char = c.as_ptr();
@@ -113,9 +133,11 @@ pub fn string_to_c(value: String, strings: &mut Vec<CString>) -> Result<*const c
 ///
 /// # Safety
 /// `value` is NULL or points to a NUL-terminated string.
-pub unsafe fn string_from_c(value: *const c_char) -> Result<String, String> {
+pub unsafe fn string_from_c(value: *const c_char) -> Result<String, ArgumentError> {
     // SAFETY: NULL or NUL-terminated, by the caller's guarantee.
-    unsafe { optional_string(value) }.ok_or_else(|| "a string value is NULL".to_string())
+    unsafe { optional_string(value) }.ok_or_else(|| ArgumentError::NullString {
+        argument: "a string value".to_string(),
+    })
 }
 
 pub struct Real;
@@ -129,10 +151,10 @@ impl ValueKind for Real {
     const GET: &'static str = "fmi2GetReal";
     const SET: &'static str = "fmi2SetReal";
 
-    fn to_c(value: f64, _: &mut Vec<CString>) -> Result<fmi2Real, String> {
+    fn to_c(value: f64, _: &mut Vec<CString>) -> Result<fmi2Real, ArgumentError> {
         Ok(value)
     }
-    unsafe fn from_c(value: fmi2Real) -> Result<f64, String> {
+    unsafe fn from_c(value: fmi2Real) -> Result<f64, ArgumentError> {
         Ok(value)
     }
 }
@@ -143,10 +165,10 @@ impl ValueKind for Integer {
     const GET: &'static str = "fmi2GetInteger";
     const SET: &'static str = "fmi2SetInteger";
 
-    fn to_c(value: i32, _: &mut Vec<CString>) -> Result<fmi2Integer, String> {
+    fn to_c(value: i32, _: &mut Vec<CString>) -> Result<fmi2Integer, ArgumentError> {
         Ok(value)
     }
-    unsafe fn from_c(value: fmi2Integer) -> Result<i32, String> {
+    unsafe fn from_c(value: fmi2Integer) -> Result<i32, ArgumentError> {
         Ok(value)
     }
 }
@@ -157,11 +179,11 @@ impl ValueKind for Boolean {
     const GET: &'static str = "fmi2GetBoolean";
     const SET: &'static str = "fmi2SetBoolean";
 
-    fn to_c(value: bool, _: &mut Vec<CString>) -> Result<fmi2Boolean, String> {
+    fn to_c(value: bool, _: &mut Vec<CString>) -> Result<fmi2Boolean, ArgumentError> {
         Ok(if value { fmi2True } else { fmi2False })
     }
     /// Any non-zero value is true, as in C.
-    unsafe fn from_c(value: fmi2Boolean) -> Result<bool, String> {
+    unsafe fn from_c(value: fmi2Boolean) -> Result<bool, ArgumentError> {
         Ok(value != fmi2False)
     }
 }
@@ -172,10 +194,10 @@ impl ValueKind for Str {
     const GET: &'static str = "fmi2GetString";
     const SET: &'static str = "fmi2SetString";
 
-    fn to_c(value: String, strings: &mut Vec<CString>) -> Result<fmi2String, String> {
+    fn to_c(value: String, strings: &mut Vec<CString>) -> Result<fmi2String, ArgumentError> {
         string_to_c(value, strings)
     }
-    unsafe fn from_c(value: fmi2String) -> Result<String, String> {
+    unsafe fn from_c(value: fmi2String) -> Result<String, ArgumentError> {
         // SAFETY: the caller's guarantee is the callee's.
         unsafe { string_from_c(value) }
     }

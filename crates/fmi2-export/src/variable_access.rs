@@ -2,32 +2,45 @@
 //! table of the co-simulation calling sequence, `fmi2SetXXX` rows, and
 //! section 2.2.7 on causality and variability).
 
+use crate::error::{ArgumentError, NotSettable};
 use crate::model::Fmi2Model;
 use crate::state_machine::{FmiState, Standard};
 use crate::variables::{
     by_value_reference_indexed, Causality, ValueReference, ValueType, Variability, Variable,
 };
 
-/// The variable of `vr` in the model's table, or the message naming the
+/// The variable of `vr` in the model's table, or the error naming the
 /// unknown reference.
-pub fn lookup<M: Fmi2Model>(vr: ValueReference) -> Result<&'static Variable, String> {
+pub fn lookup<M: Fmi2Model>(vr: ValueReference) -> Result<&'static Variable, ArgumentError> {
     by_value_reference_indexed(M::VARIABLES, M::VALUE_REFERENCE_INDEX, vr)
-        .ok_or_else(|| format!("unknown value reference {vr}"))
+        .ok_or(ArgumentError::UnknownValueReference(vr))
 }
 
 /// The variable of `vr` if it has the type of the call.
 pub fn lookup_typed<M: Fmi2Model>(
     vr: ValueReference,
     call_type: ValueType,
-) -> Result<&'static Variable, String> {
+) -> Result<&'static Variable, ArgumentError> {
     let v = lookup::<M>(vr)?;
     if v.value_type != call_type {
-        return Err(format!(
-            "{} (value reference {vr}) is of type {:?}, not {call_type:?}",
-            v.name, v.value_type
-        ));
+        return Err(ArgumentError::WrongType {
+            name: v.name,
+            value_reference: vr,
+            actual: fmi2_type_name(v.value_type),
+            expected: fmi2_type_name(call_type),
+        });
     }
     Ok(v)
+}
+
+/// The FMI 2.0 name of a table type.
+pub fn fmi2_type_name(t: ValueType) -> &'static str {
+    match t {
+        ValueType::Real => "Real",
+        ValueType::Integer => "Integer",
+        ValueType::Boolean => "Boolean",
+        ValueType::String => "String",
+    }
 }
 
 /// Whether `v` may be set in `state`:
@@ -37,14 +50,18 @@ pub fn lookup_typed<M: Fmi2Model>(
 /// * between steps: inputs and tunable parameters only.
 ///
 /// The messages name the functions of `standard`.
-pub fn check_settable(v: &Variable, state: FmiState, standard: Standard) -> Result<(), String> {
+pub fn check_settable(
+    v: &Variable,
+    state: FmiState,
+    standard: Standard,
+) -> Result<(), NotSettable> {
+    let name = v.name;
     match (v.causality, state) {
-        (Causality::Output, _) => Err(format!("{} is an output and cannot be set", v.name)),
-        (Causality::Local, _) => Err(format!(
-            "{} is a continuous state or state derivative and cannot be set with {}",
-            v.name,
-            standard.set_real_function()
-        )),
+        (Causality::Output, _) => Err(NotSettable::Output { name }),
+        (Causality::Local, _) => Err(NotSettable::Local {
+            name,
+            setter: standard.set_real_function(),
+        }),
         (_, FmiState::Instantiated | FmiState::InitializationMode) => Ok(()),
         (
             Causality::Input,
@@ -55,17 +72,17 @@ pub fn check_settable(v: &Variable, state: FmiState, standard: Standard) -> Resu
         {
             Ok(())
         }
-        (Causality::Parameter, FmiState::StepComplete | FmiState::EventMode) => Err(format!(
-            "{} is a fixed parameter and can only be set before {}",
-            v.name,
-            standard.exit_initialization_function()
-        )),
+        (Causality::Parameter, FmiState::StepComplete | FmiState::EventMode) => {
+            Err(NotSettable::FixedParameter {
+                name,
+                exit_initialization: standard.exit_initialization_function(),
+            })
+        }
         // FMI 2.0 section 3.2.3: tunable parameters change in event mode.
-        (Causality::Parameter, FmiState::ContinuousTimeMode) => Err(format!(
-            "{} is a parameter and cannot be set in continuous-time mode; tunable parameters can be set in event mode",
-            v.name
-        )),
-        (_, other) => Err(format!("{} cannot be set in state {other:?}", v.name)),
+        (Causality::Parameter, FmiState::ContinuousTimeMode) => {
+            Err(NotSettable::ParameterInContinuousTime { name })
+        }
+        (_, state) => Err(NotSettable::InState { name, state }),
     }
 }
 
@@ -85,12 +102,20 @@ mod tests {
             assert!(check_settable(fixed, state, Standard::Fmi2).is_ok());
             assert!(check_settable(tunable, state, Standard::Fmi2).is_ok());
             assert!(check_settable(input, state, Standard::Fmi2).is_ok());
-            assert!(check_settable(output, state, Standard::Fmi2)
-                .unwrap_err()
-                .contains("y is an output"));
+            assert_eq!(
+                check_settable(output, state, Standard::Fmi2),
+                Err(NotSettable::Output { name: "y" })
+            );
         }
         let e = check_settable(fixed, FmiState::StepComplete, Standard::Fmi2).unwrap_err();
-        assert!(e.contains("rate") && e.contains("fixed"), "{e}");
+        assert_eq!(
+            e,
+            NotSettable::FixedParameter {
+                name: "rate",
+                exit_initialization: Standard::Fmi2.exit_initialization_function()
+            }
+        );
+        assert!(e.to_string().contains("rate is a fixed parameter"), "{e}");
         assert!(check_settable(tunable, FmiState::StepComplete, Standard::Fmi2).is_ok());
         assert!(check_settable(input, FmiState::StepComplete, Standard::Fmi2).is_ok());
         for state in [FmiState::Terminated, FmiState::Error] {
@@ -100,8 +125,13 @@ mod tests {
 
     #[test]
     fn unknown_and_mistyped_references_are_named() {
-        assert!(lookup::<Counter>(9999).unwrap_err().contains("9999"));
-        let e = lookup_typed::<Counter>(N, ValueType::Real).unwrap_err();
+        assert_eq!(
+            lookup::<Counter>(9999).unwrap_err(),
+            ArgumentError::UnknownValueReference(9999)
+        );
+        let e = lookup_typed::<Counter>(N, ValueType::Real)
+            .unwrap_err()
+            .to_string();
         assert!(
             e.contains("n (value reference 5)") && e.contains("Integer"),
             "{e}"

@@ -7,6 +7,7 @@
 
 use crate::c_args::{input_slice, output_slice};
 use crate::call_result::Completed;
+use crate::error::ArgumentError;
 use crate::fmu_states::Handle;
 use crate::guard::with_instance;
 use crate::model::Fmi2Model;
@@ -17,7 +18,7 @@ use crate::types::*;
 ///
 /// # Safety
 /// `state` is NULL or points to a readable `fmi2FMUstate`.
-unsafe fn read_handle(state: *mut fmi2FMUstate) -> Result<Handle, String> {
+unsafe fn read_handle(state: *mut fmi2FMUstate) -> Result<Handle, ArgumentError> {
     // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     let slot = unsafe { output_slice(state, 1, "FMUstate") }?;
     Ok(slot[0] as Handle)
@@ -27,7 +28,7 @@ unsafe fn read_handle(state: *mut fmi2FMUstate) -> Result<Handle, String> {
 ///
 /// # Safety
 /// `state` is NULL or points to a writable `fmi2FMUstate`.
-unsafe fn write_handle(state: *mut fmi2FMUstate, handle: Handle) -> Result<(), String> {
+unsafe fn write_handle(state: *mut fmi2FMUstate, handle: Handle) -> Result<(), ArgumentError> {
     // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     let slot = unsafe { output_slice(state, 1, "FMUstate") }?;
     slot[0] = handle as fmi2FMUstate;
@@ -154,10 +155,12 @@ pub unsafe fn fmi2SerializeFMUstate<M: Fmi2Model>(
             |instance| {
                 let bytes = instance.serialize_fmu_state(FMUstate as Handle)?;
                 if size != bytes.len() {
-                    return Err(format!(
-                        "size is {size}, but the serialized state has {} bytes (fmi2SerializedFMUstateSize)",
-                        bytes.len()
-                    ).into());
+                    return Err(ArgumentError::SerializedSizeMismatch {
+                        given: size,
+                        actual: bytes.len(),
+                        size_function: "fmi2SerializedFMUstateSize",
+                    }
+                    .into());
                 }
                 let out = output_slice(serializedState.cast::<u8>(), size, "serializedState")?;
                 out.copy_from_slice(&bytes);

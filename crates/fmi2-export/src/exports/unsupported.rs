@@ -4,6 +4,7 @@
 //! library (fmpy and the `fmi` crate do); each one checks the state like any
 //! other and returns fmi2Error with the reason.
 
+use crate::error::FmiError;
 use crate::guard::with_instance;
 use crate::model::Fmi2Model;
 use crate::state_machine::{self as allowed, Allowed};
@@ -22,7 +23,10 @@ unsafe fn not_offered<M: Fmi2Model>(
     // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(c, function, allowed, String::new, |_| {
-            Err(format!("not supported: the modelDescription.xml declares {capability}").into())
+            Err(
+                FmiError::NotSupported(format!("the modelDescription.xml declares {capability}"))
+                    .into(),
+            )
         })
     }
 }

@@ -21,6 +21,7 @@ use super::types::*;
 use super::values::Float64;
 use crate::c_args::{input_slice, optional_string, output_slice};
 use crate::call_result::{CallResult, Completed};
+use crate::error::{ArgumentError, FmiError, NotSettable};
 use crate::fmu_states::Handle;
 use crate::guard::{panic_message, with_instance};
 use crate::instance::{Instance, Interface};
@@ -68,34 +69,38 @@ fn value_count<M: Fmi2Model>(vr: ValueReference) -> usize {
 }
 
 /// Checks `nValues` against the sizes of the variables `vrs` name.
-fn check_value_count<M: Fmi2Model>(vrs: &[ValueReference], n_values: usize) -> Result<(), String> {
+fn check_value_count<M: Fmi2Model>(
+    vrs: &[ValueReference],
+    n_values: usize,
+) -> Result<(), ArgumentError> {
     let expected: usize = vrs.iter().map(|&vr| value_count::<M>(vr)).sum();
     if n_values != expected {
-        return Err(format!(
-            "nValues = {n_values}, but the {} value references hold {expected} values",
-            vrs.len()
-        ));
+        return Err(ArgumentError::ValueCountMismatch {
+            given: n_values,
+            value_references: vrs.len(),
+            expected,
+        });
     }
     Ok(())
 }
 
-/// The message for a value reference that is not a variable of the type
+/// The error for a value reference that is not a variable of the type
 /// the call is for.
-fn not_of_type<M: Fmi2Model>(vr: ValueReference, type_name: &str) -> String {
+fn not_of_type<M: Fmi2Model>(vr: ValueReference, type_name: &'static str) -> ArgumentError {
+    let wrong_type = |name, actual| ArgumentError::WrongType {
+        name,
+        value_reference: vr,
+        actual,
+        expected: type_name,
+    };
     if vr == FMI3_TIME_VALUE_REFERENCE {
-        return format!("time (value reference {vr}) is of type Float64, not {type_name}");
+        return wrong_type("time", "Float64");
     }
     if vr == event_indicators_vr::<M>() && M::EVENT_INDICATORS > 0 {
-        return format!(
-            "eventIndicators (value reference {vr}) is of type Float64, not {type_name}"
-        );
+        return wrong_type("eventIndicators", "Float64");
     }
     match lookup::<M>(vr) {
-        Ok(v) => format!(
-            "{} (value reference {vr}) is of type {}, not {type_name}",
-            v.name,
-            fmi3_type_name(v.value_type)
-        ),
+        Ok(v) => wrong_type(v.name, fmi3_type_name(v.value_type)),
         Err(e) => e,
     }
 }
@@ -103,7 +108,7 @@ fn not_of_type<M: Fmi2Model>(vr: ValueReference, type_name: &str) -> String {
 /// The variable of `vr` is in the table and of the call's type: the
 /// message otherwise names its 3.0 type (the instance's own check would
 /// name the 2.0 one).
-fn check_type<M: Fmi2Model>(vr: ValueReference, kind: ValueType) -> Result<(), String> {
+fn check_type<M: Fmi2Model>(vr: ValueReference, kind: ValueType) -> Result<(), ArgumentError> {
     match lookup::<M>(vr) {
         Ok(v) if v.value_type == kind => Ok(()),
         _ => Err(not_of_type::<M>(vr, fmi3_type_name(kind))),
@@ -159,9 +164,9 @@ pub unsafe fn fmi3SetDebugLogging<M: Fmi2Model>(
                 let pointers = input_slice(categories, nCategories, "categories")?;
                 let mut names = Vec::with_capacity(pointers.len());
                 for (k, &p) in pointers.iter().enumerate() {
-                    names.push(
-                        optional_string(p).ok_or_else(|| format!("categories[{k}] is NULL"))?,
-                    );
+                    names.push(optional_string(p).ok_or_else(|| ArgumentError::NullString {
+                        argument: format!("categories[{k}]"),
+                    })?);
                 }
                 i.logger.set_debug_logging(loggingOn, &names)?;
                 Ok(Completed::Ok)
@@ -440,7 +445,7 @@ instance_call!(
 instance_call!(
     /// `fmi3EnterConfigurationMode`: the FMU has no structural parameter.
     fmi3EnterConfigurationMode, allowed::ENTER_CONFIGURATION_MODE,
-    |_i| Err("not supported: this FMU has no structural parameters (causality=\"structuralParameter\")".into())
+    |_i| Err(FmiError::NotSupported("this FMU has no structural parameters (causality=\"structuralParameter\")".to_string()).into())
 );
 instance_call!(
     /// `fmi3ExitConfigurationMode`: configuration mode is never entered.
@@ -451,7 +456,7 @@ instance_call!(
     /// (`providesEvaluateDiscreteStates="false"`; the model has no
     /// discrete states).
     fmi3EvaluateDiscreteStates, allowed::ANY_STATE,
-    |_i| Err("not supported: the modelDescription.xml declares providesEvaluateDiscreteStates=\"false\"".into())
+    |_i| Err(FmiError::NotSupported("the modelDescription.xml declares providesEvaluateDiscreteStates=\"false\"".to_string()).into())
 );
 
 // ---------------------------------------------------------------------
@@ -538,10 +543,17 @@ pub unsafe fn fmi3SetFloat64<M: Fmi2Model>(
                 let values = input_slice(values, nValues, "values")?;
                 for &vr in vrs {
                     if vr == FMI3_TIME_VALUE_REFERENCE {
-                        return Err(format!("time (value reference {vr}) is the independent variable and cannot be set; Model Exchange sets it with fmi3SetTime").into());
+                        return Err(NotSettable::IndependentVariable {
+                            value_reference: vr,
+                        }
+                        .into());
                     }
                     if vr == event_indicators_vr::<M>() && M::EVENT_INDICATORS > 0 {
-                        return Err(format!("eventIndicators (value reference {vr}) is calculated by the FMU and cannot be set").into());
+                        return Err(NotSettable::Calculated {
+                            name: "eventIndicators",
+                            value_reference: vr,
+                        }
+                        .into());
                     }
                     check_type::<M>(vr, ValueType::Real)?;
                 }
@@ -672,7 +684,7 @@ pub unsafe fn not_offered<M: Fmi2Model>(
     // SAFETY: the caller's guarantee.
     unsafe {
         call::<M>(instance, function, allowed, String::new, |_| {
-            Err(format!("not supported: {capability}").into())
+            Err(FmiError::NotSupported(capability.to_string()).into())
         })
     }
 }
@@ -684,7 +696,7 @@ pub unsafe fn not_offered<M: Fmi2Model>(
 ///
 /// # Safety
 /// `state` is NULL or points to a readable `fmi3FMUState`.
-unsafe fn read_handle(state: *mut fmi3FMUState) -> Result<Handle, String> {
+unsafe fn read_handle(state: *mut fmi3FMUState) -> Result<Handle, ArgumentError> {
     // SAFETY: the caller's guarantee.
     let slot = unsafe { output_slice(state, 1, "FMUState") }?;
     Ok(slot[0] as Handle)
@@ -694,7 +706,7 @@ unsafe fn read_handle(state: *mut fmi3FMUState) -> Result<Handle, String> {
 ///
 /// # Safety
 /// `state` is NULL or points to a writable `fmi3FMUState`.
-unsafe fn write_handle(state: *mut fmi3FMUState, handle: Handle) -> Result<(), String> {
+unsafe fn write_handle(state: *mut fmi3FMUState, handle: Handle) -> Result<(), ArgumentError> {
     // SAFETY: the caller's guarantee.
     let slot = unsafe { output_slice(state, 1, "FMUState") }?;
     slot[0] = handle as fmi3FMUState;
@@ -819,10 +831,11 @@ pub unsafe fn fmi3SerializeFMUState<M: Fmi2Model>(
             |i| {
                 let bytes = i.serialize_fmu_state(FMUState as Handle)?;
                 if size != bytes.len() {
-                    return Err(format!(
-                        "size is {size}, but the serialized state has {} bytes (fmi3SerializedFMUStateSize)",
-                        bytes.len()
-                    )
+                    return Err(ArgumentError::SerializedSizeMismatch {
+                        given: size,
+                        actual: bytes.len(),
+                        size_function: "fmi3SerializedFMUStateSize",
+                    }
                     .into());
                 }
                 output_slice(serializedState, size, "serializedState")?.copy_from_slice(&bytes);
@@ -891,12 +904,21 @@ pub unsafe fn fmi3GetDirectionalDerivative<M: Fmi2Model>(
             || format!("nUnknowns = {nUnknowns}, nKnowns = {nKnowns}"),
             |i| {
                 if nSeed != nKnowns {
-                    return Err(format!("nSeed = {nSeed}, but nKnowns = {nKnowns}").into());
+                    return Err(ArgumentError::LengthMismatch {
+                        argument: "nSeed",
+                        given: nSeed,
+                        other: "nKnowns",
+                        expected: nKnowns,
+                    }
+                    .into());
                 }
                 if nSensitivity != nUnknowns {
-                    return Err(format!(
-                        "nSensitivity = {nSensitivity}, but nUnknowns = {nUnknowns}"
-                    )
+                    return Err(ArgumentError::LengthMismatch {
+                        argument: "nSensitivity",
+                        given: nSensitivity,
+                        other: "nUnknowns",
+                        expected: nUnknowns,
+                    }
                     .into());
                 }
                 let unknowns = input_slice(unknowns, nUnknowns, "unknowns")?;

@@ -7,6 +7,7 @@
 use std::ffi::CString;
 
 use super::types::{fmi3Boolean, fmi3Float64, fmi3Int32, fmi3String};
+use crate::error::ArgumentError;
 use crate::values::{string_from_c, string_to_c, ValueKind};
 
 pub struct Float64;
@@ -20,10 +21,10 @@ impl ValueKind for Float64 {
     const GET: &'static str = "fmi3GetFloat64";
     const SET: &'static str = "fmi3SetFloat64";
 
-    fn to_c(value: f64, _: &mut Vec<CString>) -> Result<fmi3Float64, String> {
+    fn to_c(value: f64, _: &mut Vec<CString>) -> Result<fmi3Float64, ArgumentError> {
         Ok(value)
     }
-    unsafe fn from_c(value: fmi3Float64) -> Result<f64, String> {
+    unsafe fn from_c(value: fmi3Float64) -> Result<f64, ArgumentError> {
         Ok(value)
     }
 }
@@ -34,10 +35,10 @@ impl ValueKind for Int32 {
     const GET: &'static str = "fmi3GetInt32";
     const SET: &'static str = "fmi3SetInt32";
 
-    fn to_c(value: i32, _: &mut Vec<CString>) -> Result<fmi3Int32, String> {
+    fn to_c(value: i32, _: &mut Vec<CString>) -> Result<fmi3Int32, ArgumentError> {
         Ok(value)
     }
-    unsafe fn from_c(value: fmi3Int32) -> Result<i32, String> {
+    unsafe fn from_c(value: fmi3Int32) -> Result<i32, ArgumentError> {
         Ok(value)
     }
 }
@@ -48,10 +49,10 @@ impl ValueKind for Boolean {
     const GET: &'static str = "fmi3GetBoolean";
     const SET: &'static str = "fmi3SetBoolean";
 
-    fn to_c(value: bool, _: &mut Vec<CString>) -> Result<fmi3Boolean, String> {
+    fn to_c(value: bool, _: &mut Vec<CString>) -> Result<fmi3Boolean, ArgumentError> {
         Ok(value)
     }
-    unsafe fn from_c(value: fmi3Boolean) -> Result<bool, String> {
+    unsafe fn from_c(value: fmi3Boolean) -> Result<bool, ArgumentError> {
         Ok(value)
     }
 }
@@ -62,10 +63,10 @@ impl ValueKind for Str {
     const GET: &'static str = "fmi3GetString";
     const SET: &'static str = "fmi3SetString";
 
-    fn to_c(value: String, strings: &mut Vec<CString>) -> Result<fmi3String, String> {
+    fn to_c(value: String, strings: &mut Vec<CString>) -> Result<fmi3String, ArgumentError> {
         string_to_c(value, strings)
     }
-    unsafe fn from_c(value: fmi3String) -> Result<String, String> {
+    unsafe fn from_c(value: fmi3String) -> Result<String, ArgumentError> {
         // SAFETY: the caller's guarantee is the callee's.
         unsafe { string_from_c(value) }
     }
