@@ -9,6 +9,7 @@ use std::path::Path;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
 
+use crate::error::PackError;
 use crate::fmus::FmuSpec;
 
 /// Where the FMI 2.0 standard puts the 64-bit Linux binary (section 2.3).
@@ -35,7 +36,7 @@ pub const DOCUMENTATION_ENTRY: &str = "documentation/index.html";
 
 /// Writes the archive next to `fmu` and renames it into place, so that a
 /// failed run never leaves a half-written FMU behind.
-pub fn write_fmu(spec: &FmuSpec, fmu: &Path, shared_library: &Path) -> Result<(), String> {
+pub fn write_fmu(spec: &FmuSpec, fmu: &Path, shared_library: &Path) -> Result<(), PackError> {
     write_archive(
         fmu,
         spec.model_description_xml,
@@ -47,7 +48,7 @@ pub fn write_fmu(spec: &FmuSpec, fmu: &Path, shared_library: &Path) -> Result<()
 
 /// Writes the FMI 3.0 FMU of `spec` (which must have one) like
 /// [`write_fmu`].
-pub fn write_fmu3(spec: &FmuSpec, fmu: &Path, shared_library: &Path) -> Result<(), String> {
+pub fn write_fmu3(spec: &FmuSpec, fmu: &Path, shared_library: &Path) -> Result<(), PackError> {
     let fmi3 = spec
         .fmi3
         .as_ref()
@@ -67,14 +68,12 @@ fn write_archive(
     binary: &str,
     shared_library: &Path,
     documentation_html: &str,
-) -> Result<(), String> {
-    let library = std::fs::read(shared_library)
-        .map_err(|e| format!("cannot read {}: {e}", shared_library.display()))?;
+) -> Result<(), PackError> {
+    let library = std::fs::read(shared_library).map_err(PackError::io("read", shared_library))?;
     let dir = fmu.parent().expect("the FMU path has a directory");
-    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    std::fs::create_dir_all(dir).map_err(PackError::io("create", dir))?;
     let partial = fmu.with_extension("fmu.partial");
-    let file =
-        File::create(&partial).map_err(|e| format!("cannot create {}: {e}", partial.display()))?;
+    let file = File::create(&partial).map_err(PackError::io("create", &partial))?;
     let mut zip = ZipWriter::new(file);
     let text = SimpleFileOptions::default()
         .compression_method(CompressionMethod::Deflated)
@@ -95,10 +94,12 @@ fn write_archive(
     ];
     for (name, bytes, options) in entries {
         zip.start_file(name.as_str(), options)
-            .map_err(|e| format!("zip {name}: {e}"))?;
-        zip.write_all(bytes)
-            .map_err(|e| format!("zip {name}: {e}"))?;
+            .map_err(PackError::zip_write(&name))?;
+        zip.write_all(bytes).map_err(PackError::zip_write(&name))?;
     }
-    zip.finish().map_err(|e| format!("zip: {e}"))?;
-    std::fs::rename(&partial, fmu).map_err(|e| format!("cannot write {}: {e}", fmu.display()))
+    zip.finish().map_err(|source| PackError::ZipFinish {
+        archive: partial.clone(),
+        source,
+    })?;
+    std::fs::rename(&partial, fmu).map_err(PackError::io("write", fmu))
 }

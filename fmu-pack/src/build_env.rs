@@ -6,6 +6,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use crate::error::PackError;
+
 /// The pins, compiled in: the venv is stamped with them.
 const REQUIREMENTS: &str = include_str!("../build-requirements.txt");
 
@@ -31,22 +33,27 @@ fn pins() -> Vec<&'static str> {
 const SET_UP: &str = "bash scripts/setup-build-env.sh";
 
 /// Runs `command`, failing with `what` and a hint on a bad exit.
-fn run(mut command: Command, what: &str) -> Result<(), String> {
-    let status = command
-        .status()
-        .map_err(|e| format!("{what}: cannot run {:?}: {e} (try `{SET_UP}`)", command))?;
+fn run(mut command: Command, what: &str) -> Result<(), PackError> {
+    let status = command.status().map_err(|source| PackError::SetupSpawn {
+        what: what.to_string(),
+        command: format!("{command:?}"),
+        hint: SET_UP,
+        source,
+    })?;
     if status.success() {
         Ok(())
     } else {
-        Err(format!(
-            "{what} failed ({status}); `{SET_UP}` installs what it needs"
-        ))
+        Err(PackError::SetupFailed {
+            what: what.to_string(),
+            status,
+            hint: SET_UP,
+        })
     }
 }
 
 /// The venv under `target`, created or refreshed if its stamp differs from
 /// the pins.
-pub fn ensure(target: &Path) -> Result<Zigbuild, String> {
+pub fn ensure(target: &Path) -> Result<Zigbuild, PackError> {
     let venv = target.join("build-env");
     let tools = Zigbuild {
         cargo_zigbuild: venv.join("bin/cargo-zigbuild"),
@@ -66,15 +73,13 @@ pub fn ensure(target: &Path) -> Result<Zigbuild, String> {
         venv.display()
     );
     if venv.exists() {
-        std::fs::remove_dir_all(&venv)
-            .map_err(|e| format!("cannot remove the stale {}: {e}", venv.display()))?;
+        std::fs::remove_dir_all(&venv).map_err(PackError::io("remove the stale", &venv))?;
     }
     let mut create = Command::new("python3");
     create.args(["-m", "venv"]).arg(&venv);
     run(create, &format!("python3 -m venv {}", venv.display()))?;
     let requirements = venv.join("requirements.partial");
-    std::fs::write(&requirements, REQUIREMENTS)
-        .map_err(|e| format!("cannot write {}: {e}", requirements.display()))?;
+    std::fs::write(&requirements, REQUIREMENTS).map_err(PackError::io("write", &requirements))?;
     let mut install = Command::new(&tools.python);
     install
         .args([
@@ -87,8 +92,7 @@ pub fn ensure(target: &Path) -> Result<Zigbuild, String> {
         .arg("--requirement")
         .arg(&requirements);
     run(install, "pip install of the linker toolchain")?;
-    std::fs::rename(&requirements, &stamp)
-        .map_err(|e| format!("cannot write {}: {e}", stamp.display()))?;
+    std::fs::rename(&requirements, &stamp).map_err(PackError::io("write", &stamp))?;
     Ok(tools)
 }
 

@@ -8,6 +8,29 @@ use object::elf::{self, FileHeader64};
 use object::read::elf::{FileHeader, Sym};
 use object::Endianness;
 
+/// Why an ELF file could not be read as an x86-64 shared library.
+#[derive(Debug, thiserror::Error)]
+pub enum ElfError {
+    #[error("not an ELF file")]
+    NotElf,
+    #[error("not a 64-bit ELF file: {0}")]
+    Not64Bit(object::read::Error),
+    #[error("not an x86-64 shared object (e_type {e_type}, e_machine {e_machine})")]
+    NotX86SharedObject { e_type: u16, e_machine: u16 },
+    #[error("malformed ELF file: {0}")]
+    Malformed(object::read::Error),
+    #[error("no dynamic section")]
+    NoDynamicSection,
+    #[error("no dynamic symbol table")]
+    NoDynamicSymbols,
+    /// An undefined symbol without its `.gnu.version` entry.
+    #[error("{symbol} has no .gnu.version entry")]
+    NoVersionEntry { symbol: String },
+    /// An undefined symbol bound to a version the verneed table lacks.
+    #[error("{symbol} has version index {index}, which is not needed")]
+    UnneededVersion { symbol: String, index: u16 },
+}
+
 /// One version of `.gnu.version_r`: a version `name` of library `file`.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct NeededVersion {
@@ -45,31 +68,30 @@ fn text(bytes: &[u8]) -> String {
     String::from_utf8_lossy(bytes).into_owned()
 }
 
-fn malformed(e: object::read::Error) -> String {
-    format!("malformed ELF file: {e}")
+fn malformed(e: object::read::Error) -> ElfError {
+    ElfError::Malformed(e)
 }
 
 /// Reads the requirements of the x86-64 ELF shared library `bytes`.
-pub fn read(bytes: &[u8]) -> Result<Requirements, String> {
+pub fn read(bytes: &[u8]) -> Result<Requirements, ElfError> {
     if !bytes.starts_with(&elf::ELFMAG) {
-        return Err("not an ELF file".into());
+        return Err(ElfError::NotElf);
     }
-    let header = FileHeader64::<Endianness>::parse(bytes)
-        .map_err(|e| format!("not a 64-bit ELF file: {e}"))?;
+    let header = FileHeader64::<Endianness>::parse(bytes).map_err(ElfError::Not64Bit)?;
     let endian = header.endian().map_err(malformed)?;
     let (kind, machine) = (header.e_type(endian), header.e_machine(endian));
     if kind != elf::ET_DYN || machine != elf::EM_X86_64 {
-        return Err(format!(
-            "not an x86-64 shared object (e_type {}, e_machine {})",
-            kind.0, machine.0
-        ));
+        return Err(ElfError::NotX86SharedObject {
+            e_type: kind.0,
+            e_machine: machine.0,
+        });
     }
     let sections = header.sections(endian, bytes).map_err(malformed)?;
     let mut requirements = Requirements::default();
 
     let dynamic = sections.dynamic_table(endian, bytes).map_err(malformed)?;
     if dynamic.is_empty() {
-        return Err("no dynamic section".into());
+        return Err(ElfError::NoDynamicSection);
     }
     for entry in dynamic.iter() {
         if entry.tag == elf::DT_NEEDED {
@@ -100,7 +122,7 @@ pub fn read(bytes: &[u8]) -> Result<Requirements, String> {
         .symbols(endian, bytes, elf::SHT_DYNSYM)
         .map_err(malformed)?;
     if symbols.is_empty() {
-        return Err("no dynamic symbol table".into());
+        return Err(ElfError::NoDynamicSymbols);
     }
     let versym = sections.gnu_versym(endian, bytes).map_err(malformed)?;
     // Entry 0 is the null symbol.
@@ -114,7 +136,9 @@ pub fn read(bytes: &[u8]) -> Result<Requirements, String> {
             Some((versions, _)) => {
                 versions
                     .get(k)
-                    .ok_or_else(|| format!("{name} has no .gnu.version entry"))?
+                    .ok_or_else(|| ElfError::NoVersionEntry {
+                        symbol: name.clone(),
+                    })?
                     .0
                     .get(endian)
                     .index()
@@ -130,7 +154,10 @@ pub fn read(bytes: &[u8]) -> Result<Requirements, String> {
                     .iter()
                     .find(|v| v.index == i)
                     .map(|v| v.name.clone())
-                    .ok_or_else(|| format!("{name} has version index {i}, which is not needed"))?,
+                    .ok_or_else(|| ElfError::UnneededVersion {
+                        symbol: name.clone(),
+                        index: i,
+                    })?,
             ),
         };
         requirements.imports.push(Import {
@@ -149,16 +176,27 @@ mod tests {
 
     #[test]
     fn what_is_no_shared_library_is_refused() {
-        assert_eq!(read(b"not an ELF").unwrap_err(), "not an ELF file");
+        assert!(matches!(read(b"not an ELF"), Err(ElfError::NotElf)));
+        assert_eq!(
+            read(b"not an ELF").unwrap_err().to_string(),
+            "not an ELF file"
+        );
         let mut header = vec![0u8; 64];
         header[..7].copy_from_slice(b"\x7fELF\x02\x01\x01");
         header[16] = 2; // ET_EXEC
         header[18] = 62;
-        assert!(read(&header).unwrap_err().contains("e_type 2"));
+        assert!(matches!(
+            read(&header),
+            Err(ElfError::NotX86SharedObject {
+                e_type: 2,
+                e_machine: 62
+            })
+        ));
         header[16] = 3;
         assert!(
             read(&header[..40])
                 .unwrap_err()
+                .to_string()
                 .starts_with("not a 64-bit ELF"),
             "{:?}",
             read(&header[..40])

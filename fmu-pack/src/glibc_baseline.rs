@@ -3,6 +3,7 @@
 //! may need, and the check of an ELF file's [`Requirements`] against both.
 
 use crate::elf::{self, Requirements};
+use crate::error::PackError;
 
 /// The oldest glibc the FMUs' libraries load with: every versioned symbol
 /// they import must be at most `GLIBC_2.17` (CentOS 7, RHEL 7, Ubuntu 14.04,
@@ -93,7 +94,7 @@ pub fn baseline_violations(requirements: &Requirements) -> Vec<String> {
 
 /// [`baseline_violations`] of the library `bytes` as one error naming
 /// `what`.
-pub fn check_baseline(what: &str, bytes: &[u8]) -> Result<Requirements, String> {
+pub fn check_baseline(what: &str, bytes: &[u8]) -> Result<Requirements, PackError> {
     check(what, bytes, |_| false)
 }
 
@@ -102,7 +103,10 @@ pub fn check_baseline(what: &str, bytes: &[u8]) -> Result<Requirements, String> 
 /// without a library to name, so those imports are expected; everything
 /// else is held to the baseline. (Used by `tests/shared_library_baseline.rs`
 /// for the Python wheel.)
-pub fn check_extension_module_baseline(what: &str, bytes: &[u8]) -> Result<Requirements, String> {
+pub fn check_extension_module_baseline(
+    what: &str,
+    bytes: &[u8],
+) -> Result<Requirements, PackError> {
     check(what, bytes, |name| {
         name.starts_with("Py") || name.starts_with("_Py")
     })
@@ -112,8 +116,11 @@ fn check(
     what: &str,
     bytes: &[u8],
     from_the_host: impl Fn(&str) -> bool,
-) -> Result<Requirements, String> {
-    let mut requirements = elf::read(bytes).map_err(|e| format!("{what}: {e}"))?;
+) -> Result<Requirements, PackError> {
+    let mut requirements = elf::read(bytes).map_err(|source| PackError::Elf {
+        file: what.to_string(),
+        source,
+    })?;
     requirements
         .imports
         .retain(|i| !(i.version.is_none() && from_the_host(&i.name)));
@@ -121,12 +128,11 @@ fn check(
     if problems.is_empty() {
         Ok(requirements)
     } else {
-        Err(format!(
-            "{what} would not load on every glibc >= {}.{}:\n  {}",
-            GLIBC_BASELINE[0],
-            GLIBC_BASELINE[1],
-            problems.join("\n  ")
-        ))
+        Err(PackError::Baseline {
+            file: what.to_string(),
+            baseline: GLIBC_BASELINE,
+            problems,
+        })
     }
 }
 

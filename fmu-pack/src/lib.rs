@@ -7,6 +7,7 @@
 pub mod archive;
 pub mod build_env;
 pub mod elf;
+pub mod error;
 pub mod fmus;
 pub mod glibc_baseline;
 pub mod library;

@@ -15,6 +15,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use crate::build_env;
+use crate::error::PackError;
 use crate::fmus::FmuSpec;
 use crate::glibc_baseline;
 
@@ -28,7 +29,7 @@ pub fn build_release_cdylibs(
     root: &Path,
     target: &Path,
     fmus: &[&FmuSpec],
-) -> Result<Vec<PathBuf>, String> {
+) -> Result<Vec<PathBuf>, PackError> {
     let tools = build_env::ensure(target)?;
     let triple = glibc_baseline::zigbuild_target(TARGET);
     let mut args = vec!["zigbuild", "--release", "--lib", "--target", &triple];
@@ -41,14 +42,15 @@ pub fn build_release_cdylibs(
         .args(&args)
         .env("CARGO_ZIGBUILD_PYTHON_PATH", &tools.python);
     eprintln!("fmu-pack: cargo-zigbuild {}", args.join(" "));
-    let status = command
-        .status()
-        .map_err(|e| format!("cannot run {}: {e}", tools.cargo_zigbuild.display()))?;
+    let status = command.status().map_err(|source| PackError::Spawn {
+        program: tools.cargo_zigbuild.clone(),
+        source,
+    })?;
     if !status.success() {
-        return Err(format!(
-            "cargo-zigbuild {} failed ({status})",
-            args.join(" ")
-        ));
+        return Err(PackError::BuildFailed {
+            arguments: args.join(" "),
+            status,
+        });
     }
     fmus.iter()
         .map(|fmu| {
@@ -59,7 +61,7 @@ pub fn build_release_cdylibs(
             if library.is_file() {
                 Ok(library)
             } else {
-                Err(format!("the build did not produce {}", library.display()))
+                Err(PackError::MissingLibrary { library })
             }
         })
         .collect()

@@ -33,8 +33,8 @@ fn main() -> ExitCode {
             }
             ExitCode::SUCCESS
         }
-        Err(message) => {
-            eprintln!("fmu-pack: {message}");
+        Err(e) => {
+            eprintln!("fmu-pack: {e}");
             ExitCode::FAILURE
         }
     }

@@ -5,6 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::error::PackError;
 use crate::repository_file::{write_if_changed, Written};
 use crate::{archive, fmus, glibc_baseline, library, ssp, verify};
 use bearing_rotor::generated;
@@ -27,7 +28,7 @@ pub fn target_dir(root: &Path) -> PathBuf {
 
 /// Writes `text` to `path` (relative to the workspace root) if it
 /// changed, saying so.
-fn write_doc(root: &Path, path: &str, text: &str) -> Result<(), String> {
+fn write_doc(root: &Path, path: &str, text: &str) -> Result<(), PackError> {
     let path = root.join(path);
     if write_if_changed(&path, text)? == Written::Changed {
         eprintln!("fmu-pack: wrote {}", path.display());
@@ -37,9 +38,8 @@ fn write_doc(root: &Path, path: &str, text: &str) -> Result<(), String> {
 
 /// Refuses a library that would not load on every glibc of the baseline,
 /// and says what it needs.
-fn check_library(library: &Path) -> Result<(), String> {
-    let bytes =
-        std::fs::read(library).map_err(|e| format!("cannot read {}: {e}", library.display()))?;
+fn check_library(library: &Path) -> Result<(), PackError> {
+    let bytes = std::fs::read(library).map_err(PackError::io("read", library))?;
     let requirements = glibc_baseline::check_baseline(&library.display().to_string(), &bytes)?;
     eprintln!(
         "fmu-pack: {} needs {} (up to {})",
@@ -53,7 +53,7 @@ fn check_library(library: &Path) -> Result<(), String> {
 /// Everything `cargo run --release -p fmu-pack` does; returns the paths
 /// written. With `write_docs` the generated variable pages of the
 /// repository are refreshed too.
-pub fn pack_all(write_docs: bool) -> Result<Vec<PathBuf>, String> {
+pub fn pack_all(write_docs: bool) -> Result<Vec<PathBuf>, PackError> {
     let root = workspace_root();
     let target = target_dir(&root);
     let libraries = library::build_release_cdylibs(&root, &target, &fmus::ALL)?;

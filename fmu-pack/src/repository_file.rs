@@ -4,6 +4,8 @@
 
 use std::path::Path;
 
+use crate::error::PackError;
+
 /// Whether [`write_if_changed`] wrote the file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Written {
@@ -13,15 +15,14 @@ pub enum Written {
 
 /// Writes `text` to `path` unless the file already holds exactly that
 /// text; creates the parent folder if needed.
-pub fn write_if_changed(path: &Path, text: &str) -> Result<Written, String> {
+pub fn write_if_changed(path: &Path, text: &str) -> Result<Written, PackError> {
     if std::fs::read(path).is_ok_and(|old| old == text.as_bytes()) {
         return Ok(Written::Unchanged);
     }
     if let Some(dir) = path.parent() {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        std::fs::create_dir_all(dir).map_err(PackError::io("create", dir))?;
     }
-    std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    std::fs::write(path, text).map_err(PackError::io("write", path))?;
     Ok(Written::Changed)
 }
 

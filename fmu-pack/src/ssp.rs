@@ -22,6 +22,7 @@ use fmu_model_types::variables::{Causality, ValueType, Variable};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
 
+use crate::error::PackError;
 use crate::fmus::{FmuSpec, BEARING_ROTOR, DRIVETRAIN};
 
 /// The SSD's entry name in the package (SSP 1.0 section 3).
@@ -84,17 +85,15 @@ const PARAMETERS: [(&Component, &str, f64); 14] = [
 /// The run's length and the communication step the example suggests.
 const STOP_TIME: f64 = 5.0;
 
-fn variable(component: &Component, name: &str) -> Result<&'static Variable, String> {
+fn variable(component: &Component, name: &str) -> Result<&'static Variable, PackError> {
     component
         .variables
         .iter()
         .find(|v| v.name == name)
-        .ok_or_else(|| {
-            format!(
-                "{}: no variable {name} in {}",
-                component.name,
-                component.fmu.file_name()
-            )
+        .ok_or_else(|| PackError::NoVariable {
+            component: component.name,
+            name: name.to_string(),
+            fmu: component.fmu.file_name(),
         })
 }
 
@@ -135,11 +134,22 @@ fn connectors(component: &Component) -> Vec<&'static Variable> {
 }
 
 /// The value of a parameter in the SSV spelling of its type.
-fn parameter_value(v: &Variable, value: f64) -> Result<String, String> {
+fn parameter_value(
+    component: &Component,
+    v: &'static Variable,
+    value: f64,
+) -> Result<String, PackError> {
     if v.causality != Causality::Parameter {
-        return Err(format!("{} is not a parameter", v.name));
+        return Err(PackError::NotAParameter {
+            component: component.name,
+            name: v.name,
+        });
     }
-    v.check_value(value).map_err(|e| e.to_string())?;
+    v.check_value(value)
+        .map_err(|source| PackError::ParameterValue {
+            component: component.name,
+            source,
+        })?;
     Ok(match v.value_type {
         ValueType::Integer => format!("<ssv:Integer value=\"{}\"/>", value as i64),
         _ => format!("<ssv:Real value=\"{value:?}\"/>"),
@@ -172,7 +182,7 @@ fn units(used: &[&str]) -> String {
 }
 
 /// The text of `SystemStructure.ssd`.
-pub fn runup_ssd() -> Result<String, String> {
+pub fn runup_ssd() -> Result<String, PackError> {
     let mut xml = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     xml.push_str(
         // No double hyphen may appear inside an XML comment.
@@ -186,7 +196,7 @@ pub fn runup_ssd() -> Result<String, String> {
     xml.push_str("          <ssv:ParameterSet version=\"1.0\" name=\"RunUp\">\n            <ssv:Parameters>\n");
     for (component, name, value) in PARAMETERS {
         let v = variable(component, name)?;
-        let value = parameter_value(v, value).map_err(|e| format!("{}.{e}", component.name))?;
+        let value = parameter_value(component, v, value)?;
         let _ = writeln!(
             xml,
             "              <ssv:Parameter name=\"{}.{name}\">{value}</ssv:Parameter>",
@@ -223,13 +233,18 @@ pub fn runup_ssd() -> Result<String, String> {
     for (from, to) in CONNECTIONS {
         let (start, end) = (variable(&DRIVE, from)?, variable(&BEARING, to)?);
         if start.causality != Causality::Output || end.causality != Causality::Input {
-            return Err(format!(
-                "connection {}.{from} -> {}.{to} must go from an output to an input",
-                DRIVE.name, BEARING.name
-            ));
+            return Err(PackError::ConnectionDirection {
+                from: format!("{}.{from}", DRIVE.name),
+                to: format!("{}.{to}", BEARING.name),
+            });
         }
         if start.unit != end.unit {
-            return Err(format!("{from} is in {}, {to} in {}", start.unit, end.unit));
+            return Err(PackError::ConnectionUnits {
+                from: from.to_string(),
+                from_unit: start.unit,
+                to: to.to_string(),
+                to_unit: end.unit,
+            });
         }
         let _ = writeln!(
             xml,
@@ -249,10 +264,9 @@ pub fn runup_ssd() -> Result<String, String> {
 
 /// Writes `RunUp.ssp`: the SSD and the two FMUs under `resources/`.
 /// Written beside and renamed into place, like the FMUs.
-pub fn write_ssp(ssp: &Path, ssd: &str, fmu_dir: &Path) -> Result<(), String> {
+pub fn write_ssp(ssp: &Path, ssd: &str, fmu_dir: &Path) -> Result<(), PackError> {
     let partial = ssp.with_extension("ssp.partial");
-    let file =
-        File::create(&partial).map_err(|e| format!("cannot create {}: {e}", partial.display()))?;
+    let file = File::create(&partial).map_err(PackError::io("create", &partial))?;
     let mut zip = ZipWriter::new(file);
     let text = SimpleFileOptions::default()
         .compression_method(CompressionMethod::Deflated)
@@ -260,22 +274,24 @@ pub fn write_ssp(ssp: &Path, ssd: &str, fmu_dir: &Path) -> Result<(), String> {
     // An FMU is a zip already: stored, not compressed again.
     let stored = text.compression_method(CompressionMethod::Stored);
     zip.start_file(SSD_ENTRY, text)
-        .map_err(|e| format!("zip {SSD_ENTRY}: {e}"))?;
+        .map_err(PackError::zip_write(SSD_ENTRY))?;
     zip.write_all(ssd.as_bytes())
-        .map_err(|e| format!("zip {SSD_ENTRY}: {e}"))?;
+        .map_err(PackError::zip_write(SSD_ENTRY))?;
     for component in [&DRIVE, &BEARING] {
         let name = component.fmu.file_name();
         let path = fmu_dir.join(&name);
-        let bytes =
-            std::fs::read(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        let bytes = std::fs::read(&path).map_err(PackError::io("read", &path))?;
         let entry = format!("resources/{name}");
         zip.start_file(entry.as_str(), stored)
-            .map_err(|e| format!("zip {entry}: {e}"))?;
+            .map_err(PackError::zip_write(&entry))?;
         zip.write_all(&bytes)
-            .map_err(|e| format!("zip {entry}: {e}"))?;
+            .map_err(PackError::zip_write(&entry))?;
     }
-    zip.finish().map_err(|e| format!("zip: {e}"))?;
-    std::fs::rename(&partial, ssp).map_err(|e| format!("cannot write {}: {e}", ssp.display()))
+    zip.finish().map_err(|source| PackError::ZipFinish {
+        archive: partial.clone(),
+        source,
+    })?;
+    std::fs::rename(&partial, ssp).map_err(PackError::io("write", ssp))
 }
 
 #[cfg(test)]

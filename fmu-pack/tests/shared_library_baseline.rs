@@ -78,7 +78,7 @@ fn check_fmu<R: Read + Seek>(
             );
             Vec::new()
         }
-        Err(e) => vec![e],
+        Err(e) => vec![e.to_string()],
     }
 }
 

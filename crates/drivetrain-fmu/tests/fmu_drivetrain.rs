@@ -19,7 +19,11 @@ use fmi::traits::FmiImport;
 /// source tree builds.
 fn packed_fmu() -> PathBuf {
     static PACKED: OnceLock<Result<(), String>> = OnceLock::new();
-    if let Err(e) = PACKED.get_or_init(|| fmu_pack::pack::pack_all(false).map(|_| ())) {
+    if let Err(e) = PACKED.get_or_init(|| {
+        fmu_pack::pack::pack_all(false)
+            .map(|_| ())
+            .map_err(|e| e.to_string())
+    }) {
         panic!("packing the FMUs failed: {e}");
     }
     let root = fmu_pack::pack::workspace_root();

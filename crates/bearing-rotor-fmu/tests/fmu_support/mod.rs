@@ -17,7 +17,11 @@ use fmi::traits::FmiImport;
 /// from this very source tree (same GUID).
 pub fn packed_fmu() -> PathBuf {
     static PACKED: OnceLock<Result<(), String>> = OnceLock::new();
-    if let Err(e) = PACKED.get_or_init(|| fmu_pack::pack::pack_all(false).map(|_| ())) {
+    if let Err(e) = PACKED.get_or_init(|| {
+        fmu_pack::pack::pack_all(false)
+            .map(|_| ())
+            .map_err(|e| e.to_string())
+    }) {
         panic!("packing the FMUs failed: {e}");
     }
     let root = fmu_pack::pack::workspace_root();
