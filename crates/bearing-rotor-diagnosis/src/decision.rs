@@ -267,20 +267,9 @@ pub const MIN_BAND_KURTOSIS: f64 = 1.0;
 /// the spread of a noise floor's spectrum estimate (a few dB) at most.
 pub const MIN_LINE_EXCESS_DB: f64 = 10.0;
 
-/// Modulation at f_s counts when the stronger of f_b ± f_s exceeds this
-/// fraction of f_b: half, the sideband of an impact train whose strength
-/// follows 1 + cos(2π f_s t), i.e. a load on the defect that falls to zero
-/// once per revolution. A fixed and a rotating load add to a load that
-/// vanishes at the defect only when the one that moves relative to it is
-/// the larger, so 0.5 divides the two conditions. On the sweep
-/// `sweeps/diagnosis.json` (docs/design/DIAGNOSIS.md) the outer family's ratio is
-/// at most 0.30 under weight-dominant loads (unbalance up to 0.3 of the
-/// weight) and at least 0.75 under unbalance-dominant ones; the inner
-/// family's is at least 0.93 under stationary loads and below 0.5 once the
-/// unbalance exceeds 2.2 times the static load (between 1 and 2.2 the fixed
-/// part still modulates the impacts almost fully, and the load reads as
-/// stationary).
-pub const SIDEBAND_THRESHOLD: f64 = 0.5;
+/// Defined beside the sidebands it judges, so that the comb search need
+/// not import this module.
+pub use crate::comb::SIDEBAND_THRESHOLD;
 
 /// Which kind of evidence showed the defect.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

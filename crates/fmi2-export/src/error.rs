@@ -10,7 +10,6 @@
 use std::error::Error;
 use std::fmt;
 
-use crate::fmu_states::Handle;
 use crate::log_category::LogCategory;
 use crate::snapshot::SnapshotError;
 use crate::state_machine::FmiState;
@@ -213,8 +212,9 @@ pub enum ArgumentError {
     NotFinite { argument: &'static str, value: f64 },
     /// The FMU state argument is NULL.
     NullFmuState,
-    /// An FMU state that this instance did not hand out or already freed.
-    UnknownFmuState(Handle),
+    /// An FMU state that this instance did not hand out or already freed
+    /// (its handle: the `fmi2FMUstate` as a number).
+    UnknownFmuState(usize),
     /// Serialized FMU-state bytes that are corrupted, truncated or foreign.
     InvalidFmuState(SnapshotError),
 }
