@@ -20,6 +20,10 @@
 //! * [`fmu_states`]: saved FMU states and their handles, in the
 //!   self-checking byte format of [`snapshot`];
 //! * [`values`]: the four value types, so that get/set exist once;
+//! * [`error`]: the typed errors: what a model reports
+//!   ([`error::ModelError`]), what the C boundary finds wrong with a call's
+//!   arguments ([`error::ArgumentError`]), which variable may not be set
+//!   ([`error::NotSettable`]); [`guard`] phrases the log message from them;
 //! * [`variables`], [`log_category`], [`snapshot`]: re-exported from
 //!   `fmu-model-types`, which the model library uses without this crate.
 //!
