@@ -3,16 +3,18 @@
 //! the dropped transient, so 10 s are analysed) and its defect-free
 //! baseline, then times `diagnosis::analyse` — kurtogram, band-pass,
 //! envelope, spectrum, lines, decision — over several runs, against the
-//! baseline and without one (pre-whitening and the comb tests).
+//! baseline and without one (pre-whitening and the comb tests), and
+//! without one with the FFT planner kept from run to run.
 //!
 //! Run with `cargo bench --bench diagnose`.
 
 use std::time::Instant;
 
 use bearing_rotor::variables::names;
+use bearing_rotor_diagnosis::fourier::Fourier;
 use bearing_rotor_diagnosis::simulated::scenario_frequencies;
 use bearing_rotor_diagnosis::simulated::{defect_free, simulate_signal};
-use bearing_rotor_diagnosis::{analyse, Settings};
+use bearing_rotor_diagnosis::{analyse, analyse_with, Settings, Skip};
 use bearing_rotor_scenario::Scenario;
 
 fn main() {
@@ -60,6 +62,24 @@ fn main() {
     }
     report(
         &format!("without a baseline (pre-whitened, combs; verdict {verdict})"),
+        analysed_s,
+        &mut times,
+    );
+    // A caller that diagnoses many records of one length (a sweep's
+    // scoring) can keep one planner: every transform is then planned once
+    // for all of them, and each analysis only transforms.
+    let mut fourier = Fourier::new();
+    let skip = Skip::given(0.5);
+    let mut times = Vec::new();
+    for _ in 0..7 {
+        let t = Instant::now();
+        let analysis =
+            analyse_with(&mut fourier, &record, None, &frequencies, &settings, skip).unwrap();
+        times.push(t.elapsed().as_secs_f64());
+        verdict = analysis.decision.defect.name();
+    }
+    report(
+        &format!("without a baseline, one planner kept across the runs (verdict {verdict})"),
         analysed_s,
         &mut times,
     );
