@@ -56,6 +56,12 @@ pub const ZERO_PADDING: usize = 4;
 /// The Hann-windowed amplitude spectrum of `x` (sampled at
 /// `sample_rate_hz`) up to `max_frequency_hz`, after removing its mean.
 ///
+/// When `max_frequency_hz` lies far below the Nyquist frequency (an
+/// envelope spectrum read to a few fault harmonics), `x` is first reduced
+/// to a lower rate by [`decimated`], and the windowed, zero-padded FFT runs
+/// on that: the grid, the resolution and the amplitudes are those of the
+/// full-rate spectrum, at a fraction of its cost.
+///
 /// ```
 /// use bearing_rotor_diagnosis::envelope_spectrum::amplitude_spectrum;
 /// use bearing_rotor_diagnosis::fourier::Fourier;
@@ -74,8 +80,92 @@ pub fn amplitude_spectrum(
 ) -> AmplitudeSpectrum {
     let n = x.len();
     assert!(n >= 2, "a spectrum needs at least two samples");
-    let mean = x.iter().sum::<f64>() / n as f64;
     let padded = (ZERO_PADDING * n).next_power_of_two();
+    let factor = decimation_factor(n, sample_rate_hz, max_frequency_hz);
+    if factor > 1 {
+        let reduced = decimated(fourier, x, sample_rate_hz, factor, max_frequency_hz);
+        windowed_spectrum(
+            fourier,
+            &reduced,
+            sample_rate_hz / factor as f64,
+            padded / factor,
+            max_frequency_hz,
+        )
+    } else {
+        windowed_spectrum(fourier, x, sample_rate_hz, padded, max_frequency_hz)
+    }
+}
+
+/// How far above the highest frequency read the decimated signal keeps
+/// every component: the Hann window spreads each line over ±2 resolution
+/// bins, and what lies beyond this margin reaches the lines read only
+/// through the window's far side lobes (falling as the cube of the
+/// distance), i.e. by less than 1e-9 of itself.
+pub const DECIMATION_MARGIN: f64 = 1.25;
+
+/// The power of two by which `x` (n samples at `sample_rate_hz`) is
+/// decimated before its spectrum up to `max_frequency_hz` is taken: the
+/// largest that divides n and keeps [`DECIMATION_MARGIN`] ×
+/// `max_frequency_hz` plus 16 resolution bins below the new Nyquist
+/// frequency. A power of two keeps the padded grid of the full rate
+/// (its padded length is a power of two), and dividing n keeps the
+/// resolution.
+fn decimation_factor(n: usize, sample_rate_hz: f64, max_frequency_hz: f64) -> usize {
+    let kept_hz = DECIMATION_MARGIN * max_frequency_hz + 16.0 * sample_rate_hz / n as f64;
+    let mut factor = 1;
+    while n.is_multiple_of(2 * factor) && sample_rate_hz / (2 * factor) as f64 >= 2.0 * kept_hz {
+        factor *= 2;
+    }
+    factor
+}
+
+/// `x` low-passed and taken at every `factor`-th sample: its Fourier
+/// transform with the bins from [`DECIMATION_MARGIN`] × `max_frequency_hz`
+/// (plus 16 bins) up removed, the mean (bin 0) as well, transformed back
+/// at 1/`factor` of the length. The removed bins are zero, so the shorter
+/// signal holds exactly the kept components, without aliasing.
+pub fn decimated(
+    fourier: &mut Fourier,
+    x: &[f64],
+    sample_rate_hz: f64,
+    factor: usize,
+    max_frequency_hz: f64,
+) -> Vec<f64> {
+    let n = x.len();
+    let m = n / factor;
+    let forward = fourier.real_forward(n);
+    let mut input = x.to_vec();
+    let mut spectrum = forward.make_output_vec();
+    forward
+        .process(&mut input, &mut spectrum)
+        .expect("buffer lengths come from the plan");
+    let bin_hz = sample_rate_hz / n as f64;
+    let kept_hz = DECIMATION_MARGIN * max_frequency_hz + 16.0 * bin_hz;
+    let kept = ((kept_hz / bin_hz).ceil() as usize + 1).min(m / 2);
+    let inverse = fourier.real_inverse(m);
+    let mut reduced_spectrum = inverse.make_input_vec();
+    // Bin 0 (the mean) stays zero; 1/n undoes the forward transform's scale.
+    for (slot, value) in reduced_spectrum[1..kept].iter_mut().zip(&spectrum[1..kept]) {
+        *slot = value / n as f64;
+    }
+    let mut out = inverse.make_output_vec();
+    inverse
+        .process(&mut reduced_spectrum, &mut out)
+        .expect("buffer lengths come from the plan");
+    out
+}
+
+/// The Hann-windowed spectrum of `x` zero-padded to `padded` samples, read
+/// up to `max_frequency_hz` (the mean removed first).
+fn windowed_spectrum(
+    fourier: &mut Fourier,
+    x: &[f64],
+    sample_rate_hz: f64,
+    padded: usize,
+    max_frequency_hz: f64,
+) -> AmplitudeSpectrum {
+    let n = x.len();
+    let mean = x.iter().sum::<f64>() / n as f64;
     let mut buffer = vec![0.0; padded];
     let mut window_sum = 0.0;
     for (k, (&value, slot)) in x.iter().zip(buffer.iter_mut()).enumerate() {
@@ -122,5 +212,60 @@ mod tests {
         // to within 10 % of itself.
         assert!((peak_near(13.87) - 0.05).abs() < 0.005);
         assert!(s.max_frequency() >= 50.0);
+    }
+
+    #[test]
+    fn the_decimated_spectrum_is_the_full_rate_spectrum() {
+        // An envelope-like signal at 50 kHz: a train of decaying bursts at
+        // 107.3 Hz (broadband, with harmonics far above the range read), a
+        // 29.9 Hz modulation, an offset and pseudo-random noise.
+        let fs = 50_000.0;
+        let n = 500_000;
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let x: Vec<f64> = (0..n)
+            .map(|k| {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                let noise = (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+                let t = k as f64 / fs;
+                let since = t % (1.0 / 107.3);
+                2.0 + (1.0 + 0.4 * (2.0 * PI * 29.9 * t).cos()) * (-since * 3000.0).exp()
+                    + 0.3 * noise
+            })
+            .collect();
+        let max_hz = 600.0;
+        let mut fourier = Fourier::new();
+        assert_eq!(decimation_factor(n, fs, max_hz), 32);
+        let fast = amplitude_spectrum(&mut fourier, &x, fs, max_hz);
+        let full = windowed_spectrum(
+            &mut fourier,
+            &x,
+            fs,
+            (ZERO_PADDING * n).next_power_of_two(),
+            max_hz,
+        );
+        assert_eq!(fast.bin_hz, full.bin_hz);
+        assert_eq!(fast.resolution_hz, full.resolution_hz);
+        assert_eq!(fast.amplitude.len(), full.amplitude.len());
+        let largest = full.amplitude.iter().copied().fold(0.0, f64::max);
+        let worst = fast
+            .amplitude
+            .iter()
+            .zip(&full.amplitude)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            worst < 1e-9 * largest,
+            "largest difference {worst} against a largest line {largest}"
+        );
+    }
+
+    #[test]
+    fn a_range_near_nyquist_or_an_odd_length_is_not_decimated() {
+        assert_eq!(decimation_factor(500_000, 50_000.0, 20_000.0), 1);
+        assert_eq!(decimation_factor(499_999, 50_000.0, 100.0), 1);
+        // 75 000 = 2^3 · 3 · 5^5: at most 8.
+        assert_eq!(decimation_factor(75_000, 50_000.0, 100.0), 8);
     }
 }
