@@ -40,26 +40,27 @@ fn main() {
         skip_s: Some(0.5),
         ..Settings::default()
     };
-    let mut times = Vec::new();
-    let mut analysed_s = 0.0;
-    for _ in 0..7 {
-        let t = Instant::now();
-        let analysis = analyse(&record, Some(&baseline), &frequencies, &settings).unwrap();
-        times.push(t.elapsed().as_secs_f64());
-        assert_eq!(analysis.decision.defect.name(), "outer");
-        analysed_s = analysis.duration_s;
-    }
+    let analysed_s = analyse(&record, None, &frequencies, &settings)
+        .unwrap()
+        .duration_s;
+    let (mut times, verdict) = timed(|| {
+        analyse(&record, Some(&baseline), &frequencies, &settings)
+            .unwrap()
+            .decision
+            .defect
+            .name()
+    });
+    assert_eq!(verdict, "outer");
     report("against the defect-free twin", analysed_s, &mut times);
     // The same record as a measurement without a baseline: pre-whitened,
     // the combs searched and tested.
-    let mut times = Vec::new();
-    let mut verdict = "";
-    for _ in 0..7 {
-        let t = Instant::now();
-        let analysis = analyse(&record, None, &frequencies, &settings).unwrap();
-        times.push(t.elapsed().as_secs_f64());
-        verdict = analysis.decision.defect.name();
-    }
+    let (mut times, verdict) = timed(|| {
+        analyse(&record, None, &frequencies, &settings)
+            .unwrap()
+            .decision
+            .defect
+            .name()
+    });
     report(
         &format!("without a baseline (pre-whitened, combs; verdict {verdict})"),
         analysed_s,
@@ -70,19 +71,32 @@ fn main() {
     // for all of them, and each analysis only transforms.
     let mut fourier = Fourier::new();
     let skip = Skip::given(0.5);
-    let mut times = Vec::new();
-    for _ in 0..7 {
-        let t = Instant::now();
-        let analysis =
-            analyse_with(&mut fourier, &record, None, &frequencies, &settings, skip).unwrap();
-        times.push(t.elapsed().as_secs_f64());
-        verdict = analysis.decision.defect.name();
-    }
+    let (mut times, verdict) = timed(|| {
+        analyse_with(&mut fourier, &record, None, &frequencies, &settings, skip)
+            .unwrap()
+            .decision
+            .defect
+            .name()
+    });
     report(
         &format!("without a baseline, one planner kept across the runs (verdict {verdict})"),
         analysed_s,
         &mut times,
     );
+}
+
+/// Runs `analysis` 7 times: the wall time of each run [s], and the last
+/// run's verdict.
+fn timed(mut analysis: impl FnMut() -> &'static str) -> (Vec<f64>, &'static str) {
+    let mut verdict = "";
+    let times = (0..7)
+        .map(|_| {
+            let t = Instant::now();
+            verdict = analysis();
+            t.elapsed().as_secs_f64()
+        })
+        .collect();
+    (times, verdict)
 }
 
 fn report(what: &str, analysed_s: f64, times: &mut [f64]) {

@@ -29,12 +29,7 @@ pub fn analytic_signal(fourier: &mut Fourier, x: &[f64]) -> Vec<Complex<f64>> {
     if n == 0 {
         return Vec::new();
     }
-    let forward = fourier.real_forward(n);
-    let mut input = x.to_vec();
-    let mut half = forward.make_output_vec();
-    forward
-        .process(&mut input, &mut half)
-        .expect("buffer lengths come from the plan");
+    let half = fourier.spectrum_of(&mut x.to_vec());
     // Keep DC (and Nyquist for even n) once, double the positive
     // frequencies, drop the negative ones; 1/n normalizes the inverse FFT.
     let scale = 1.0 / n as f64;

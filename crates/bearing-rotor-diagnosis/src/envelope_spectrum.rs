@@ -8,6 +8,8 @@
 //! the record length the decision needs (see [`super::decision`]). Padding
 //! by 4 keeps the scalloping error below 1 %.
 
+use rustfft::num_complex::Complex;
+
 use crate::fourier::Fourier;
 
 /// A one-sided amplitude spectrum on a uniform frequency grid from 0 Hz.
@@ -133,26 +135,16 @@ pub fn decimated(
 ) -> Vec<f64> {
     let n = x.len();
     let m = n / factor;
-    let forward = fourier.real_forward(n);
-    let mut input = x.to_vec();
-    let mut spectrum = forward.make_output_vec();
-    forward
-        .process(&mut input, &mut spectrum)
-        .expect("buffer lengths come from the plan");
+    let spectrum = fourier.spectrum_of(&mut x.to_vec());
     let bin_hz = sample_rate_hz / n as f64;
     let kept_hz = DECIMATION_MARGIN * max_frequency_hz + 16.0 * bin_hz;
     let kept = ((kept_hz / bin_hz).ceil() as usize + 1).min(m / 2);
-    let inverse = fourier.real_inverse(m);
-    let mut reduced_spectrum = inverse.make_input_vec();
+    let mut reduced_spectrum = vec![Complex::new(0.0, 0.0); m / 2 + 1];
     // Bin 0 (the mean) stays zero; 1/n undoes the forward transform's scale.
     for (slot, value) in reduced_spectrum[1..kept].iter_mut().zip(&spectrum[1..kept]) {
         *slot = value / n as f64;
     }
-    let mut out = inverse.make_output_vec();
-    inverse
-        .process(&mut reduced_spectrum, &mut out)
-        .expect("buffer lengths come from the plan");
-    out
+    fourier.signal_of(&mut reduced_spectrum, m)
 }
 
 /// The Hann-windowed spectrum of `x` zero-padded to `padded` samples, read
@@ -173,10 +165,7 @@ fn windowed_spectrum(
         window_sum += w;
         *slot = (value - mean) * w;
     }
-    let fft = fourier.real_forward(padded);
-    let mut spectrum = fft.make_output_vec();
-    fft.process(&mut buffer, &mut spectrum)
-        .expect("buffer lengths come from the plan");
+    let spectrum = fourier.spectrum_of(&mut buffer);
     let bin_hz = sample_rate_hz / padded as f64;
     let keep = ((max_frequency_hz / bin_hz).ceil() as usize + 1).min(spectrum.len());
     let scale = 2.0 / window_sum;

@@ -11,6 +11,7 @@
 use std::sync::Arc;
 
 use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
+use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftPlanner};
 
 /// A cache of planned FFTs by length and direction.
@@ -44,6 +45,29 @@ impl Fourier {
     /// The complex-to-real transform back to `n` samples.
     pub fn real_inverse(&mut self, n: usize) -> Arc<dyn ComplexToReal<f64>> {
         self.real.plan_fft_inverse(n)
+    }
+
+    /// The half spectrum (n/2 + 1 bins, unnormalized) of the real signal
+    /// `x`; `x` serves as scratch and is left changed.
+    pub fn spectrum_of(&mut self, x: &mut [f64]) -> Vec<Complex<f64>> {
+        let forward = self.real_forward(x.len());
+        let mut spectrum = forward.make_output_vec();
+        forward
+            .process(x, &mut spectrum)
+            .expect("buffer lengths come from the plan");
+        spectrum
+    }
+
+    /// The real signal of `n` samples whose half spectrum is `spectrum`
+    /// (n/2 + 1 bins, real at DC and, for even n, at Nyquist), unnormalized:
+    /// n times the signal. `spectrum` serves as scratch.
+    pub fn signal_of(&mut self, spectrum: &mut [Complex<f64>], n: usize) -> Vec<f64> {
+        let inverse = self.real_inverse(n);
+        let mut out = inverse.make_output_vec();
+        inverse
+            .process(spectrum, &mut out)
+            .expect("buffer lengths come from the plan");
+        out
     }
 
     /// The complex inverse transform of `n` points (unnormalized).

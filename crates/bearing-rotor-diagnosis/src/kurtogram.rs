@@ -128,11 +128,7 @@ pub fn fast_kurtogram(
         input[k] *= w;
         input[n - 1 - k] *= w;
     }
-    let forward = fourier.real_forward(n);
-    let mut spectrum = forward.make_output_vec();
-    forward
-        .process(&mut input, &mut spectrum)
-        .expect("buffer lengths come from the plan");
+    let spectrum = fourier.spectrum_of(&mut input);
     let bin_hz = sample_rate_hz / n as f64;
     // The reference floor: white, at the mean power per bin of the signal
     // above the lowest allowed band edge.

@@ -11,7 +11,7 @@
 //! transition band lies below that limit at the lowest speed. The cutoff
 //! itself keeps every order of interest at the highest speed.
 
-use realfft::RealFftPlanner;
+use crate::fourier::Fourier;
 
 /// The transition band of [`low_pass`] ends at this multiple of the cutoff.
 pub const TRANSITION: f64 = 1.2;
@@ -23,14 +23,8 @@ pub fn low_pass(x: &[f64], sample_rate_hz: f64, cutoff_hz: f64) -> Vec<f64> {
     if n < 2 {
         return x.to_vec();
     }
-    let mut planner = RealFftPlanner::<f64>::new();
-    let forward = planner.plan_fft_forward(n);
-    let inverse = planner.plan_fft_inverse(n);
-    let mut input = x.to_vec();
-    let mut spectrum = forward.make_output_vec();
-    forward
-        .process(&mut input, &mut spectrum)
-        .expect("buffer lengths come from the plan");
+    let mut fourier = Fourier::new();
+    let mut spectrum = fourier.spectrum_of(&mut x.to_vec());
     let stop_hz = TRANSITION * cutoff_hz;
     for (k, z) in spectrum.iter_mut().enumerate() {
         let f = k as f64 * sample_rate_hz / n as f64;
@@ -48,11 +42,7 @@ pub fn low_pass(x: &[f64], sample_rate_hz: f64, cutoff_hz: f64) -> Vec<f64> {
     if n.is_multiple_of(2) {
         spectrum[n / 2].im = 0.0;
     }
-    let mut out = inverse.make_output_vec();
-    inverse
-        .process(&mut spectrum, &mut out)
-        .expect("buffer lengths come from the plan");
-    out
+    fourier.signal_of(&mut spectrum, n)
 }
 
 /// The samples per revolution for a signal low-passed at `cutoff_hz` whose

@@ -30,11 +30,7 @@ pub fn cepstral_prewhitening(fourier: &mut Fourier, x: &[f64]) -> Vec<f64> {
     }
     let mean = x.iter().sum::<f64>() / n as f64;
     let mut buffer: Vec<f64> = x.iter().map(|v| v - mean).collect();
-    let forward = fourier.real_forward(n);
-    let mut spectrum = forward.make_output_vec();
-    forward
-        .process(&mut buffer, &mut spectrum)
-        .expect("buffer lengths come from the plan");
+    let mut spectrum = fourier.spectrum_of(&mut buffer);
     let largest = spectrum.iter().map(|z| z.norm()).fold(0.0, f64::max);
     // Bins at rounding level of the largest carry no signal: dividing by
     // their magnitude would lift rounding noise to full height.
@@ -52,11 +48,7 @@ pub fn cepstral_prewhitening(fourier: &mut Fourier, x: &[f64]) -> Vec<f64> {
         let last = spectrum.len() - 1;
         spectrum[last].im = 0.0;
     }
-    let inverse = fourier.real_inverse(n);
-    let mut out = inverse.make_output_vec();
-    inverse
-        .process(&mut spectrum, &mut out)
-        .expect("buffer lengths come from the plan");
+    let mut out = fourier.signal_of(&mut spectrum, n);
     let scale = 1.0 / (n as f64).sqrt();
     for v in &mut out {
         *v *= scale;
