@@ -113,12 +113,19 @@ pub const DECIMATION_MARGIN: f64 = 1.25;
 /// (its padded length is a power of two), and dividing n keeps the
 /// resolution.
 fn decimation_factor(n: usize, sample_rate_hz: f64, max_frequency_hz: f64) -> usize {
-    let kept_hz = DECIMATION_MARGIN * max_frequency_hz + 16.0 * sample_rate_hz / n as f64;
+    let kept_hz = kept_frequency_hz(n, sample_rate_hz, max_frequency_hz);
     let mut factor = 1;
     while n.is_multiple_of(2 * factor) && sample_rate_hz / (2 * factor) as f64 >= 2.0 * kept_hz {
         factor *= 2;
     }
     factor
+}
+
+/// The highest frequency the decimated signal keeps [Hz]:
+/// [`DECIMATION_MARGIN`] × `max_frequency_hz` plus 16 resolution bins of
+/// the n samples at `sample_rate_hz`.
+fn kept_frequency_hz(n: usize, sample_rate_hz: f64, max_frequency_hz: f64) -> f64 {
+    DECIMATION_MARGIN * max_frequency_hz + 16.0 * sample_rate_hz / n as f64
 }
 
 /// `x` low-passed and taken at every `factor`-th sample: its Fourier
@@ -137,7 +144,7 @@ pub fn decimated(
     let m = n / factor;
     let spectrum = fourier.spectrum_of(&mut x.to_vec());
     let bin_hz = sample_rate_hz / n as f64;
-    let kept_hz = DECIMATION_MARGIN * max_frequency_hz + 16.0 * bin_hz;
+    let kept_hz = kept_frequency_hz(n, sample_rate_hz, max_frequency_hz);
     let kept = ((kept_hz / bin_hz).ceil() as usize + 1).min(m / 2);
     let mut reduced_spectrum = vec![Complex::new(0.0, 0.0); m / 2 + 1];
     // Bin 0 (the mean) stays zero; 1/n undoes the forward transform's scale.
