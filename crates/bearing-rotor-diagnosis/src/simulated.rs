@@ -64,16 +64,19 @@ pub const DEFECT_DEPTHS: [&str; 6] = [
     names::BEARING2_BALL_DEPTH,
 ];
 
+/// The start value `scenario` gives parameter `name`, or the error naming it.
+fn start_value(scenario: &Scenario, name: &str) -> Result<f64, SimulatedError> {
+    scenario
+        .value_of(name)
+        .ok_or_else(|| SimulatedError::NoStartValue {
+            name: name.to_string(),
+        })
+}
+
 /// The bearing geometry a scenario sets (both bearings share it,
 /// `docs/design/MODEL.md`).
 pub fn scenario_geometry(scenario: &Scenario) -> Result<BearingGeometry, SimulatedError> {
-    let value = |name: &str| {
-        scenario
-            .value_of(name)
-            .ok_or_else(|| SimulatedError::NoStartValue {
-                name: name.to_string(),
-            })
-    };
+    let value = |name: &str| start_value(scenario, name);
     Ok(BearingGeometry {
         pitch_diameter_m: value(names::BEARING_PITCH_DIAMETER)?,
         ball_diameter_m: value(names::BEARING_BALL_DIAMETER)?,
@@ -86,13 +89,7 @@ pub fn scenario_geometry(scenario: &Scenario) -> Result<BearingGeometry, Simulat
 /// The fault frequencies at the scenario's shaft speed (at t = 0 when the
 /// speed follows an input table), shifted by its cage lag and contact angle.
 pub fn scenario_frequencies(scenario: &Scenario) -> Result<FaultFrequencies, SimulatedError> {
-    let value = |name: &str| {
-        scenario
-            .value_of(name)
-            .ok_or_else(|| SimulatedError::NoStartValue {
-                name: name.to_string(),
-            })
-    };
+    let value = |name: &str| start_value(scenario, name);
     let kinematics = RollingKinematics {
         cage_lag: value(names::BEARING_CAGE_LAG)?,
         contact_angle_rad: value(names::BEARING_CONTACT_ANGLE)?,
