@@ -24,6 +24,24 @@ WEIGHT_OUTER_STOP_TIME = 0.5
 OUTPUT_INTERVAL = 2e-5
 
 
+@pytest.fixture(autouse=True)
+def working_directory_is_kept():
+    """A test must leave the process where it found it. fmpy loads an FMU's
+    library with a chdir into the FMU folder and back, which a failed load or
+    a construction in threads can leave undone; the folder is deleted when
+    the test ends, and every later test would then fail on a missing
+    working directory. This names the test that moved it and moves back."""
+    before = os.getcwd()
+    yield
+    try:
+        after = os.getcwd()
+    except FileNotFoundError:
+        after = "a deleted directory"
+    if after != before:
+        os.chdir(before)
+        pytest.fail(f"the test left the working directory in {after} (it was {before})")
+
+
 @pytest.fixture(scope="session")
 def fmu_path():
     assert FMU.is_file(), f"{FMU} is missing: run `cargo run --release -p fmu-pack` first"

@@ -196,8 +196,16 @@ def test_instances_in_threads_are_independent(fmu, weight_outer):
     reference = run(alone, 1000)
     alone.free()
 
+    # fmpy's constructor loads the library with a chdir into the FMU and back,
+    # which is process-wide: constructed in threads, one thread can "restore"
+    # another's directory and leave the process in the FMU folder that the
+    # fixture then deletes. So the libraries are loaded here, and each thread
+    # instantiates, initializes and runs its own instance.
+    instances = [fmu.instance(f"thread-{k}", instantiate=False) for k in range(8)]
+
     def one(k):
-        instance = fmu.instance(f"thread-{k}")
+        instance = instances[k]
+        instance.instantiate()
         instance.initialize(weight_outer["parameters"] if k % 2 == 0 else {"shaft.speed": 40.0})
         rows = run(instance, 1000)
         instance.free()
