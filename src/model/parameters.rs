@@ -138,7 +138,8 @@ pub struct ParameterError {
     /// The variable name, as in the variable table (`bearing.ballDiameter`).
     pub name: &'static str,
     pub value: f64,
-    pub reason: String,
+    /// What the value must satisfy ("must be a finite number > 0").
+    pub reason: &'static str,
 }
 
 impl std::fmt::Display for ParameterError {
@@ -155,11 +156,11 @@ impl Parameters {
     /// table when a value is set; this is repeated here for the numbers the
     /// equations divide by, so that a `Parameters` built in code is safe too.
     pub fn validate(&self) -> Result<(), ParameterError> {
-        let err = |name: &'static str, value: f64, reason: &str| {
+        let err = |name: &'static str, value: f64, reason: &'static str| {
             Err(ParameterError {
                 name,
                 value,
-                reason: reason.to_string(),
+                reason,
             })
         };
         let finite_positive = [

@@ -20,7 +20,7 @@ mod stepping;
 mod validity_checks;
 mod variable_access;
 
-pub use error::SimError;
+pub use error::{NumericalFailure, Quantity, SimError};
 pub use noise::MeasurementNoise;
 pub use settable::Settable;
 pub use validity_checks::VALIDITY_CHECK_INTERVAL_S;

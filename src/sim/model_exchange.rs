@@ -10,7 +10,7 @@
 //! no input derivatives for Model Exchange, so the α term of the unbalance
 //! force (`docs/design/MODEL.md#unbalance-force-under-varying-speed`) is 0 here unless a co-simulation ramp was set.
 
-use super::{SimError, Simulation};
+use super::{NumericalFailure, Quantity, SimError, Simulation};
 use crate::model::structure::{INPUT_FORCE_X, INPUT_FORCE_Y, INPUT_SPEED};
 use crate::model::{Jacobian, State, EVENT_INDICATOR_COUNT, STATE_COUNT};
 use crate::solver::OdeSystem;
@@ -20,10 +20,9 @@ impl Simulation {
     /// `fmi2SetTime`: the time at which the following evaluations apply.
     pub fn set_time(&mut self, time: f64) -> Result<(), SimError> {
         if !time.is_finite() {
-            return Err(SimError::InvalidValue {
-                name: "time",
+            return Err(SimError::NotFinite {
+                quantity: Quantity::Time,
                 value: time,
-                reason: format!("time must be finite, got {time}"),
             });
         }
         if time != self.time {
@@ -38,23 +37,15 @@ impl Simulation {
     /// vector changes nothing and the message names the first bad state.
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), SimError> {
         if x.len() != STATE_COUNT {
-            return Err(SimError::InvalidValue {
-                name: "nx",
-                value: x.len() as f64,
-                reason: format!(
-                    "the model has {STATE_COUNT} continuous states, got {}",
-                    x.len()
-                ),
-            });
+            return Err(SimError::StateCount { given: x.len() });
         }
         if let Some(k) = x.iter().position(|v| !v.is_finite()) {
-            return Err(SimError::InvalidValue {
-                name: STATE_NAMES[k],
+            return Err(SimError::NotFinite {
+                quantity: Quantity::ContinuousState {
+                    index: k,
+                    name: STATE_NAMES[k],
+                },
                 value: x[k],
-                reason: format!(
-                    "continuous state {k} ({}) must be finite, got {}",
-                    STATE_NAMES[k], x[k]
-                ),
             });
         }
         self.rebuild()?;
@@ -74,10 +65,10 @@ impl Simulation {
         if let Some(k) = dx.iter().position(|v| !v.is_finite()) {
             return Err(SimError::NumericalFailure {
                 time: self.time,
-                reason: format!(
-                    "the derivative of {} is {} at these states (a master's step too large for the contact or resonator stiffness?)",
-                    STATE_NAMES[k], dx[k]
-                ),
+                cause: NumericalFailure::NonFiniteDerivative {
+                    state: STATE_NAMES[k],
+                    value: dx[k],
+                },
             });
         }
         Ok(dx)
@@ -138,25 +129,15 @@ impl Simulation {
         for (&vr, &s) in knowns.iter().zip(seed) {
             let v = lookup(vr)?;
             if !s.is_finite() {
-                return Err(SimError::InvalidValue {
-                    name: v.name,
+                return Err(SimError::NotFinite {
+                    quantity: Quantity::Seed(v.name),
                     value: s,
-                    reason: format!("the seed for {} must be finite, got {s}", v.name),
                 });
             }
             match (v.state, input_bit(v)) {
                 (Some(k), _) => dx[k] += s,
                 (None, Some(bit)) => du[bit.trailing_zeros() as usize] += s,
-                _ => {
-                    return Err(SimError::InvalidValue {
-                        name: v.name,
-                        value: s,
-                        reason: format!(
-                            "{} is not a known of the directional derivative: the knowns are the continuous states and the inputs",
-                            v.name
-                        ),
-                    })
-                }
+                _ => return Err(SimError::NotAKnown { name: v.name }),
             }
         }
         let j = self.jacobian()?;
@@ -171,16 +152,7 @@ impl Simulation {
                 _ if v.causality == Causality::Output => {
                     self.output_direction(v, &d_derivative, &d_force, &dx)
                 }
-                _ => {
-                    return Err(SimError::InvalidValue {
-                        name: v.name,
-                        value: f64::NAN,
-                        reason: format!(
-                            "{} is not an unknown of the directional derivative: the unknowns are the state derivatives and the outputs",
-                            v.name
-                        ),
-                    })
-                }
+                _ => return Err(SimError::NotAnUnknown { name: v.name }),
             };
         }
         Ok(())

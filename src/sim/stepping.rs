@@ -6,7 +6,7 @@
 use crate::model::{Model, State};
 use crate::solver::{Landing, RotorBearingSystem, SelectedIntegrator};
 
-use super::{SimError, Simulation};
+use super::{NumericalFailure, Quantity, SimError, Simulation};
 
 impl Simulation {
     /// Sets the start time and puts the system at rest, concentric
@@ -14,10 +14,9 @@ impl Simulation {
     /// after checking that the parameters form a physical system.
     pub fn initialize(&mut self, start_time: f64) -> Result<(), SimError> {
         if !start_time.is_finite() {
-            return Err(SimError::InvalidValue {
-                name: "startTime",
+            return Err(SimError::NotFinite {
+                quantity: Quantity::StartTime,
                 value: start_time,
-                reason: format!("start time must be finite, got {start_time}"),
             });
         }
         self.rebuild()?;
@@ -79,13 +78,12 @@ impl Simulation {
                 self.ahead = false;
                 self.refresh_outputs();
                 // An overloaded bearing is the likely cause: say so.
-                let reason = match self.system.model.overload(self.time, &self.state) {
-                    Some(overload) => format!("{e}; {overload}"),
-                    None => e.to_string(),
-                };
                 return Err(SimError::NumericalFailure {
                     time: self.time,
-                    reason,
+                    cause: NumericalFailure::Solver {
+                        error: e,
+                        overload: self.system.model.overload(self.time, &self.state),
+                    },
                 });
             }
         }
@@ -101,7 +99,7 @@ impl Simulation {
         if !self.state.iter().all(|x| x.is_finite()) || !self.outputs_are_finite() {
             return Err(SimError::NumericalFailure {
                 time: self.time,
-                reason: "the state or the outputs became non-finite".to_string(),
+                cause: NumericalFailure::NonFiniteResult,
             });
         }
         self.check_validity();
@@ -151,11 +149,10 @@ impl Simulation {
 
     /// Replaces the state vector (a restart from a known point).
     pub fn set_state(&mut self, state: State) -> Result<(), SimError> {
-        if !state.iter().all(|x| x.is_finite()) {
-            return Err(SimError::InvalidValue {
-                name: "state",
-                value: f64::NAN,
-                reason: "every state must be finite".to_string(),
+        if let Some(&value) = state.iter().find(|x| !x.is_finite()) {
+            return Err(SimError::NotFinite {
+                quantity: Quantity::State,
+                value,
             });
         }
         self.rebuild()?;
@@ -199,8 +196,7 @@ impl Simulation {
         if self.parameters_changed {
             // A step taken with the old parameters does not continue.
             self.restart_solver_here();
-            let model = Model::new(self.values.parameters)
-                .map_err(|e| SimError::InvalidParameters(e.to_string()))?;
+            let model = Model::new(self.values.parameters).map_err(SimError::InvalidParameters)?;
             self.system = RotorBearingSystem::new(model, self.values.inputs);
             if self.solver.method() != self.values.method {
                 self.solver = SelectedIntegrator::new(self.values.method, self.values.solver);

@@ -8,7 +8,7 @@ use crate::solver::SolverMethod;
 use crate::variables::{self as var, Causality, ValueReference, ValueType, Variable};
 
 use super::settable::{output_real, settable_real, settable_real_mut};
-use super::{SimError, Simulation};
+use super::{Quantity, SimError, Simulation};
 
 impl Simulation {
     /// Sets a Real variable (parameter or input) by value reference.
@@ -75,10 +75,9 @@ impl Simulation {
     /// force, `docs/design/MODEL.md#unbalance-force-under-varying-speed`); 0 holds the speed constant over each step.
     pub fn set_speed_rate(&mut self, rate_rad_s2: f64) -> Result<(), SimError> {
         if !rate_rad_s2.is_finite() {
-            return Err(SimError::InvalidValue {
-                name: var::names::SHAFT_SPEED,
+            return Err(SimError::NotFinite {
+                quantity: Quantity::InputRate(var::names::SHAFT_SPEED),
                 value: rate_rad_s2,
-                reason: format!("the derivative of shaft.speed must be finite, got {rate_rad_s2}"),
             });
         }
         if self.values.inputs.speed_rate != rate_rad_s2 {
@@ -96,10 +95,9 @@ impl Simulation {
             .zip([var::names::LOAD_FX, var::names::LOAD_FY])
         {
             if !rate.is_finite() {
-                return Err(SimError::InvalidValue {
-                    name,
+                return Err(SimError::NotFinite {
+                    quantity: Quantity::InputRate(name),
                     value: *rate,
-                    reason: format!("the derivative of {name} must be finite, got {rate}"),
                 });
             }
         }

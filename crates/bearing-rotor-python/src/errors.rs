@@ -47,14 +47,14 @@ pub fn simulation_error(
         Some(p) => format!("{p}: {e}"),
         None => e.to_string(),
     };
-    let SimError::NumericalFailure { time, reason } = e else {
+    let SimError::NumericalFailure { time, cause } = e else {
         return PyValueError::new_err(message);
     };
     let err = SimulationError::new_err(message);
     let value = err.value(py);
     let attributes = value
         .setattr("time", time)
-        .and_then(|()| value.setattr("reason", reason))
+        .and_then(|()| value.setattr("reason", cause.to_string()))
         .and_then(|()| value.setattr("index", index));
     match attributes {
         Ok(()) => err,

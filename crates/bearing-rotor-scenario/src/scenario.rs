@@ -182,8 +182,8 @@ fn check_parameters(
         parameters.push((name.clone(), x));
     }
     probe.initialize(0.0).map_err(|e| match e {
-        SimError::InvalidParameters(reason) => {
-            field_error(ScenarioErrorKind::InvalidValue, "parameters", reason)
+        SimError::InvalidParameters(e) => {
+            field_error(ScenarioErrorKind::InvalidValue, "parameters", e)
         }
         other => ScenarioError::new(ScenarioErrorKind::InvalidValue, other.to_string()),
     })?;
