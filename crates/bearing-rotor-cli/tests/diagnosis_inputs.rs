@@ -399,6 +399,16 @@ fn frequencies_from_geometry_and_speed_alone() {
     let (code, _, _, stderr) = run(&bad_balls);
     assert_eq!(code, 2, "{stderr}");
     assert!(stderr.contains("--balls 2"), "{stderr}");
+    // A geometry given in part names what is missing.
+    let partial: Vec<String> = ["frequencies", "--ball-diameter", "0.00794", "--rpm", "1797"]
+        .map(String::from)
+        .to_vec();
+    let (code, _, _, stderr) = run(&partial);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(
+        stderr.contains("--balls N") && stderr.contains("--pitch-diameter M"),
+        "{stderr}"
+    );
 }
 
 /// A short scenario: Table 1 with an outer defect, 0.1 s at 50 kHz.
@@ -412,6 +422,34 @@ fn short_scenario(dir: &Path, name: &str, depth: f64) -> PathBuf {
     )
     .unwrap();
     path
+}
+
+/// Writes a CSV of `rows` rows under `header` and diagnoses it against
+/// `scenario`: the command must fail (exit code 1); its stderr.
+fn refused_against(
+    scenario: &Path,
+    dir: &Path,
+    name: &str,
+    header: &str,
+    rows: usize,
+    row: impl Fn(usize) -> String,
+) -> String {
+    let csv = dir.join(name);
+    let mut text = format!("{header}\n");
+    for k in 0..rows {
+        text.push_str(&row(k));
+        text.push('\n');
+    }
+    std::fs::write(&csv, text).unwrap();
+    let (code, _, _, stderr) = run(&[
+        "diagnose".into(),
+        scenario.display().to_string(),
+        csv.display().to_string(),
+        "--signal".into(),
+        "resonator1.ay".into(),
+    ]);
+    assert_eq!(code, 1, "{name}: {stderr}");
+    stderr
 }
 
 #[test]
@@ -441,59 +479,37 @@ fn a_record_that_its_scenario_cannot_have_made_is_refused() {
         "{stderr}"
     );
     // A record at another sample rate than the scenario's.
-    let csv = dir.join("slow.csv");
-    let mut text = String::from("time,resonator1.ay\n");
-    for k in 0..1001 {
-        text.push_str(&format!("{},{}\n", k as f64 * 1e-4, (k as f64).sin()));
-    }
-    std::fs::write(&csv, text).unwrap();
-    let (code, _, _, stderr) = run(&[
-        "diagnose".into(),
-        scenario.display().to_string(),
-        csv.display().to_string(),
-        "--signal".into(),
-        "resonator1.ay".into(),
-    ]);
-    assert_eq!(code, 1, "{stderr}");
+    let stderr = refused_against(
+        &scenario,
+        &dir,
+        "slow.csv",
+        "time,resonator1.ay",
+        1001,
+        |k| format!("{},{}", k as f64 * 1e-4, (k as f64).sin()),
+    );
     assert!(
         stderr.contains("sampled at 10000") && stderr.contains("50000"),
         "{stderr}"
     );
     // A record longer than the scenario simulates.
-    let csv = dir.join("long.csv");
-    let mut text = String::from("time,resonator1.ay\n");
-    for k in 0..10_001 {
-        text.push_str(&format!("{},{}\n", k as f64 * 2e-5, (k as f64).sin()));
-    }
-    std::fs::write(&csv, text).unwrap();
-    let (code, _, _, stderr) = run(&[
-        "diagnose".into(),
-        scenario.display().to_string(),
-        csv.display().to_string(),
-        "--signal".into(),
-        "resonator1.ay".into(),
-    ]);
-    assert_eq!(code, 1, "{stderr}");
+    let stderr = refused_against(
+        &scenario,
+        &dir,
+        "long.csv",
+        "time,resonator1.ay",
+        10_001,
+        |k| format!("{},{}", k as f64 * 2e-5, (k as f64).sin()),
+    );
     assert!(
         stderr.contains("spans 0.200000 s") && stderr.contains("simulates 0.1 s"),
         "{stderr}"
     );
     // A record whose shaft turns at another speed.
-    let csv = dir.join("fast.csv");
-    let mut text = String::from("time,resonator1.ay,shaft.angle\n");
-    for k in 0..5001 {
+    let header = "time,resonator1.ay,shaft.angle";
+    let stderr = refused_against(&scenario, &dir, "fast.csv", header, 5001, |k| {
         let t = k as f64 * 2e-5;
-        text.push_str(&format!("{t},{},{}\n", (k as f64).sin(), 30.0 * t));
-    }
-    std::fs::write(&csv, text).unwrap();
-    let (code, _, _, stderr) = run(&[
-        "diagnose".into(),
-        scenario.display().to_string(),
-        csv.display().to_string(),
-        "--signal".into(),
-        "resonator1.ay".into(),
-    ]);
-    assert_eq!(code, 1, "{stderr}");
+        format!("{t},{},{}", (k as f64).sin(), 30.0 * t)
+    });
     assert!(
         stderr.contains("30.0000 rad/s") && stderr.contains("shaft.speed 20"),
         "{stderr}"

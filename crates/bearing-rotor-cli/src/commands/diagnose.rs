@@ -20,7 +20,6 @@
 //! down. `--orders` tracks the shaft (`shaft.angle` of a simulation, or
 //! the measured angle or speed) and reports the envelope order spectrum.
 
-use std::f64::consts::TAU;
 use std::path::{Path, PathBuf};
 
 use bearing_rotor_diagnosis::measured::{diagnose_measured, diagnose_measured_orders};
@@ -35,6 +34,7 @@ use bearing_rotor_diagnosis::{
 };
 use bearing_rotor_scenario::Scenario;
 
+use super::bearing_options::BearingOptions;
 use super::record_files::{
     flag, read_record, RecordFile, RecordFileError, RecordOptions, ShaftColumn,
 };
@@ -46,7 +46,9 @@ use crate::Failure;
 ///
 /// With a scenario: a simulated record, compared with the same scenario
 /// simulated without defects. Without one: a measured record, with the
-/// bearing's geometry and the shaft speed given by the options below.
+/// bearing's geometry and the shaft speed given by the options below (a
+/// constant speed is refined from the signal's shaft line when one stands
+/// out within 2 %).
 /// The band is chosen by the kurtogram (or --band), band-passed, and the
 /// envelope spectrum's lines are labelled with the fault frequencies.
 #[derive(clap::Args)]
@@ -86,15 +88,6 @@ pub struct Args {
     /// start-up transient for a simulation, nothing for a measurement).
     #[arg(long, value_name = "SECONDS", value_parser = seconds)]
     pub skip: Option<f64>,
-    /// Measured record: the number of balls.
-    #[arg(long, value_name = "N", help_heading = "Measured records")]
-    pub balls: Option<usize>,
-    /// Measured record: the ball diameter [m].
-    #[arg(long, value_name = "M", help_heading = "Measured records")]
-    pub ball_diameter: Option<f64>,
-    /// Measured record: the pitch diameter [m].
-    #[arg(long, value_name = "M", help_heading = "Measured records")]
-    pub pitch_diameter: Option<f64>,
     /// The sample rate [Hz] of a record without a time column (a
     /// one-column CSV, a .mat file).
     #[arg(
@@ -107,38 +100,18 @@ pub struct Args {
     /// The unit of the signal, for the figure's axes (e.g. g, m/s^2, V).
     #[arg(long, value_name = "UNIT", default_value = DEFAULT_UNIT)]
     pub unit: String,
-    /// Measured record: the contact angle [degrees] (0 for deep-groove
-    /// ball bearings; angular-contact and spherical roller bearings have
-    /// their own), used in every fault frequency.
-    #[arg(
-        long,
-        value_name = "DEG",
-        help_heading = "Measured records",
-        allow_negative_numbers = true
-    )]
-    pub contact_angle: Option<f64>,
-    /// Measured record: a constant shaft speed [rad/s] (refined from the
-    /// signal's shaft line when one stands out within 2 %).
-    #[arg(long, value_name = "RAD_S", help_heading = "Measured records",
-          allow_negative_numbers = true,
-          conflicts_with_all = ["speed_column", "angle_column", "rpm"])]
-    pub speed: Option<f64>,
-    /// Measured record: a constant shaft speed [rpm], as --speed.
-    #[arg(long, value_name = "RPM", help_heading = "Measured records",
-          allow_negative_numbers = true,
-          conflicts_with_all = ["speed_column", "angle_column"])]
-    pub rpm: Option<f64>,
+    /// Measured record: the bearing and, unless a column gives it, a
+    /// constant shaft speed.
+    #[command(flatten, next_help_heading = "Measured records")]
+    pub bearing: BearingOptions,
     /// Measured record: the column with the shaft speed [rad/s].
-    #[arg(
-        long,
-        value_name = "NAME",
-        help_heading = "Measured records",
-        conflicts_with = "angle_column"
-    )]
+    #[arg(long, value_name = "NAME", help_heading = "Measured records",
+          conflicts_with_all = ["angle_column", "speed", "rpm"])]
     pub speed_column: Option<String>,
     /// Measured record: the column with the shaft angle [rad] (a
     /// tachometer).
-    #[arg(long, value_name = "NAME", help_heading = "Measured records")]
+    #[arg(long, value_name = "NAME", help_heading = "Measured records",
+          conflicts_with_all = ["speed", "rpm"])]
     pub angle_column: Option<String>,
     /// Measured record: the time column [s] (default: `time`, else the
     /// first column; for a .mat file, the time variable).
@@ -241,7 +214,7 @@ pub fn run(args: Args) -> Result<(), Failure> {
                 }),
                 _ => None,
             };
-            let constant = args.speed.or(args.rpm.map(|rpm| rpm * TAU / 60.0));
+            let constant = args.bearing.speed_rad_s();
             let file = read(&args, record_path, shaft, constant)?;
             let baseline = match &args.baseline {
                 Some(path) => Some(read(&args, path, None, None)?.measurement),
@@ -337,7 +310,7 @@ fn input_message(e: &InputError, args: &Args) -> String {
         Problem::FaultsAboveNyquist { .. } | Problem::FaultsBelowResolution { .. }
     );
     match e.field {
-        Field::Speed => match (args.rpm, args.speed) {
+        Field::Speed => match (args.bearing.rpm, args.bearing.speed) {
             (Some(rpm), None) => {
                 let hint = if speed_hint {
                     "; is the speed in rpm?"
@@ -357,7 +330,7 @@ fn input_message(e: &InputError, args: &Args) -> String {
         },
         Field::ContactAngle => format!(
             "--contact-angle {}: {problem}",
-            args.contact_angle.unwrap_or(e.value.to_degrees())
+            args.bearing.contact_angle.unwrap_or(e.value.to_degrees())
         ),
         Field::SpeedSignal => format!(
             "--speed-column {}: {problem}",
@@ -387,20 +360,16 @@ fn input_failure(e: &InputError, args: &Args) -> Failure {
 
 /// With a scenario the geometry and speed are the scenario's.
 fn refuse_measurement_options(args: &Args) -> Result<(), Failure> {
-    let given: Vec<&str> = [
-        ("--balls", args.balls.is_some()),
-        ("--ball-diameter", args.ball_diameter.is_some()),
-        ("--pitch-diameter", args.pitch_diameter.is_some()),
-        ("--contact-angle", args.contact_angle.is_some()),
-        ("--speed", args.speed.is_some()),
-        ("--rpm", args.rpm.is_some()),
-        ("--speed-column", args.speed_column.is_some()),
-        ("--angle-column", args.angle_column.is_some()),
-        ("--time-column", args.time_column.is_some()),
-    ]
-    .into_iter()
-    .filter_map(|(name, set)| set.then_some(name))
-    .collect();
+    let mut given = args.bearing.given();
+    given.extend(
+        [
+            ("--speed-column", args.speed_column.is_some()),
+            ("--angle-column", args.angle_column.is_some()),
+            ("--time-column", args.time_column.is_some()),
+        ]
+        .into_iter()
+        .filter_map(|(name, set)| set.then_some(name)),
+    );
     if given.is_empty() {
         Ok(())
     } else {
@@ -414,35 +383,23 @@ fn refuse_measurement_options(args: &Args) -> Result<(), Failure> {
 /// The bearing's geometry from the options, checked; a missing option is
 /// named.
 fn measurement_geometry(args: &Args) -> Result<Geometry, Failure> {
-    let missing: Vec<&str> = [
-        ("--balls N", args.balls.is_none()),
-        ("--ball-diameter M", args.ball_diameter.is_none()),
-        ("--pitch-diameter M", args.pitch_diameter.is_none()),
-        (
-            "one of --speed RAD_S, --rpm RPM, --speed-column NAME, --angle-column NAME",
-            args.speed.is_none()
-                && args.rpm.is_none()
-                && args.speed_column.is_none()
-                && args.angle_column.is_none(),
-        ),
-    ]
-    .into_iter()
-    .filter_map(|(name, absent)| absent.then_some(name))
-    .collect();
+    let mut missing = args.bearing.missing_geometry();
+    if args.bearing.speed_rad_s().is_none()
+        && args.speed_column.is_none()
+        && args.angle_column.is_none()
+    {
+        missing.push("one of --speed RAD_S, --rpm RPM, --speed-column NAME, --angle-column NAME");
+    }
     if !missing.is_empty() {
         return Err(Failure::Usage(format!(
             "a record without a scenario is a measurement: it needs {}",
             missing.join(", ")
         )));
     }
-    Geometry {
-        balls: args.balls.unwrap_or_default(),
-        ball_diameter_m: args.ball_diameter.unwrap_or_default(),
-        pitch_diameter_m: args.pitch_diameter.unwrap_or_default(),
-        contact_angle_rad: args.contact_angle.unwrap_or(0.0).to_radians(),
-    }
-    .checked()
-    .map_err(|e| input_failure(&e, args))
+    args.bearing
+        .geometry()
+        .checked()
+        .map_err(|e| input_failure(&e, args))
 }
 
 fn print_json(value: &serde_json::Value) {

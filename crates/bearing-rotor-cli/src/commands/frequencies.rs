@@ -4,16 +4,16 @@
 //! --ball-diameter M --pitch-diameter M [--contact-angle DEG] (--rpm RPM |
 //! --speed RAD_S)`).
 
-use std::f64::consts::TAU;
 use std::path::PathBuf;
 
 use bearing_rotor::model::FaultFrequencies;
 use bearing_rotor::variables::names;
 use bearing_rotor_diagnosis::report::frequencies_json;
 use bearing_rotor_diagnosis::simulated::scenario_frequencies;
-use bearing_rotor_diagnosis::{Field, Geometry, Speed};
+use bearing_rotor_diagnosis::{Field, Speed};
 use bearing_rotor_scenario::Scenario;
 
+use super::bearing_options::BearingOptions;
 use super::record_files::flag;
 use crate::Failure;
 
@@ -25,60 +25,17 @@ pub struct Args {
     /// The scenario file (its bearing geometry and shaft speed are used; a
     /// speed table is read at t = 0). Omit it to give the geometry and
     /// speed instead.
-    #[arg(required_unless_present = "balls")]
+    #[arg(required_unless_present_any = ["balls", "ball_diameter", "pitch_diameter",
+                                         "contact_angle", "speed", "rpm"],
+          conflicts_with_all = ["balls", "ball_diameter", "pitch_diameter",
+                                "contact_angle", "speed", "rpm"])]
     pub scenario: Option<PathBuf>,
     /// Print one JSON object (Hz) instead of the table.
     #[arg(long)]
     pub json: bool,
-    /// The number of balls.
-    #[arg(long, value_name = "N", help_heading = "Without a scenario",
-          conflicts_with = "scenario",
-          requires_all = ["ball_diameter", "pitch_diameter"])]
-    pub balls: Option<usize>,
-    /// The ball diameter [m].
-    #[arg(
-        long,
-        value_name = "M",
-        help_heading = "Without a scenario",
-        requires = "balls"
-    )]
-    pub ball_diameter: Option<f64>,
-    /// The pitch diameter [m].
-    #[arg(
-        long,
-        value_name = "M",
-        help_heading = "Without a scenario",
-        requires = "balls"
-    )]
-    pub pitch_diameter: Option<f64>,
-    /// The contact angle [degrees] (default 0).
-    #[arg(
-        long,
-        value_name = "DEG",
-        help_heading = "Without a scenario",
-        requires = "balls",
-        allow_negative_numbers = true
-    )]
-    pub contact_angle: Option<f64>,
-    /// The shaft speed [rad/s].
-    #[arg(
-        long,
-        value_name = "RAD_S",
-        help_heading = "Without a scenario",
-        requires = "balls",
-        conflicts_with = "rpm",
-        allow_negative_numbers = true
-    )]
-    pub speed: Option<f64>,
-    /// The shaft speed [rpm].
-    #[arg(
-        long,
-        value_name = "RPM",
-        help_heading = "Without a scenario",
-        requires = "balls",
-        allow_negative_numbers = true
-    )]
-    pub rpm: Option<f64>,
+    /// The bearing and its speed, when no scenario gives them.
+    #[command(flatten, next_help_heading = "Without a scenario")]
+    pub bearing: BearingOptions,
 }
 
 /// Prints the table (or JSON).
@@ -92,7 +49,7 @@ pub fn run(args: Args) -> Result<(), Failure> {
             }
             (f, scenario.value_of(names::SHAFT_SPEED).unwrap_or(0.0), 0.0)
         }
-        None => geometry_frequencies(&args)?,
+        None => geometry_frequencies(&args.bearing)?,
     };
     if args.json {
         println!(
@@ -119,37 +76,29 @@ pub fn run(args: Args) -> Result<(), Failure> {
 
 /// The frequencies of the geometry and speed the options give, each
 /// checked and a refusal naming its option.
-fn geometry_frequencies(args: &Args) -> Result<(FaultFrequencies, f64, f64), Failure> {
-    let speed = match (args.speed, args.rpm) {
-        (Some(w), _) => w,
-        (None, Some(rpm)) => rpm * TAU / 60.0,
-        (None, None) => {
-            return Err(Failure::Usage(
-                "without a scenario the speed is needed: --rpm RPM or --speed RAD_S".into(),
-            ))
-        }
-    };
-    let contact_angle_deg = args.contact_angle.unwrap_or(0.0);
-    let geometry = Geometry {
-        balls: args.balls.unwrap_or_default(),
-        ball_diameter_m: args.ball_diameter.unwrap_or_default(),
-        pitch_diameter_m: args.pitch_diameter.unwrap_or_default(),
-        contact_angle_rad: contact_angle_deg.to_radians(),
+fn geometry_frequencies(options: &BearingOptions) -> Result<(FaultFrequencies, f64, f64), Failure> {
+    let missing = options.missing_geometry();
+    if !missing.is_empty() {
+        return Err(Failure::Usage(format!(
+            "without a scenario the bearing is needed: {}",
+            missing.join(", ")
+        )));
     }
-    .checked()
-    .map_err(|e| {
+    let Some(speed) = options.speed_rad_s() else {
+        return Err(Failure::Usage(
+            "without a scenario the speed is needed: --rpm RPM or --speed RAD_S".into(),
+        ));
+    };
+    let contact_angle_deg = options.contact_angle_deg();
+    let geometry = options.geometry().checked().map_err(|e| {
         let value = match e.field {
             Field::ContactAngle => contact_angle_deg,
             _ => e.value,
         };
         Failure::Usage(format!("{} {value}: {}", flag(e.field), e.problem))
     })?;
-    Speed::Constant(speed).check(1).map_err(|e| {
-        let given = match (args.speed, args.rpm) {
-            (Some(w), _) => format!("--speed {w}"),
-            (None, rpm) => format!("--rpm {}", rpm.unwrap_or_default()),
-        };
-        Failure::Usage(format!("{given}: {}", e.problem))
-    })?;
+    Speed::Constant(speed)
+        .check(1)
+        .map_err(|e| Failure::Usage(format!("{}: {}", options.speed_as_given(), e.problem)))?;
     Ok((geometry.frequencies(speed), speed, contact_angle_deg))
 }
