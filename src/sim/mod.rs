@@ -16,6 +16,7 @@ mod model_exchange;
 mod noise;
 mod settable;
 mod snapshot;
+mod snapshot_refusal;
 mod stepping;
 mod validity_checks;
 mod variable_access;
@@ -23,6 +24,7 @@ mod variable_access;
 pub use error::{NumericalFailure, Quantity, SimError};
 pub use noise::MeasurementNoise;
 pub use settable::Settable;
+pub use snapshot_refusal::SnapshotRefusal;
 pub use validity_checks::VALIDITY_CHECK_INTERVAL_S;
 
 use crate::model::parameters::Parameters;

@@ -33,6 +33,7 @@ use crate::solver::{
 };
 use crate::variables::{self as var, Causality};
 
+use super::snapshot_refusal::SnapshotRefusal;
 use super::Simulation;
 
 /// The magic of a serialized [`Simulation`].
@@ -122,7 +123,7 @@ impl Simulation {
         for v in settable_variables() {
             let value = r.f64()?;
             sim.set_value(v, value)
-                .map_err(|e| SnapshotError::InvalidField(e.to_string()))?;
+                .map_err(|e| SnapshotError::refused(SnapshotRefusal::Variable(e)))?;
         }
         sim.values.inputs.speed_rate = finite(r.f64()?, "the speed rate")?;
         for rate in &mut sim.values.inputs.force_rate {
@@ -134,18 +135,21 @@ impl Simulation {
         sim.outputs = read_outputs(r)?;
         sim.parameters_changed = r.bool()?;
         let active_code = r.u32()?;
-        let active = SolverMethod::from_code(active_code as i32).ok_or_else(|| {
-            SnapshotError::InvalidField(format!("integrator {active_code} is not a solver.method"))
-        })?;
+        let active =
+            SolverMethod::from_code(active_code as i32).ok_or(SnapshotError::UnknownCode {
+                field: "integrator",
+                code: active_code,
+            })?;
         let settings = SolverSettings {
             tolerance: r.f64()?,
             max_step: r.f64()?,
         };
         let step = r.f64()?;
         if !(step.is_finite() && step > 0.0) {
-            return Err(SnapshotError::InvalidField(format!(
-                "the solver's next step size is {step}"
-            )));
+            return Err(SnapshotError::NotPositive {
+                field: "the solver's next step size",
+                value: step,
+            });
         }
         let previous_error = r.f64()?;
         let first_stage = State::from(r.f64s::<STATE_COUNT>()?);
@@ -171,17 +175,18 @@ impl Simulation {
             coefficients,
         };
         if sim.ahead && !(sim.solver_time == dense.end() && dense.covers(sim.time)) {
-            return Err(SnapshotError::InvalidField(format!(
-                "the integrator is ahead at t = {} s but its last step [{}, {}] s does not cover t = {} s",
-                sim.solver_time,
-                dense.start,
-                dense.end(),
-                sim.time
-            )));
+            return Err(SnapshotError::refused(
+                SnapshotRefusal::AheadStepMissesTime {
+                    solver_time: sim.solver_time,
+                    step_start: dense.start,
+                    step_end: dense.end(),
+                    time: sim.time,
+                },
+            ));
         }
         if !sim.ahead && (sim.solver_time != sim.time || sim.solver_state != sim.state) {
-            return Err(SnapshotError::InvalidField(
-                "the integrator's point differs from the reported one".to_string(),
+            return Err(SnapshotError::refused(
+                SnapshotRefusal::IntegratorPointDiffers,
             ));
         }
         sim.solver = SelectedIntegrator::from_memory(
@@ -205,15 +210,15 @@ impl Simulation {
             },
         )
         .ok_or_else(|| {
-            SnapshotError::InvalidField(format!(
-                "integrator {active:?} cannot be active under solver.method {:?}",
-                sim.values.method
-            ))
+            SnapshotError::refused(SnapshotRefusal::IntegratorNotOfMethod {
+                active,
+                method: sim.values.method,
+            })
         })?;
         if !sim.parameters_changed {
             // The saved simulation had built its model from these values.
             let model = Model::new(sim.values.parameters)
-                .map_err(|e| SnapshotError::InvalidField(e.to_string()))?;
+                .map_err(|e| SnapshotError::refused(SnapshotRefusal::Parameters(e)))?;
             sim.system = RotorBearingSystem::new(model, sim.values.inputs);
         }
         Ok(sim)
@@ -228,15 +233,15 @@ fn settable_variables() -> impl Iterator<Item = &'static var::Variable> {
         .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input))
 }
 
-fn finite(value: f64, what: &str) -> Result<f64, SnapshotError> {
+fn finite(value: f64, what: &'static str) -> Result<f64, SnapshotError> {
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(SnapshotError::InvalidField(format!("{what} is {value}")))
+        Err(SnapshotError::NotFinite { field: what, value })
     }
 }
 
-fn finite_state(r: &mut Reader, what: &str) -> Result<State, SnapshotError> {
+fn finite_state(r: &mut Reader, what: &'static str) -> Result<State, SnapshotError> {
     let values = r.f64s::<STATE_COUNT>()?;
     for &x in &values {
         finite(x, what)?;
@@ -270,6 +275,7 @@ fn read_outputs(r: &mut Reader) -> Result<Outputs, SnapshotError> {
 mod tests {
     use super::*;
     use crate::generated::GUID;
+    use crate::sim::SimError;
 
     /// The weight-dominant case with an outer-race defect, some steps in.
     fn running() -> Simulation {
@@ -358,5 +364,49 @@ mod tests {
         let blob = snapshot::seal(SIMULATION_MAGIC, snapshot::FORMAT_VERSION, GUID, &body);
         let e = Simulation::from_bytes(&blob, GUID).unwrap_err();
         assert!(e.to_string().contains("rotor.mass"), "{e}");
+        // The refusal is the setter's own error, kept as its type.
+        let SnapshotError::Refused(snapshot::ModelRefusal(refusal)) = &e else {
+            panic!("{e:?}")
+        };
+        assert!(
+            matches!(
+                refusal.downcast_ref::<SnapshotRefusal>(),
+                Some(SnapshotRefusal::Variable(SimError::OutOfRange(v))) if v.name() == "rotor.mass"
+            ),
+            "{refusal:?}"
+        );
+    }
+
+    #[test]
+    fn an_integrator_point_that_contradicts_the_reported_one_is_refused() {
+        // Not ahead (the last step ended on the reported point), so the
+        // integrator's point must be the reported one: move its time.
+        let mut sim = running();
+        sim.land_on_communication_points(true);
+        sim.do_step(1e-4).unwrap();
+        assert!(!sim.ahead);
+        sim.solver_time += 1e-3;
+        let e = Simulation::from_bytes(&sim.to_bytes(GUID), GUID).unwrap_err();
+        let SnapshotError::Refused(snapshot::ModelRefusal(refusal)) = &e else {
+            panic!("{e:?}")
+        };
+        assert_eq!(
+            refusal.downcast_ref::<SnapshotRefusal>(),
+            Some(&SnapshotRefusal::IntegratorPointDiffers),
+            "{e}"
+        );
+        // A non-finite integrator time is named as such.
+        sim.solver_time = f64::NAN;
+        let e = Simulation::from_bytes(&sim.to_bytes(GUID), GUID).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                SnapshotError::NotFinite {
+                    field: "the integrator's time",
+                    ..
+                }
+            ),
+            "{e:?}"
+        );
     }
 }

@@ -26,10 +26,6 @@ fn parameters() -> impl Iterator<Item = &'static Variable> {
         .filter(|v| v.causality == Causality::Parameter)
 }
 
-fn invalid(message: impl ToString) -> SnapshotError {
-    SnapshotError::InvalidField(message.to_string())
-}
-
 /// The drivetrain's error as the layer's: a value out of its table row's
 /// bounds and an output set are the layer's own kinds; every other
 /// refusal is kept as the drivetrain's type.
@@ -111,17 +107,21 @@ impl Fmi2Model for DrivetrainFmu {
             match v.value_type {
                 ValueType::Integer => {
                     if value.fract() != 0.0 || value.abs() > f64::from(i32::MAX) {
-                        return Err(invalid(format!("{} = {value}", v.name)));
+                        return Err(SnapshotError::NotAnInteger {
+                            name: v.name,
+                            value,
+                        });
                     }
                     d.set_integer(v.value_reference, value as i32)
                 }
                 _ => d.set_real(v.value_reference, value),
             }
-            .map_err(invalid)?;
+            .map_err(SnapshotError::refused)?;
         }
         let start_time = r.f64()?;
         let time = r.f64()?;
-        d.restore_clock(start_time, time).map_err(invalid)?;
+        d.restore_clock(start_time, time)
+            .map_err(SnapshotError::refused)?;
         Ok(DrivetrainFmu(d))
     }
 }

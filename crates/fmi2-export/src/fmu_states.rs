@@ -54,16 +54,25 @@ impl<M: Fmi2Model> SavedInstance<M> {
 
     fn read_body(r: &mut Reader) -> Result<SavedInstance<M>, SnapshotError> {
         let code = r.u8()?;
-        let fmi_state = FmiState::from_code(code)
-            .ok_or_else(|| SnapshotError::InvalidField(format!("instance state code {code}")))?;
+        let fmi_state = FmiState::from_code(code).ok_or(SnapshotError::UnknownCode {
+            field: "instance state",
+            code: u32::from(code),
+        })?;
         let start_time = r.f64()?;
         let has_stop_time = r.bool()?;
         let stop_time = r.f64()?;
         let initialization_outdated = r.bool()?;
-        if !start_time.is_finite() || (has_stop_time && !stop_time.is_finite()) {
-            return Err(SnapshotError::InvalidField(format!(
-                "start time {start_time}, stop time {stop_time}"
-            )));
+        if !start_time.is_finite() {
+            return Err(SnapshotError::NotFinite {
+                field: "the start time",
+                value: start_time,
+            });
+        }
+        if has_stop_time && !stop_time.is_finite() {
+            return Err(SnapshotError::NotFinite {
+                field: "the stop time",
+                value: stop_time,
+            });
         }
         Ok(SavedInstance {
             model: M::read_state(r)?,

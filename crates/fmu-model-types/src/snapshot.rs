@@ -15,6 +15,7 @@
 //! safe Rust; the FMI boundary only copies bytes in and out.
 
 use std::fmt;
+use std::sync::Arc;
 
 /// Why a blob was refused.
 #[derive(Debug, Clone, PartialEq)]
@@ -31,8 +32,39 @@ pub enum SnapshotError {
     ChecksumMismatch,
     /// Bytes after the checksum.
     TrailingBytes(usize),
-    /// The checksum matched but a field holds an impossible value.
-    InvalidField(String),
+    /// The checksum matched but a flag byte is neither 0 nor 1.
+    InvalidFlag(u8),
+    /// A code (an instance state, an integrator) that names nothing here.
+    UnknownCode { field: &'static str, code: u32 },
+    /// A number that must be finite is not.
+    NotFinite { field: &'static str, value: f64 },
+    /// A number that must be finite and positive is not.
+    NotPositive { field: &'static str, value: f64 },
+    /// An integer variable saved as a number that is not an `i32`.
+    NotAnInteger { name: &'static str, value: f64 },
+    /// The model refuses what the fields hold: a value its setter would
+    /// refuse from a master, or fields that contradict each other. The
+    /// model's own error, kept as its type (`source` gives it).
+    Refused(ModelRefusal),
+}
+
+impl SnapshotError {
+    /// The model's refusal of the fields, kept as its type.
+    pub fn refused(e: impl std::error::Error + Send + Sync + 'static) -> SnapshotError {
+        SnapshotError::Refused(ModelRefusal(Arc::new(e)))
+    }
+}
+
+/// The model's own error about a saved state's fields.
+#[derive(Debug, Clone)]
+pub struct ModelRefusal(pub Arc<dyn std::error::Error + Send + Sync>);
+
+/// Refusals compare by what they say: the model's error type need not be
+/// comparable.
+impl PartialEq for ModelRefusal {
+    fn eq(&self, other: &ModelRefusal) -> bool {
+        self.0.to_string() == other.0.to_string()
+    }
 }
 
 impl fmt::Display for SnapshotError {
@@ -59,14 +91,41 @@ impl fmt::Display for SnapshotError {
             SnapshotError::TrailingBytes(n) => {
                 write!(f, "the serialized state has {n} unexpected trailing bytes")
             }
-            SnapshotError::InvalidField(what) => {
-                write!(f, "the serialized state holds an invalid value: {what}")
+            SnapshotError::InvalidFlag(byte) => write!(
+                f,
+                "the serialized state holds an invalid value: a flag is {byte}, not 0 or 1"
+            ),
+            SnapshotError::UnknownCode { field, code } => write!(
+                f,
+                "the serialized state holds an invalid value: {field} code {code} names nothing"
+            ),
+            SnapshotError::NotFinite { field, value } => write!(
+                f,
+                "the serialized state holds an invalid value: {field} is {value}"
+            ),
+            SnapshotError::NotPositive { field, value } => write!(
+                f,
+                "the serialized state holds an invalid value: {field} is {value}, not a positive number"
+            ),
+            SnapshotError::NotAnInteger { name, value } => write!(
+                f,
+                "the serialized state holds an invalid value: {name} = {value} is not an integer"
+            ),
+            SnapshotError::Refused(ModelRefusal(e)) => {
+                write!(f, "the serialized state holds an invalid value: {e}")
             }
         }
     }
 }
 
-impl std::error::Error for SnapshotError {}
+impl std::error::Error for SnapshotError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            SnapshotError::Refused(ModelRefusal(e)) => Some(e.as_ref()),
+            _ => None,
+        }
+    }
+}
 
 /// FNV-1a, 64 bit (Fowler, Noll, Vo): offset basis and prime of the
 /// published parameters.
@@ -164,9 +223,7 @@ impl<'a> Reader<'a> {
         match self.u8()? {
             0 => Ok(false),
             1 => Ok(true),
-            other => Err(SnapshotError::InvalidField(format!(
-                "a flag is {other}, not 0 or 1"
-            ))),
+            other => Err(SnapshotError::InvalidFlag(other)),
         }
     }
 
