@@ -478,32 +478,22 @@ fn a_record_that_its_scenario_cannot_have_made_is_refused() {
         stderr.contains("another scenario") && stderr.contains("bearing1.outer.depth"),
         "{stderr}"
     );
-    // A record at another sample rate than the scenario's.
-    let stderr = refused_against(
-        &scenario,
-        &dir,
-        "slow.csv",
-        "time,resonator1.ay",
-        1001,
-        |k| format!("{},{}", k as f64 * 1e-4, (k as f64).sin()),
-    );
-    assert!(
-        stderr.contains("sampled at 10000") && stderr.contains("50000"),
-        "{stderr}"
-    );
-    // A record longer than the scenario simulates.
-    let stderr = refused_against(
-        &scenario,
-        &dir,
-        "long.csv",
-        "time,resonator1.ay",
-        10_001,
-        |k| format!("{},{}", k as f64 * 2e-5, (k as f64).sin()),
-    );
-    assert!(
-        stderr.contains("spans 0.200000 s") && stderr.contains("simulates 0.1 s"),
-        "{stderr}"
-    );
+    // A record at another sample rate than the scenario's, and one longer
+    // than the scenario simulates.
+    for (name, step, rows, words) in [
+        ("slow.csv", 1e-4, 1001, ["sampled at 10000", "50000"]),
+        (
+            "long.csv",
+            2e-5,
+            10_001,
+            ["spans 0.200000 s", "simulates 0.1 s"],
+        ),
+    ] {
+        let stderr = refused_against(&scenario, &dir, name, "time,resonator1.ay", rows, |k| {
+            format!("{},{}", k as f64 * step, (k as f64).sin())
+        });
+        assert!(words.iter().all(|w| stderr.contains(w)), "{name}: {stderr}");
+    }
     // A record whose shaft turns at another speed.
     let header = "time,resonator1.ay,shaft.angle";
     let stderr = refused_against(&scenario, &dir, "fast.csv", header, 5001, |k| {
