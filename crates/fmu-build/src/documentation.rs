@@ -4,8 +4,8 @@
 
 use std::fmt::Write as _;
 
-use crate::model_description::xml_escape;
 use crate::table::{Row, Table};
+use crate::xml_parts::xml_escape;
 
 fn number(row: &Row, x: Option<f64>) -> String {
     match x {

@@ -29,6 +29,13 @@ pub fn guid_of(content: &str) -> String {
     )
 }
 
+/// A document that names its own fingerprint: rendered once with an empty
+/// id to hash, then with that hash. Returns (document, id).
+pub fn self_identified(render: impl Fn(&str) -> String) -> (String, String) {
+    let id = guid_of(&render(""));
+    (render(&id), id)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

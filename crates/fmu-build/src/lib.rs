@@ -26,6 +26,7 @@ mod model_description;
 mod model_description3;
 mod rust_constants;
 mod table;
+mod xml_parts;
 
 use std::{env, fs, path::Path};
 

@@ -4,26 +4,9 @@
 
 use std::fmt::Write as _;
 
-use fmu_model_types::log_category::LogCategory;
-
 use crate::table::{Row, Table};
+use crate::xml_parts::{base_unit_exponents, log_categories_and_experiment, xml_escape};
 use crate::Settings;
-
-/// Escapes text for an XML attribute value.
-pub fn xml_escape(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&apos;"),
-            c => out.push(c),
-        }
-    }
-    out
-}
 
 /// A number in the xs:double spelling (Rust's shortest round-trip form).
 fn xml_number(x: f64) -> String {
@@ -90,11 +73,7 @@ fn unit_definitions(table: &Table) -> String {
             // No integral SI exponents exist (N/m^1.5): a unit without BaseUnit.
             let _ = writeln!(xml, "    <Unit name=\"{}\"/>", xml_escape(&unit.name));
         } else {
-            let exponents: String = unit
-                .exponents
-                .iter()
-                .map(|(base, e)| format!(" {base}=\"{e}\""))
-                .collect();
+            let exponents = base_unit_exponents(unit);
             let _ = writeln!(
                 xml,
                 "    <Unit name=\"{}\">\n      <BaseUnit{exponents}/>\n    </Unit>",
@@ -226,22 +205,7 @@ fn render(
         settings.can_interpolate_inputs,
     );
     xml.push_str(&unit_definitions(table));
-    xml.push_str("  <LogCategories>\n");
-    for category in LogCategory::ALL {
-        let _ = writeln!(
-            xml,
-            "    <Category name=\"{}\" description=\"{}\"/>",
-            category.name(),
-            xml_escape(category.description())
-        );
-    }
-    xml.push_str("  </LogCategories>\n");
-    let experiment = settings.default_experiment;
-    let _ = writeln!(
-        xml,
-        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
-        experiment.start_time, experiment.stop_time, experiment.step_size
-    );
+    xml.push_str(&log_categories_and_experiment(settings));
     xml.push_str("  <ModelVariables>\n");
     for (i, row) in table.rows.iter().enumerate() {
         xml.push_str(&scalar_variable(table, i + 1, row));
@@ -260,6 +224,5 @@ pub fn model_description(
     tool: &str,
     settings: &Settings,
 ) -> (String, String) {
-    let guid = crate::guid::guid_of(&render(table, crate_version, tool, settings, ""));
-    (render(table, crate_version, tool, settings, &guid), guid)
+    crate::guid::self_identified(|guid| render(table, crate_version, tool, settings, guid))
 }

@@ -18,13 +18,12 @@
 
 use std::fmt::Write as _;
 
-use fmu_model_types::log_category::LogCategory;
 use fmu_model_types::variables::{
     fmi3_event_indicators_value_reference, FMI3_TIME_VALUE_REFERENCE,
 };
 
-use crate::model_description::xml_escape;
 use crate::table::{Row, Table};
+use crate::xml_parts::{base_unit_exponents, log_categories_and_experiment, xml_escape};
 use crate::Settings;
 
 /// The display units offered for a unit of the table: name and factor
@@ -103,11 +102,7 @@ fn unit_definitions(table: &Table) -> String {
     for unit in table.used_units() {
         let _ = writeln!(xml, "    <Unit name=\"{}\">", xml_escape(&unit.name));
         if !unit.exponents.is_empty() {
-            let exponents: String = unit
-                .exponents
-                .iter()
-                .map(|(base, e)| format!(" {base}=\"{e}\""))
-                .collect();
+            let exponents = base_unit_exponents(unit);
             let _ = writeln!(xml, "      <BaseUnit{exponents}/>");
         }
         for (name, factor) in display_units(&unit.name) {
@@ -231,22 +226,7 @@ fn render(
         "  <CoSimulation modelIdentifier=\"{identifier}\" needsExecutionTool=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivatives=\"false\" providesAdjointDerivatives=\"false\" providesPerElementDependencies=\"false\" canHandleVariableCommunicationStepSize=\"true\" maxOutputDerivativeOrder=\"0\" providesIntermediateUpdate=\"false\" mightReturnEarlyFromDoStep=\"false\" canReturnEarlyAfterIntermediateUpdate=\"false\" hasEventMode=\"false\" providesEvaluateDiscreteStates=\"false\"/>"
     );
     xml.push_str(&unit_definitions(table));
-    xml.push_str("  <LogCategories>\n");
-    for category in LogCategory::ALL {
-        let _ = writeln!(
-            xml,
-            "    <Category name=\"{}\" description=\"{}\"/>",
-            category.name(),
-            xml_escape(category.description())
-        );
-    }
-    xml.push_str("  </LogCategories>\n");
-    let experiment = settings.default_experiment;
-    let _ = writeln!(
-        xml,
-        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
-        experiment.start_time, experiment.stop_time, experiment.step_size
-    );
+    xml.push_str(&log_categories_and_experiment(settings));
     xml.push_str("  <ModelVariables>\n");
     let _ = writeln!(
         xml,
@@ -277,6 +257,5 @@ pub fn model_description(
     tool: &str,
     settings: &Settings,
 ) -> (String, String) {
-    let token = crate::guid::guid_of(&render(table, crate_version, tool, settings, ""));
-    (render(table, crate_version, tool, settings, &token), token)
+    crate::guid::self_identified(|token| render(table, crate_version, tool, settings, token))
 }
