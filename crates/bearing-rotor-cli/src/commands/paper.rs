@@ -75,11 +75,11 @@ pub const SIGNAL: &str = bearing_rotor::variables::names::RESONATOR1_AY;
 
 /// Simulates and diagnoses one case.
 pub fn run_case(case: &PaperCase) -> Result<Analysis, String> {
-    let scenario =
-        Scenario::parse(case.scenario_json).map_err(|e| format!("{}: {e}", case.figure))?;
-    let record = simulate_signal(&scenario, SIGNAL).map_err(|e| format!("{}: {e}", case.figure))?;
-    diagnose_record(&scenario, &record, None, &Settings::default(), SIGNAL)
-        .map_err(|e| format!("{}: {e}", case.figure))
+    // Which case failed leads the message, whatever step failed.
+    let of_case = |e: &dyn std::fmt::Display| format!("{}: {e}", case.figure);
+    let scenario = Scenario::parse(case.scenario_json).map_err(|e| of_case(&e))?;
+    let record = simulate_signal(&scenario, SIGNAL).map_err(|e| of_case(&e))?;
+    diagnose_record(&scenario, &record, None, &Settings::default(), SIGNAL).map_err(|e| of_case(&e))
 }
 
 fn report_row(case: &PaperCase, a: &Analysis) -> String {
