@@ -4,19 +4,9 @@
 use bearing_rotor_test_support as support;
 
 use std::path::PathBuf;
-use std::process::Command;
 
 fn bearing_rotor(args: &[&str]) -> (bool, String, String) {
-    let output = Command::new(env!("CARGO_BIN_EXE_bearing-rotor"))
-        .args(args)
-        .current_dir(support::workspace_root())
-        .output()
-        .unwrap();
-    (
-        output.status.success(),
-        String::from_utf8_lossy(&output.stdout).into_owned(),
-        String::from_utf8_lossy(&output.stderr).into_owned(),
-    )
+    support::run_in_workspace(env!("CARGO_BIN_EXE_bearing-rotor"), args)
 }
 
 #[test]

@@ -9,22 +9,12 @@
 use bearing_rotor_test_support as support;
 
 use std::path::PathBuf;
-use std::process::Command;
 use std::time::Instant;
 
 use serde_json::Value;
 
 fn bearing_rotor(args: &[&str]) -> (bool, String, String) {
-    let output = Command::new(env!("CARGO_BIN_EXE_bearing-rotor"))
-        .args(args)
-        .current_dir(support::workspace_root())
-        .output()
-        .unwrap();
-    (
-        output.status.success(),
-        String::from_utf8_lossy(&output.stdout).into_owned(),
-        String::from_utf8_lossy(&output.stderr).into_owned(),
-    )
+    support::run_in_workspace(env!("CARGO_BIN_EXE_bearing-rotor"), args)
 }
 
 fn temp_dir(name: &str) -> PathBuf {

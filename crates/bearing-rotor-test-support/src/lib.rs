@@ -1,5 +1,5 @@
 //! What the tests and benchmarks of several crates share: the
-//! workspace's files, signal recording, error measures, an FFT-free
+//! workspace's files, running a command line there, signal recording, error measures, an FFT-free
 //! band-pass and a fixed-step RK4 reference. It depends on the model
 //! library alone, so that every crate above it (the scenario crate
 //! included) can use it without a dependency cycle.
@@ -19,6 +19,22 @@ pub fn workspace_root() -> PathBuf {
         .nth(2)
         .expect("the crate lives in the workspace's crates/ folder")
         .to_path_buf()
+}
+
+/// Runs `program` with `args` in the repository root (where the paths the
+/// tests give, such as `scenarios/…`, are relative to): whether it
+/// succeeded, its stdout and its stderr.
+pub fn run_in_workspace(program: &str, args: &[&str]) -> (bool, String, String) {
+    let output = std::process::Command::new(program)
+        .args(args)
+        .current_dir(workspace_root())
+        .output()
+        .unwrap_or_else(|e| panic!("cannot run {program}: {e}"));
+    (
+        output.status.success(),
+        String::from_utf8_lossy(&output.stdout).into_owned(),
+        String::from_utf8_lossy(&output.stderr).into_owned(),
+    )
 }
 
 /// The path of `scenarios/NAME.json`.
