@@ -20,6 +20,9 @@ PATH="$PWD/.venv/bin:$PATH" .venv/bin/maturin build --release --quiet --zig --co
     -i .venv/bin/python -m crates/bearing-rotor-python/Cargo.toml -o target/wheels
 .venv/bin/python -m pip install -q --disable-pip-version-check --force-reinstall --no-deps target/wheels/bearing_rotor-*.whl
 cargo test --workspace
+# The wheel just built, checked against the glibc 2.17 baseline (ignored by
+# a plain `cargo test`, which has no wheel to check).
+cargo test -p fmu-pack --test shared_library_baseline -- --ignored the_python_wheel_needs_at_most_glibc_2_17
 # The Python tests compare with the command line that `cargo test` just
 # built (the test profile is optimized); a second, release build of it
 # would cost minutes on a fresh clone.

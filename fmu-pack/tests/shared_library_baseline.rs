@@ -171,7 +171,12 @@ fn the_reader_reads_what_a_linker_wrote() {
 /// --compatibility manylinux2014`) carries the manylinux 2.17 tag, and its
 /// extension module needs what the FMUs may need, nothing more, besides
 /// the Python C API its interpreter provides (libpython is not linked).
+///
+/// Building the wheel takes maturin and zig from the test venv, which a
+/// plain `cargo test` on a fresh clone does not have: `scripts/test.sh`
+/// builds the wheel and then runs this test by name.
 #[test]
+#[ignore = "needs the wheel that scripts/test.sh builds; the script runs it"]
 fn the_python_wheel_needs_at_most_glibc_2_17() {
     let wheels = fmu_dir().with_file_name("wheels");
     let found: Vec<PathBuf> = std::fs::read_dir(&wheels)
