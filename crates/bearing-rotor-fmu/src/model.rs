@@ -8,6 +8,7 @@ use bearing_rotor::model::{EVENT_INDICATOR_COUNT, STATE_COUNT};
 use bearing_rotor::snapshot::FORMAT_VERSION;
 use bearing_rotor::variables::{self as var, ValueReference, Variable};
 use bearing_rotor::{SimError, Simulation};
+use fmi2_export::call_result::Finding;
 use fmi2_export::error::{ModelError, NotSettable};
 use fmi2_export::snapshot::{Reader, SnapshotError, Writer};
 use fmi2_export::Fmi2Model;
@@ -81,8 +82,10 @@ impl Fmi2Model for BearingRotor {
     }
 
     /// A bearing past the model's range (`crate::model::validity`).
-    fn take_warning(&mut self) -> Option<String> {
-        self.0.take_overload().map(|overload| overload.to_string())
+    fn take_warning(&mut self) -> Option<Finding> {
+        self.0
+            .take_overload()
+            .map(|overload| Box::new(overload) as Finding)
     }
 
     // The layer has looked the variable up and checked its type: read and

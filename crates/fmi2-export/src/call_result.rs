@@ -13,16 +13,55 @@
 use std::fmt;
 
 use crate::error::{ArgumentError, FmiError, ModelError, NotSettable};
-use crate::types::{fmi2Discard, fmi2Error, fmi2OK, fmi2Status, fmi2Warning};
+use crate::types::{fmi2Discard, fmi2Error, fmi2OK, fmi2Status, fmi2StatusKind, fmi2Warning};
+
+/// What a model found that the master must know, kept as the model's
+/// type; its `Display` is the message.
+pub type Finding = Box<dyn fmt::Display + Send + Sync>;
 
 /// A call that did what it was asked.
-#[derive(Debug, Clone, PartialEq)]
 pub enum Completed {
     /// fmi2OK.
     Ok,
     /// fmi2Warning: done, but the master must know this (logged in
     /// category `logStatusWarning`).
-    Warning(String),
+    Warning(Finding),
+}
+
+impl fmt::Debug for Completed {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Completed::Ok => f.write_str("Ok"),
+            Completed::Warning(finding) => write!(f, "Warning({finding})"),
+        }
+    }
+}
+
+/// Why a status query has no answer (FMI 2.0 section 4.2.3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Discarded {
+    /// The status kind has no value of the query's type (`value_type`
+    /// as the standard names it: `fmi2Status`, `Real`, `Integer`,
+    /// `Boolean`).
+    NoValueOfType {
+        kind: fmi2StatusKind,
+        value_type: &'static str,
+    },
+    /// A string status asked for while no asynchronous step is pending.
+    NoPendingStep { kind: fmi2StatusKind },
+}
+
+impl fmt::Display for Discarded {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Discarded::NoValueOfType { kind, value_type } => {
+                write!(f, "status kind {kind} has no {value_type} value")
+            }
+            Discarded::NoPendingStep { kind } => {
+                write!(f, "status kind {kind}: no asynchronous step is pending")
+            }
+        }
+    }
 }
 
 /// A call that did not do what it was asked.
@@ -31,7 +70,7 @@ pub enum CallError {
     /// fmi2Discard: the call has no answer here (a status query of a kind
     /// that does not apply); the instance stays usable (logged in category
     /// `logStatusDiscard`).
-    Discard(String),
+    Discard(Discarded),
     /// fmi2Error: the call was refused or failed; the instance enters the
     /// error state (logged in category `logStatusError`).
     Error(FmiError),
@@ -61,7 +100,7 @@ impl Completed {
 impl fmt::Display for CallError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            CallError::Discard(message) => f.write_str(message),
+            CallError::Discard(reason) => write!(f, "{reason}"),
             CallError::Error(e) => write!(f, "{e}"),
         }
     }

@@ -10,9 +10,10 @@
 use std::error::Error;
 use std::fmt;
 
+use crate::instance::Interface;
 use crate::log_category::LogCategory;
 use crate::snapshot::SnapshotError;
-use crate::state_machine::FmiState;
+use crate::state_machine::{FmiState, Standard};
 use crate::variables::{ValueError, ValueReference, ValueType};
 
 /// What a model reports to the layer.
@@ -164,9 +165,8 @@ pub enum ArgumentError {
         argument: &'static str,
         length: usize,
     },
-    /// A string argument or element is NULL (`argument` names it as the
-    /// message does: `categories[2]`, `a string value`).
-    NullString { argument: String },
+    /// A string argument or element is NULL.
+    NullString(StringArgument),
     /// A string value for the master holds a NUL byte, which C cannot
     /// carry.
     StringHoldsNul,
@@ -225,7 +225,7 @@ impl fmt::Display for ArgumentError {
             ArgumentError::NullArray { argument, length } => {
                 write!(f, "{argument} is NULL while its length is {length}")
             }
-            ArgumentError::NullString { argument } => write!(f, "{argument} is NULL"),
+            ArgumentError::NullString(argument) => write!(f, "{argument} is NULL"),
             ArgumentError::StringHoldsNul => f.write_str("a string value holds a NUL byte"),
             ArgumentError::UnknownValueReference(vr) => write!(f, "unknown value reference {vr}"),
             ArgumentError::WrongType {
@@ -294,6 +294,194 @@ impl Error for ArgumentError {
     }
 }
 
+/// Which string argument is NULL.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StringArgument {
+    /// A value of `fmi2SetString` or `fmi3SetString`.
+    Value,
+    /// An element of `fmi2SetDebugLogging`'s or `fmi3SetDebugLogging`'s
+    /// `categories`.
+    Category { index: usize },
+}
+
+impl fmt::Display for StringArgument {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StringArgument::Value => f.write_str("a string value"),
+            StringArgument::Category { index } => write!(f, "categories[{index}]"),
+        }
+    }
+}
+
+/// A call the instance refuses in its calling sequence or experiment,
+/// with the arguments and values concerned. The function names are those
+/// of the instance's version of the standard (`standard`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Refusal {
+    /// A defined stop time that is not finite or before the start time.
+    StopTime { start_time: f64, stop_time: f64 },
+    /// An input derivative set for a variable that is not an input.
+    DerivativeOfNonInput { name: &'static str },
+    /// An input derivative of an order this FMU does not accept; it
+    /// accepts 1 to `max_order` (0: it does not interpolate inputs).
+    DerivativeOrder {
+        name: &'static str,
+        order: i32,
+        max_order: i32,
+    },
+    /// An input derivative that is not a finite number.
+    DerivativeNotFinite { name: &'static str, value: f64 },
+    /// A step from a communication point that is not the instance time.
+    CommunicationPoint {
+        current_communication_point: f64,
+        time: f64,
+    },
+    /// A step that would end past the defined stop time.
+    StepPastStopTime {
+        step_end: f64,
+        stop_time: f64,
+        standard: Standard,
+    },
+    /// A time set before the start time.
+    TimeBeforeStart {
+        time: f64,
+        start_time: f64,
+        standard: Standard,
+    },
+    /// An FMU state saved in a state of the other interface.
+    FmuStateOfOtherInterface {
+        saved_interface: Interface,
+        saved_state: FmiState,
+        interface: Interface,
+    },
+    /// A function of the `required` interface called on an instance of
+    /// the other one.
+    WrongInterface { required: Interface },
+}
+
+impl fmt::Display for Refusal {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Refusal::StopTime {
+                start_time,
+                stop_time,
+            } => write!(
+                f,
+                "stopTime must be finite and not before startTime {start_time}, got {stop_time}"
+            ),
+            Refusal::DerivativeOfNonInput { name } => write!(
+                f,
+                "{name} is not an input: only inputs have derivatives to set"
+            ),
+            Refusal::DerivativeOrder {
+                name,
+                order,
+                max_order,
+            } => match max_order {
+                0 => write!(
+                    f,
+                    "order {order} for {name}: this FMU does not interpolate its inputs (canInterpolateInputs=\"false\")"
+                ),
+                1 => write!(
+                    f,
+                    "order {order} for {name}: this FMU interpolates inputs linearly and accepts first derivatives (order 1) only"
+                ),
+                max => write!(
+                    f,
+                    "order {order} for {name}: this FMU accepts derivatives of order 1 to {max}"
+                ),
+            },
+            Refusal::DerivativeNotFinite { name, value } => write!(
+                f,
+                "the derivative of {name} must be a finite number, got {value}"
+            ),
+            Refusal::CommunicationPoint {
+                current_communication_point,
+                time,
+            } => write!(
+                f,
+                "currentCommunicationPoint {current_communication_point} is not the time of the FMU, {time}"
+            ),
+            Refusal::StepPastStopTime {
+                step_end,
+                stop_time,
+                standard,
+            } => write!(
+                f,
+                "the step to {step_end} would pass the stopTime {stop_time} of {}",
+                standard.setup_function()
+            ),
+            Refusal::TimeBeforeStart {
+                time,
+                start_time,
+                standard,
+            } => write!(
+                f,
+                "time {time} is before the startTime {start_time} of {}",
+                standard.setup_function()
+            ),
+            Refusal::FmuStateOfOtherInterface {
+                saved_interface,
+                saved_state,
+                interface,
+            } => write!(
+                f,
+                "the FMU state was saved by a {saved_interface:?} instance in state {saved_state:?}; this instance is {interface:?}"
+            ),
+            Refusal::WrongInterface { required } => match required {
+                Interface::CoSimulation => f.write_str(
+                    "a Co-Simulation function, and this is a Model Exchange instance",
+                ),
+                Interface::ModelExchange => f.write_str(
+                    "a Model Exchange function, and this is a Co-Simulation instance",
+                ),
+            },
+        }
+    }
+}
+
+/// Something this FMU does not offer, as its model description declares.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Unsupported {
+    /// A capability the modelDescription.xml declares absent: the
+    /// attribute and its value (`maxOutputDerivativeOrder`, `0`).
+    Declared {
+        attribute: &'static str,
+        value: &'static str,
+    },
+    /// The per-element dependencies of FMI 3.0
+    /// (`providesPerElementDependencies="false"`).
+    PerElementDependencies,
+    /// Directional derivatives of a co-simulation instance.
+    DirectionalDerivativeInCoSimulation,
+    /// Configuration mode, which needs structural parameters.
+    StructuralParameters,
+    /// FMI 3.0's Scheduled Execution interface.
+    ScheduledExecution,
+}
+
+impl fmt::Display for Unsupported {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Unsupported::Declared { attribute, value } => {
+                write!(f, "the modelDescription.xml declares {attribute}=\"{value}\"")
+            }
+            Unsupported::PerElementDependencies => f.write_str(
+                "the modelDescription.xml declares providesPerElementDependencies=\"false\"; the dependencies are in its ModelStructure",
+            ),
+            Unsupported::DirectionalDerivativeInCoSimulation => f.write_str(
+                "for Co-Simulation, the CoSimulation element declares providesDirectionalDerivative=\"false\"",
+            ),
+            Unsupported::StructuralParameters => f.write_str(
+                "this FMU has no structural parameters (causality=\"structuralParameter\")",
+            ),
+            Unsupported::ScheduledExecution => {
+                f.write_str("Scheduled Execution is not offered by this FMU")
+            }
+        }
+    }
+}
+
 /// Why a call returns fmi2Error: the model's report, a wrong argument, a
 /// variable that may not be set now, or a call the calling sequence or
 /// the experiment does not allow.
@@ -309,14 +497,10 @@ pub enum FmiError {
     },
     /// `fmi2SetupExperiment`'s tolerance, refused by the model.
     Tolerance(ModelError),
-    /// The call asks for something this FMU does not offer (the text is
-    /// the capability, as its model description declares it).
-    NotSupported(String),
-    /// A call the instance refuses in its calling sequence or experiment
-    /// (a communication point that is not the FMU's time, a step past the
-    /// stop time, a state of the other interface): the text names the
-    /// arguments and values concerned.
-    Refused(String),
+    /// The call asks for something this FMU does not offer.
+    NotSupported(Unsupported),
+    /// A call the instance refuses in its calling sequence or experiment.
+    Refused(Refusal),
 }
 
 impl fmt::Display for FmiError {
@@ -329,7 +513,7 @@ impl fmt::Display for FmiError {
             }
             FmiError::Tolerance(e) => write!(f, "tolerance: {e}"),
             FmiError::NotSupported(what) => write!(f, "not supported: {what}"),
-            FmiError::Refused(message) => f.write_str(message),
+            FmiError::Refused(refusal) => write!(f, "{refusal}"),
         }
     }
 }
@@ -359,5 +543,77 @@ impl From<ArgumentError> for FmiError {
 impl From<NotSettable> for FmiError {
     fn from(e: NotSettable) -> FmiError {
         FmiError::Model(ModelError::NotSettable(e))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The wording the master's log shows (and masters' scripts match on)
+    /// is phrased from the typed refusals.
+    #[test]
+    fn refusals_and_missing_capabilities_keep_their_wording() {
+        let cases: [(FmiError, &str); 8] = [
+            (
+                FmiError::Refused(Refusal::StopTime {
+                    start_time: 1.0,
+                    stop_time: 0.5,
+                }),
+                "stopTime must be finite and not before startTime 1, got 0.5",
+            ),
+            (
+                FmiError::Refused(Refusal::DerivativeOrder {
+                    name: "omega_ref",
+                    order: 2,
+                    max_order: 1,
+                }),
+                "order 2 for omega_ref: this FMU interpolates inputs linearly and accepts first derivatives (order 1) only",
+            ),
+            (
+                FmiError::Refused(Refusal::DerivativeOrder {
+                    name: "u",
+                    order: 0,
+                    max_order: 3,
+                }),
+                "order 0 for u: this FMU accepts derivatives of order 1 to 3",
+            ),
+            (
+                FmiError::Refused(Refusal::StepPastStopTime {
+                    step_end: 2.5,
+                    stop_time: 2.0,
+                    standard: Standard::Fmi3,
+                }),
+                "the step to 2.5 would pass the stopTime 2 of fmi3EnterInitializationMode",
+            ),
+            (
+                FmiError::Refused(Refusal::FmuStateOfOtherInterface {
+                    saved_interface: Interface::ModelExchange,
+                    saved_state: FmiState::EventMode,
+                    interface: Interface::CoSimulation,
+                }),
+                "the FMU state was saved by a ModelExchange instance in state EventMode; this instance is CoSimulation",
+            ),
+            (
+                FmiError::Refused(Refusal::WrongInterface {
+                    required: Interface::ModelExchange,
+                }),
+                "a Model Exchange function, and this is a Co-Simulation instance",
+            ),
+            (
+                FmiError::NotSupported(Unsupported::Declared {
+                    attribute: "maxOutputDerivativeOrder",
+                    value: "0",
+                }),
+                "not supported: the modelDescription.xml declares maxOutputDerivativeOrder=\"0\"",
+            ),
+            (
+                ArgumentError::NullString(StringArgument::Category { index: 2 }).into(),
+                "categories[2] is NULL",
+            ),
+        ];
+        for (error, message) in cases {
+            assert_eq!(error.to_string(), message);
+        }
     }
 }

@@ -66,23 +66,23 @@ pub unsafe fn with_instance<M: Fmi2Model>(
     }));
     let failure = match outcome {
         Ok(Ok(Completed::Ok)) => return crate::types::fmi2OK,
-        Ok(Ok(Completed::Warning(message))) => {
+        Ok(Ok(Completed::Warning(finding))) => {
             report(
                 instance,
                 fmi2Warning,
                 LogCategory::StatusWarning,
                 function,
-                &message,
+                &finding.to_string(),
             );
             return fmi2Warning;
         }
-        Ok(Err(CallError::Discard(message))) => {
+        Ok(Err(CallError::Discard(reason))) => {
             report(
                 instance,
                 fmi2Discard,
                 LogCategory::StatusDiscard,
                 function,
-                &message,
+                &reason.to_string(),
             );
             return fmi2Discard;
         }

@@ -5,8 +5,8 @@
 
 use std::ffi::CString;
 
-use crate::call_result::{CallError, CallResult, Completed};
-use crate::error::{ArgumentError, FmiError, ModelError};
+use crate::call_result::{CallError, CallResult, Completed, Discarded};
+use crate::error::{ArgumentError, FmiError, ModelError, Refusal, Unsupported};
 use crate::fmu_states::{FmuStates, Handle, SavedInstance};
 use crate::log_category::LogCategory;
 use crate::logger::Logger;
@@ -115,9 +115,10 @@ impl<M: Fmi2Model> Instance<M> {
         }
         if let Some(stop) = stop_time {
             if !(stop.is_finite() && stop >= start_time) {
-                return Err(FmiError::Refused(format!(
-                    "stopTime must be finite and not before startTime {start_time}, got {stop}"
-                ))
+                return Err(FmiError::Refused(Refusal::StopTime {
+                    start_time,
+                    stop_time: stop,
+                })
                 .into());
             }
         }
@@ -235,34 +236,24 @@ impl<M: Fmi2Model> Instance<M> {
         for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
             let v = lookup_typed::<M>(vr, ValueType::Real)?;
             if v.causality != Causality::Input {
-                return Err(FmiError::Refused(format!(
-                    "{} is not an input: only inputs have derivatives to set",
-                    v.name
-                ))
-                .into());
+                return Err(
+                    FmiError::Refused(Refusal::DerivativeOfNonInput { name: v.name }).into(),
+                );
             }
             check_settable(v, self.state, self.standard)?;
             if !(1..=M::MAX_INPUT_DERIVATIVE_ORDER).contains(&order) {
-                return Err(CallError::Error(FmiError::Refused(match M::MAX_INPUT_DERIVATIVE_ORDER {
-                    0 => format!(
-                        "order {order} for {}: this FMU does not interpolate its inputs (canInterpolateInputs=\"false\")",
-                        v.name
-                    ),
-                    1 => format!(
-                        "order {order} for {}: this FMU interpolates inputs linearly and accepts first derivatives (order 1) only",
-                        v.name
-                    ),
-                    max => format!(
-                        "order {order} for {}: this FMU accepts derivatives of order 1 to {max}",
-                        v.name
-                    ),
-                })));
+                return Err(FmiError::Refused(Refusal::DerivativeOrder {
+                    name: v.name,
+                    order,
+                    max_order: M::MAX_INPUT_DERIVATIVE_ORDER,
+                })
+                .into());
             }
             if !value.is_finite() {
-                return Err(FmiError::Refused(format!(
-                    "the derivative of {} must be a finite number, got {value}",
-                    v.name
-                ))
+                return Err(FmiError::Refused(Refusal::DerivativeNotFinite {
+                    name: v.name,
+                    value,
+                })
                 .into());
             }
             derivatives.push((vr, order, value));
@@ -279,18 +270,20 @@ impl<M: Fmi2Model> Instance<M> {
         if !current_communication_point.is_finite()
             || (current_communication_point - time).abs() > communication_point_tolerance(time)
         {
-            return Err(FmiError::Refused(format!(
-                "currentCommunicationPoint {current_communication_point} is not the time of the FMU, {time}"
-            )).into());
+            return Err(FmiError::Refused(Refusal::CommunicationPoint {
+                current_communication_point,
+                time,
+            })
+            .into());
         }
         if let Some(stop) = self.stop_time {
             // Section 2.1.6: computing past a defined stopTime is an error.
             if time + step_size > stop + communication_point_tolerance(stop) {
-                return Err(FmiError::Refused(format!(
-                    "the step to {} would pass the stopTime {stop} of {}",
-                    time + step_size,
-                    self.standard.setup_function()
-                ))
+                return Err(FmiError::Refused(Refusal::StepPastStopTime {
+                    step_end: time + step_size,
+                    stop_time: stop,
+                    standard: self.standard,
+                })
                 .into());
             }
         }
@@ -340,13 +333,12 @@ impl<M: Fmi2Model> Instance<M> {
             s if s.is_model_exchange() => Some(Interface::ModelExchange),
             _ => None,
         };
-        if saved_interface.is_some_and(|i| i != self.interface) {
-            return Err(FmiError::Refused(format!(
-                "the FMU state was saved by a {:?} instance in state {:?}; this instance is {:?}",
-                saved_interface.unwrap(),
-                saved.fmi_state,
-                self.interface
-            ))
+        if let Some(saved_interface) = saved_interface.filter(|&i| i != self.interface) {
+            return Err(FmiError::Refused(Refusal::FmuStateOfOtherInterface {
+                saved_interface,
+                saved_state: saved.fmi_state,
+                interface: self.interface,
+            })
             .into());
         }
         self.restore(saved);
@@ -384,9 +376,9 @@ impl<M: Fmi2Model> Instance<M> {
     pub fn require_co_simulation(&self) -> Result<(), FmiError> {
         match self.interface {
             Interface::CoSimulation => Ok(()),
-            Interface::ModelExchange => Err(FmiError::Refused(
-                "a Co-Simulation function, and this is a Model Exchange instance".to_string(),
-            )),
+            Interface::ModelExchange => Err(FmiError::Refused(Refusal::WrongInterface {
+                required: Interface::CoSimulation,
+            })),
         }
     }
 
@@ -394,9 +386,9 @@ impl<M: Fmi2Model> Instance<M> {
     pub fn require_model_exchange(&self) -> Result<(), FmiError> {
         match self.interface {
             Interface::ModelExchange => Ok(()),
-            Interface::CoSimulation => Err(FmiError::Refused(
-                "a Model Exchange function, and this is a Co-Simulation instance".to_string(),
-            )),
+            Interface::CoSimulation => Err(FmiError::Refused(Refusal::WrongInterface {
+                required: Interface::ModelExchange,
+            })),
         }
     }
 
@@ -422,11 +414,11 @@ impl<M: Fmi2Model> Instance<M> {
             .into());
         }
         if time < self.start_time {
-            return Err(FmiError::Refused(format!(
-                "time {time} is before the startTime {} of {}",
-                self.start_time,
-                self.standard.setup_function()
-            ))
+            return Err(FmiError::Refused(Refusal::TimeBeforeStart {
+                time,
+                start_time: self.start_time,
+                standard: self.standard,
+            })
             .into());
         }
         self.model.set_time(time)?;
@@ -496,11 +488,9 @@ impl<M: Fmi2Model> Instance<M> {
         result: &mut [f64],
     ) -> CallResult {
         if self.interface == Interface::CoSimulation {
-            return Err(FmiError::NotSupported(
-                "for Co-Simulation, the CoSimulation element declares providesDirectionalDerivative=\"false\""
-                    .to_string(),
-            )
-            .into());
+            return Err(
+                FmiError::NotSupported(Unsupported::DirectionalDerivativeInCoSimulation).into(),
+            );
         }
         self.bring_outputs_up_to_date()?;
         self.model
@@ -520,8 +510,8 @@ impl<M: Fmi2Model> Instance<M> {
 
     /// A status query with no answer here (FMI 2.0 section 4.2.3: such
     /// calls return fmi2Discard).
-    pub fn discard(&self, message: String) -> CallResult {
-        Err(CallError::Discard(message))
+    pub fn discard(&self, reason: Discarded) -> CallResult {
+        Err(CallError::Discard(reason))
     }
 }
 

@@ -11,6 +11,7 @@
 //! call, switched on by `MODEL_EXCHANGE`: a co-simulation-only model
 //! implements nothing more.
 
+use crate::call_result::Finding;
 use crate::error::ModelError;
 use crate::snapshot::{Reader, SnapshotError, Writer};
 use crate::variables::{ValueReference, ValueType, Variable};
@@ -93,8 +94,8 @@ pub trait Fmi2Model: Clone + Sized + 'static {
     /// know although the step succeeded (the model left the range where it
     /// describes the system, say): `fmi2DoStep` then returns fmi2Warning
     /// and logs it in category `logStatusWarning`. Each finding is returned
-    /// once.
-    fn take_warning(&mut self) -> Option<String> {
+    /// once, as the model's own type (its `Display` is the message).
+    fn take_warning(&mut self) -> Option<Finding> {
         None
     }
 

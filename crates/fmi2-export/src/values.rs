@@ -7,7 +7,7 @@ use std::ffi::CString;
 use std::os::raw::c_char;
 
 use crate::c_args::optional_string;
-use crate::error::{ArgumentError, ModelError};
+use crate::error::{ArgumentError, ModelError, StringArgument};
 use crate::model::Fmi2Model;
 use crate::types::{fmi2Boolean, fmi2False, fmi2Integer, fmi2Real, fmi2String, fmi2True};
 use crate::variables::{ValueType, Variable};
@@ -135,9 +135,7 @@ pub fn string_to_c(
 /// `value` is NULL or points to a NUL-terminated string.
 pub unsafe fn string_from_c(value: *const c_char) -> Result<String, ArgumentError> {
     // SAFETY: NULL or NUL-terminated, by the caller's guarantee.
-    unsafe { optional_string(value) }.ok_or_else(|| ArgumentError::NullString {
-        argument: "a string value".to_string(),
-    })
+    unsafe { optional_string(value) }.ok_or(ArgumentError::NullString(StringArgument::Value))
 }
 
 pub struct Real;

@@ -2,7 +2,7 @@
 //! 4.2.2 and 4.2.3).
 
 use crate::c_args::{input_slice, output_slice};
-use crate::call_result::{CallResult, Completed};
+use crate::call_result::{CallResult, Completed, Discarded};
 use crate::guard::with_instance;
 use crate::model::Fmi2Model;
 use crate::state_machine as allowed;
@@ -126,7 +126,10 @@ pub unsafe fn fmi2GetStatus<M: Fmi2Model>(
                 instance.require_co_simulation()?;
                 match s {
                     fmi2DoStepStatus => answer(value, fmi2OK),
-                    _ => instance.discard(format!("status kind {s} has no fmi2Status value")),
+                    _ => instance.discard(Discarded::NoValueOfType {
+                        kind: s,
+                        value_type: "fmi2Status",
+                    }),
                 }
             },
         )
@@ -153,7 +156,10 @@ pub unsafe fn fmi2GetRealStatus<M: Fmi2Model>(
                 instance.require_co_simulation()?;
                 match s {
                     fmi2LastSuccessfulTime => answer(value, instance.time()),
-                    _ => instance.discard(format!("status kind {s} has no Real value")),
+                    _ => instance.discard(Discarded::NoValueOfType {
+                        kind: s,
+                        value_type: "Real",
+                    }),
                 }
             },
         )
@@ -178,7 +184,10 @@ pub unsafe fn fmi2GetIntegerStatus<M: Fmi2Model>(
             || format!("s = {s}"),
             |instance| {
                 instance.require_co_simulation()?;
-                instance.discard(format!("status kind {s} has no Integer value"))
+                instance.discard(Discarded::NoValueOfType {
+                    kind: s,
+                    value_type: "Integer",
+                })
             },
         )
     }
@@ -205,7 +214,10 @@ pub unsafe fn fmi2GetBooleanStatus<M: Fmi2Model>(
                 instance.require_co_simulation()?;
                 match s {
                     fmi2Terminated => answer(value, fmi2False),
-                    _ => instance.discard(format!("status kind {s} has no Boolean value")),
+                    _ => instance.discard(Discarded::NoValueOfType {
+                        kind: s,
+                        value_type: "Boolean",
+                    }),
                 }
             },
         )
@@ -231,7 +243,7 @@ pub unsafe fn fmi2GetStringStatus<M: Fmi2Model>(
             || format!("s = {s}"),
             |instance| {
                 instance.require_co_simulation()?;
-                instance.discard(format!("status kind {s}: no asynchronous step is pending"))
+                instance.discard(Discarded::NoPendingStep { kind: s })
             },
         )
     }

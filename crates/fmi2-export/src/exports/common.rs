@@ -8,7 +8,7 @@ use std::ptr::null_mut;
 
 use crate::c_args::{input_slice, optional_string};
 use crate::call_result::Completed;
-use crate::error::ArgumentError;
+use crate::error::{ArgumentError, StringArgument};
 use crate::guard::{panic_message, with_instance};
 use crate::instance::{Instance, Interface};
 use crate::log_category::LogCategory;
@@ -171,9 +171,9 @@ pub unsafe fn fmi2SetDebugLogging<M: Fmi2Model>(
                 let pointers = input_slice(categories, nCategories, "categories")?;
                 let mut names = Vec::with_capacity(pointers.len());
                 for (i, &p) in pointers.iter().enumerate() {
-                    names.push(optional_string(p).ok_or_else(|| ArgumentError::NullString {
-                        argument: format!("categories[{i}]"),
-                    })?);
+                    names.push(optional_string(p).ok_or(ArgumentError::NullString(
+                        StringArgument::Category { index: i },
+                    ))?);
                 }
                 instance
                     .logger

@@ -4,7 +4,7 @@
 //! library (fmpy and the `fmi` crate do); each one checks the state like any
 //! other and returns fmi2Error with the reason.
 
-use crate::error::FmiError;
+use crate::error::{FmiError, Unsupported};
 use crate::guard::with_instance;
 use crate::model::Fmi2Model;
 use crate::state_machine::{self as allowed, Allowed};
@@ -18,15 +18,13 @@ unsafe fn not_offered<M: Fmi2Model>(
     c: fmi2Component,
     function: &'static str,
     allowed: Allowed,
-    capability: &str,
+    attribute: &'static str,
+    value: &'static str,
 ) -> fmi2Status {
     // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
     unsafe {
         with_instance::<M>(c, function, allowed, String::new, |_| {
-            Err(
-                FmiError::NotSupported(format!("the modelDescription.xml declares {capability}"))
-                    .into(),
-            )
+            Err(FmiError::NotSupported(Unsupported::Declared { attribute, value }).into())
         })
     }
 }
@@ -48,7 +46,8 @@ pub unsafe fn fmi2GetRealOutputDerivatives<M: Fmi2Model>(
             c,
             "fmi2GetRealOutputDerivatives",
             allowed::GET_OUTPUT_DERIVATIVES,
-            "maxOutputDerivativeOrder=\"0\"",
+            "maxOutputDerivativeOrder",
+            "0",
         )
     }
 }

@@ -362,7 +362,7 @@ macro_rules! export_fmi3 {
             unsafe {
                 $crate::fmi3::exports::not_offered::<$model>(
                     instance, "fmi3GetNumberOfVariableDependencies", $crate::state_machine::ANY_STATE,
-                    "the modelDescription.xml declares providesPerElementDependencies=\"false\"; the dependencies are in its ModelStructure",
+                    $crate::error::Unsupported::PerElementDependencies,
                 )
             }
         }
@@ -386,7 +386,7 @@ macro_rules! export_fmi3 {
             unsafe {
                 $crate::fmi3::exports::not_offered::<$model>(
                     instance, "fmi3GetVariableDependencies", $crate::state_machine::ANY_STATE,
-                    "the modelDescription.xml declares providesPerElementDependencies=\"false\"; the dependencies are in its ModelStructure",
+                    $crate::error::Unsupported::PerElementDependencies,
                 )
             }
         }
@@ -530,7 +530,7 @@ macro_rules! export_fmi3 {
             unsafe {
                 $crate::fmi3::exports::not_offered::<$model>(
                     instance, "fmi3GetAdjointDerivative", $crate::fmi3::allowed::GET_DIRECTIONAL_DERIVATIVE,
-                    "the modelDescription.xml declares providesAdjointDerivatives=\"false\"",
+                    $crate::error::Unsupported::Declared { attribute: "providesAdjointDerivatives", value: "false" },
                 )
             }
         }
@@ -667,7 +667,7 @@ macro_rules! export_fmi3 {
             unsafe {
                 $crate::fmi3::exports::not_offered::<$model>(
                     instance, "fmi3GetOutputDerivatives", $crate::fmi3::allowed::GET_OUTPUT_DERIVATIVES,
-                    "the modelDescription.xml declares maxOutputDerivativeOrder=\"0\"",
+                    $crate::error::Unsupported::Declared { attribute: "maxOutputDerivativeOrder", value: "0" },
                 )
             }
         }
@@ -718,7 +718,7 @@ macro_rules! export_fmi3 {
             unsafe {
                 $crate::fmi3::exports::not_offered::<$model>(
                     instance, "fmi3ActivateModelPartition", $crate::state_machine::ANY_STATE,
-                    "Scheduled Execution is not offered by this FMU",
+                    $crate::error::Unsupported::ScheduledExecution,
                 )
             }
         }

@@ -21,7 +21,7 @@ use super::types::*;
 use super::values::Float64;
 use crate::c_args::{input_slice, optional_string, output_slice};
 use crate::call_result::{CallResult, Completed};
-use crate::error::{ArgumentError, FmiError, NotSettable};
+use crate::error::{ArgumentError, FmiError, NotSettable, StringArgument, Unsupported};
 use crate::fmu_states::Handle;
 use crate::guard::{panic_message, with_instance};
 use crate::instance::{Instance, Interface};
@@ -164,9 +164,9 @@ pub unsafe fn fmi3SetDebugLogging<M: Fmi2Model>(
                 let pointers = input_slice(categories, nCategories, "categories")?;
                 let mut names = Vec::with_capacity(pointers.len());
                 for (k, &p) in pointers.iter().enumerate() {
-                    names.push(optional_string(p).ok_or_else(|| ArgumentError::NullString {
-                        argument: format!("categories[{k}]"),
-                    })?);
+                    names.push(optional_string(p).ok_or(ArgumentError::NullString(
+                        StringArgument::Category { index: k },
+                    ))?);
                 }
                 i.logger.set_debug_logging(loggingOn, &names)?;
                 Ok(Completed::Ok)
@@ -445,7 +445,7 @@ instance_call!(
 instance_call!(
     /// `fmi3EnterConfigurationMode`: the FMU has no structural parameter.
     fmi3EnterConfigurationMode, allowed::ENTER_CONFIGURATION_MODE,
-    |_i| Err(FmiError::NotSupported("this FMU has no structural parameters (causality=\"structuralParameter\")".to_string()).into())
+    |_i| Err(FmiError::NotSupported(Unsupported::StructuralParameters).into())
 );
 instance_call!(
     /// `fmi3ExitConfigurationMode`: configuration mode is never entered.
@@ -456,7 +456,7 @@ instance_call!(
     /// (`providesEvaluateDiscreteStates="false"`; the model has no
     /// discrete states).
     fmi3EvaluateDiscreteStates, allowed::ANY_STATE,
-    |_i| Err(FmiError::NotSupported("the modelDescription.xml declares providesEvaluateDiscreteStates=\"false\"".to_string()).into())
+    |_i| Err(FmiError::NotSupported(Unsupported::Declared { attribute: "providesEvaluateDiscreteStates", value: "false" }).into())
 );
 
 // ---------------------------------------------------------------------
@@ -679,12 +679,12 @@ pub unsafe fn not_offered<M: Fmi2Model>(
     instance: fmi3Instance,
     function: &'static str,
     allowed: Allowed,
-    capability: &'static str,
+    capability: Unsupported,
 ) -> fmi3Status {
     // SAFETY: the caller's guarantee.
     unsafe {
         call::<M>(instance, function, allowed, String::new, |_| {
-            Err(FmiError::NotSupported(capability.to_string()).into())
+            Err(FmiError::NotSupported(capability).into())
         })
     }
 }
