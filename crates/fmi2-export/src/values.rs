@@ -25,59 +25,86 @@ pub trait ModelValue: Sized {
     ) -> Result<(), ModelError>;
 }
 
-impl ModelValue for f64 {
-    const TYPE: ValueType = ValueType::Real;
-    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<f64, ModelError> {
-        model.get_real(v)
+/// Implements [`ModelValue`] for `$value` through the model's getter and
+/// setter of the table type `$type` (`|$v| …` passes the value to the
+/// setter).
+macro_rules! model_value {
+    ($($value:ty: $type:ident, $get:ident, |$v:ident| $set:ident($pass:expr);)*) => {
+        $(
+            impl ModelValue for $value {
+                const TYPE: ValueType = ValueType::$type;
+                fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<$value, ModelError> {
+                    model.$get(v)
+                }
+                fn write<M: Fmi2Model>(
+                    model: &mut M,
+                    v: &'static Variable,
+                    $v: $value,
+                ) -> Result<(), ModelError> {
+                    model.$set(v, $pass)
+                }
+            }
+        )*
+    };
+}
+
+model_value! {
+    f64: Real, get_real, |value| set_real(value);
+    i32: Integer, get_integer, |value| set_integer(value);
+    bool: Boolean, get_boolean, |value| set_boolean(value);
+    String: String, get_string, |value| set_string(&value);
+}
+
+/// A model value as the C type `C` of a version's API: the conversions
+/// both ways, written once for FMI 2.0 and 3.0 (whose C types are the same
+/// but for 2.0's integer Boolean).
+pub trait CValue<C>: Sized {
+    /// The C value; strings are kept alive in `strings` (the instance's
+    /// buffer) and handed out as pointers into it.
+    fn to_c(self, strings: &mut Vec<CString>) -> Result<C, ArgumentError>;
+
+    /// The model value of the C value the master passed.
+    ///
+    /// # Safety
+    /// For strings, `value` is NULL or points to a NUL-terminated string.
+    unsafe fn from_c(value: C) -> Result<Self, ArgumentError>;
+}
+
+/// The C value is the model's: `f64`, `i32` and FMI 3.0's `bool`.
+macro_rules! same_in_c {
+    ($($t:ty),*) => {
+        $(
+            impl CValue<$t> for $t {
+                fn to_c(self, _: &mut Vec<CString>) -> Result<$t, ArgumentError> {
+                    Ok(self)
+                }
+                unsafe fn from_c(value: $t) -> Result<$t, ArgumentError> {
+                    Ok(value)
+                }
+            }
+        )*
+    };
+}
+
+same_in_c!(f64, i32, bool);
+
+/// FMI 2.0's Boolean is an integer: any non-zero value is true, as in C.
+impl CValue<fmi2Boolean> for bool {
+    fn to_c(self, _: &mut Vec<CString>) -> Result<fmi2Boolean, ArgumentError> {
+        Ok(if self { fmi2True } else { fmi2False })
     }
-    fn write<M: Fmi2Model>(
-        model: &mut M,
-        v: &'static Variable,
-        value: f64,
-    ) -> Result<(), ModelError> {
-        model.set_real(v, value)
+    unsafe fn from_c(value: fmi2Boolean) -> Result<bool, ArgumentError> {
+        Ok(value != fmi2False)
     }
 }
 
-impl ModelValue for i32 {
-    const TYPE: ValueType = ValueType::Integer;
-    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<i32, ModelError> {
-        model.get_integer(v)
+impl CValue<*const c_char> for String {
+    fn to_c(self, strings: &mut Vec<CString>) -> Result<*const c_char, ArgumentError> {
+        string_to_c(self, strings)
     }
-    fn write<M: Fmi2Model>(
-        model: &mut M,
-        v: &'static Variable,
-        value: i32,
-    ) -> Result<(), ModelError> {
-        model.set_integer(v, value)
-    }
-}
-
-impl ModelValue for bool {
-    const TYPE: ValueType = ValueType::Boolean;
-    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<bool, ModelError> {
-        model.get_boolean(v)
-    }
-    fn write<M: Fmi2Model>(
-        model: &mut M,
-        v: &'static Variable,
-        value: bool,
-    ) -> Result<(), ModelError> {
-        model.set_boolean(v, value)
-    }
-}
-
-impl ModelValue for String {
-    const TYPE: ValueType = ValueType::String;
-    fn read<M: Fmi2Model>(model: &M, v: &'static Variable) -> Result<String, ModelError> {
-        model.get_string(v)
-    }
-    fn write<M: Fmi2Model>(
-        model: &mut M,
-        v: &'static Variable,
-        value: String,
-    ) -> Result<(), ModelError> {
-        model.set_string(v, &value)
+    unsafe fn from_c(value: *const c_char) -> Result<String, ArgumentError> {
+        // SAFETY: the caller's guarantee is the callee's.
+        unsafe { string_from_c(value) }
     }
 }
 
@@ -87,7 +114,7 @@ pub trait ValueKind {
     /// The element type of the C arrays.
     type C: Copy;
     /// The type the model reads and writes.
-    type Value: ModelValue;
+    type Value: ModelValue + CValue<Self::C>;
     const TYPE: ValueType = <Self::Value as ModelValue>::TYPE;
     /// The names of the getter and setter, for the log.
     const GET: &'static str;
@@ -104,16 +131,39 @@ pub trait ValueKind {
         Self::Value::write(model, v, value)
     }
 
-    /// The C value of a model value; strings are kept alive in `strings`
-    /// (the instance's buffer) and handed out as pointers into it.
-    fn to_c(value: Self::Value, strings: &mut Vec<CString>) -> Result<Self::C, ArgumentError>;
+    /// The C value of a model value (see [`CValue::to_c`]).
+    fn to_c(value: Self::Value, strings: &mut Vec<CString>) -> Result<Self::C, ArgumentError> {
+        value.to_c(strings)
+    }
 
     /// The model value of the C value the master passed.
     ///
     /// # Safety
     /// For strings, `value` is NULL or points to a NUL-terminated string.
-    unsafe fn from_c(value: Self::C) -> Result<Self::Value, ArgumentError>;
+    unsafe fn from_c(value: Self::C) -> Result<Self::Value, ArgumentError> {
+        // SAFETY: the caller's guarantee is the callee's.
+        unsafe { Self::Value::from_c(value) }
+    }
 }
+
+/// Defines the value kinds of a version's API: each one's C type, model
+/// type and the names of its getter and setter.
+macro_rules! value_kinds {
+    ($($kind:ident: $c:ty, $value:ty, $get:literal, $set:literal;)*) => {
+        $(
+            #[doc = concat!("The values of `", $get, "` and `", $set, "`.")]
+            pub struct $kind;
+
+            impl $crate::values::ValueKind for $kind {
+                type C = $c;
+                type Value = $value;
+                const GET: &'static str = $get;
+                const SET: &'static str = $set;
+            }
+        )*
+    };
+}
+pub(crate) use value_kinds;
 
 /// A string handed to the master (both versions' strings are C strings):
 /// kept alive in `strings`, the instance's buffer, until the next call.
@@ -138,65 +188,9 @@ pub unsafe fn string_from_c(value: *const c_char) -> Result<String, ArgumentErro
     unsafe { optional_string(value) }.ok_or(ArgumentError::NullString(StringArgument::Value))
 }
 
-pub struct Real;
-pub struct Integer;
-pub struct Boolean;
-pub struct Str;
-
-impl ValueKind for Real {
-    type C = fmi2Real;
-    type Value = f64;
-    const GET: &'static str = "fmi2GetReal";
-    const SET: &'static str = "fmi2SetReal";
-
-    fn to_c(value: f64, _: &mut Vec<CString>) -> Result<fmi2Real, ArgumentError> {
-        Ok(value)
-    }
-    unsafe fn from_c(value: fmi2Real) -> Result<f64, ArgumentError> {
-        Ok(value)
-    }
-}
-
-impl ValueKind for Integer {
-    type C = fmi2Integer;
-    type Value = i32;
-    const GET: &'static str = "fmi2GetInteger";
-    const SET: &'static str = "fmi2SetInteger";
-
-    fn to_c(value: i32, _: &mut Vec<CString>) -> Result<fmi2Integer, ArgumentError> {
-        Ok(value)
-    }
-    unsafe fn from_c(value: fmi2Integer) -> Result<i32, ArgumentError> {
-        Ok(value)
-    }
-}
-
-impl ValueKind for Boolean {
-    type C = fmi2Boolean;
-    type Value = bool;
-    const GET: &'static str = "fmi2GetBoolean";
-    const SET: &'static str = "fmi2SetBoolean";
-
-    fn to_c(value: bool, _: &mut Vec<CString>) -> Result<fmi2Boolean, ArgumentError> {
-        Ok(if value { fmi2True } else { fmi2False })
-    }
-    /// Any non-zero value is true, as in C.
-    unsafe fn from_c(value: fmi2Boolean) -> Result<bool, ArgumentError> {
-        Ok(value != fmi2False)
-    }
-}
-
-impl ValueKind for Str {
-    type C = fmi2String;
-    type Value = String;
-    const GET: &'static str = "fmi2GetString";
-    const SET: &'static str = "fmi2SetString";
-
-    fn to_c(value: String, strings: &mut Vec<CString>) -> Result<fmi2String, ArgumentError> {
-        string_to_c(value, strings)
-    }
-    unsafe fn from_c(value: fmi2String) -> Result<String, ArgumentError> {
-        // SAFETY: the caller's guarantee is the callee's.
-        unsafe { string_from_c(value) }
-    }
+value_kinds! {
+    Real: fmi2Real, f64, "fmi2GetReal", "fmi2SetReal";
+    Integer: fmi2Integer, i32, "fmi2GetInteger", "fmi2SetInteger";
+    Boolean: fmi2Boolean, bool, "fmi2GetBoolean", "fmi2SetBoolean";
+    Str: fmi2String, String, "fmi2GetString", "fmi2SetString";
 }

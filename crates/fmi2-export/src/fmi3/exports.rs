@@ -18,9 +18,9 @@ use std::ptr::null_mut;
 
 use super::allowed;
 use super::types::*;
-use super::values::Float64;
+use super::values::{Boolean, Float64, Int32, Str};
 use crate::c_args::{input_slice, optional_string, output_slice};
-use crate::call_result::{CallResult, Completed};
+use crate::call_result::{CallError, CallResult, Completed};
 use crate::error::{ArgumentError, FmiError, NotSettable, StringArgument, Unsupported};
 use crate::fmu_states::Handle;
 use crate::guard::{panic_message, with_instance};
@@ -462,173 +462,158 @@ instance_call!(
 // ---------------------------------------------------------------------
 // Getting and setting values (section 2.3.5)
 
-/// Reads the `nValues` Float64 values of `vrs` into `values`: the table's
-/// Real variables, `time` and the `eventIndicators` array.
-fn get_float64<M: Fmi2Model>(
-    i: &mut Instance<M>,
-    vrs: &[ValueReference],
-    values: &mut [f64],
-) -> CallResult {
-    check_value_count::<M>(vrs, values.len())?;
-    let indicators = event_indicators_vr::<M>();
-    let mut at = 0;
-    for &vr in vrs {
-        if vr == FMI3_TIME_VALUE_REFERENCE {
-            values[at] = i.time();
-            at += 1;
-        } else if vr == indicators && M::EVENT_INDICATORS > 0 {
-            let n = M::EVENT_INDICATORS;
-            i.get_event_indicators(&mut values[at..at + n])?;
-            at += n;
-        } else {
-            check_type::<M>(vr, ValueType::Real)?;
-            i.get_values::<Float64>(&[vr], &mut values[at..at + 1])?;
-            at += 1;
+/// How `fmi3Get…` and `fmi3Set…` of a value type of the table read and
+/// write its value references once their count of values is checked: the
+/// table's scalar variables of the type by default; Float64 adds `time`
+/// and the `eventIndicators` array.
+pub trait TableValues: ValueKind + Sized {
+    /// Reads the values of `vrs` into `values`, which holds as many as
+    /// they have.
+    fn get<M: Fmi2Model>(
+        i: &mut Instance<M>,
+        vrs: &[ValueReference],
+        values: &mut [Self::C],
+    ) -> CallResult {
+        for &vr in vrs {
+            check_type::<M>(vr, Self::TYPE)?;
         }
+        i.get_values::<Self>(vrs, values)
     }
-    Ok(Completed::Ok)
+
+    /// Refuses a value reference the setter of this type cannot set.
+    fn check_settable<M: Fmi2Model>(vr: ValueReference) -> Result<(), CallError> {
+        Ok(check_type::<M>(vr, Self::TYPE)?)
+    }
 }
 
-/// `fmi3GetFloat64`.
+impl TableValues for Int32 {}
+impl TableValues for Boolean {}
+impl TableValues for Str {}
+
+impl TableValues for Float64 {
+    fn get<M: Fmi2Model>(
+        i: &mut Instance<M>,
+        vrs: &[ValueReference],
+        values: &mut [f64],
+    ) -> CallResult {
+        let indicators = event_indicators_vr::<M>();
+        let mut at = 0;
+        for &vr in vrs {
+            if vr == FMI3_TIME_VALUE_REFERENCE {
+                values[at] = i.time();
+                at += 1;
+            } else if vr == indicators && M::EVENT_INDICATORS > 0 {
+                let n = M::EVENT_INDICATORS;
+                i.get_event_indicators(&mut values[at..at + n])?;
+                at += n;
+            } else {
+                check_type::<M>(vr, ValueType::Real)?;
+                i.get_values::<Float64>(&[vr], &mut values[at..at + 1])?;
+                at += 1;
+            }
+        }
+        Ok(Completed::Ok)
+    }
+
+    /// `time` and `eventIndicators` are not settable (the time of Model
+    /// Exchange is set with `fmi3SetTime`).
+    fn check_settable<M: Fmi2Model>(vr: ValueReference) -> Result<(), CallError> {
+        if vr == FMI3_TIME_VALUE_REFERENCE {
+            return Err(NotSettable::IndependentVariable {
+                value_reference: vr,
+            }
+            .into());
+        }
+        if vr == event_indicators_vr::<M>() && M::EVENT_INDICATORS > 0 {
+            return Err(NotSettable::Calculated {
+                name: "eventIndicators",
+                value_reference: vr,
+            }
+            .into());
+        }
+        Ok(check_type::<M>(vr, ValueType::Real)?)
+    }
+}
+
+/// Runs a getter or setter of the `nValues` values of `valueReferences`:
+/// the references read and the count of values checked, then `body`.
 ///
 /// # Safety
 /// `instance` is NULL or a live instance; `valueReferences` holds
-/// `nValueReferences` elements, `values` `nValues`.
-pub unsafe fn fmi3GetFloat64<M: Fmi2Model>(
+/// `nValueReferences` elements.
+unsafe fn values_call<M: Fmi2Model>(
     instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    values: *mut fmi3Float64,
+    (function, allowed): (&'static str, Allowed),
+    (valueReferences, nValueReferences): (*const fmi3ValueReference, usize),
     nValues: usize,
+    body: impl FnOnce(&mut Instance<M>, &[ValueReference]) -> CallResult,
 ) -> fmi3Status {
     // SAFETY: the caller's guarantees.
     unsafe {
         call::<M>(
             instance,
-            "fmi3GetFloat64",
-            allowed::GET_VALUES,
-            || describe(valueReferences, nValueReferences),
-            |i| {
-                let vrs = input_slice(valueReferences, nValueReferences, "valueReferences")?;
-                let out = output_slice(values, nValues, "values")?;
-                get_float64(i, vrs, out)
-            },
-        )
-    }
-}
-
-/// `fmi3SetFloat64`: `time` and `eventIndicators` are not settable (the
-/// time of Model Exchange is set with `fmi3SetTime`).
-///
-/// # Safety
-/// `instance` is NULL or a live instance; `valueReferences` holds
-/// `nValueReferences` elements, `values` `nValues`.
-pub unsafe fn fmi3SetFloat64<M: Fmi2Model>(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    values: *const fmi3Float64,
-    nValues: usize,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantees.
-    unsafe {
-        call::<M>(
-            instance,
-            "fmi3SetFloat64",
-            allowed::SET_VALUES,
+            function,
+            allowed,
             || describe(valueReferences, nValueReferences),
             |i| {
                 let vrs = input_slice(valueReferences, nValueReferences, "valueReferences")?;
                 check_value_count::<M>(vrs, nValues)?;
-                let values = input_slice(values, nValues, "values")?;
-                for &vr in vrs {
-                    if vr == FMI3_TIME_VALUE_REFERENCE {
-                        return Err(NotSettable::IndependentVariable {
-                            value_reference: vr,
-                        }
-                        .into());
-                    }
-                    if vr == event_indicators_vr::<M>() && M::EVENT_INDICATORS > 0 {
-                        return Err(NotSettable::Calculated {
-                            name: "eventIndicators",
-                            value_reference: vr,
-                        }
-                        .into());
-                    }
-                    check_type::<M>(vr, ValueType::Real)?;
-                }
-                i.set_values::<Float64>(vrs, values.iter().map(|&v| Ok(v)))
+                body(i, vrs)
             },
         )
     }
 }
 
-/// `fmi3GetInt32`, `fmi3GetBoolean`, `fmi3GetString`: scalar variables
-/// of the table, one value each.
+/// `fmi3GetFloat64`, `fmi3GetInt32`, `fmi3GetBoolean`, `fmi3GetString`.
 ///
 /// # Safety
 /// `instance` is NULL or a live instance; `valueReferences` holds
 /// `nValueReferences` elements, `values` `nValues`.
-pub unsafe fn get_scalars<M: Fmi2Model, K: ValueKind>(
+pub unsafe fn get_values<M: Fmi2Model, K: TableValues>(
     instance: fmi3Instance,
     valueReferences: *const fmi3ValueReference,
     nValueReferences: usize,
     values: *mut K::C,
     nValues: usize,
 ) -> fmi3Status {
+    let function = (K::GET, allowed::GET_VALUES);
+    let vrs = (valueReferences, nValueReferences);
     // SAFETY: the caller's guarantees.
     unsafe {
-        call::<M>(
-            instance,
-            K::GET,
-            allowed::GET_VALUES,
-            || describe(valueReferences, nValueReferences),
-            |i| {
-                let vrs = input_slice(valueReferences, nValueReferences, "valueReferences")?;
-                check_value_count::<M>(vrs, nValues)?;
-                let out = output_slice(values, nValues, "values")?;
-                for &vr in vrs {
-                    check_type::<M>(vr, K::TYPE)?;
-                }
-                i.get_values::<K>(vrs, out)
-            },
-        )
+        values_call::<M>(instance, function, vrs, nValues, |i, vrs| {
+            let out = output_slice(values, nValues, "values")?;
+            K::get(i, vrs, out)
+        })
     }
 }
 
-/// `fmi3SetInt32`, `fmi3SetBoolean`, `fmi3SetString`.
+/// `fmi3SetFloat64`, `fmi3SetInt32`, `fmi3SetBoolean`, `fmi3SetString`.
 ///
 /// # Safety
 /// `instance` is NULL or a live instance; `valueReferences` holds
 /// `nValueReferences` elements, `values` `nValues` (strings NULL or
 /// NUL-terminated).
-pub unsafe fn set_scalars<M: Fmi2Model, K: ValueKind>(
+pub unsafe fn set_values<M: Fmi2Model, K: TableValues>(
     instance: fmi3Instance,
     valueReferences: *const fmi3ValueReference,
     nValueReferences: usize,
     values: *const K::C,
     nValues: usize,
 ) -> fmi3Status {
+    let function = (K::SET, allowed::SET_VALUES);
+    let vrs = (valueReferences, nValueReferences);
     // SAFETY: the caller's guarantees.
     unsafe {
-        call::<M>(
-            instance,
-            K::SET,
-            allowed::SET_VALUES,
-            || describe(valueReferences, nValueReferences),
-            |i| {
-                let vrs = input_slice(valueReferences, nValueReferences, "valueReferences")?;
-                check_value_count::<M>(vrs, nValues)?;
-                let values = input_slice(values, nValues, "values")?;
-                for &vr in vrs {
-                    check_type::<M>(vr, K::TYPE)?;
-                }
-                // SAFETY (of the enclosing block): the elements are what
-                // the caller guarantees.
-                let converted = values.iter().map(|&v| K::from_c(v));
-                i.set_values::<K>(vrs, converted)
-            },
-        )
+        values_call::<M>(instance, function, vrs, nValues, |i, vrs| {
+            let values = input_slice(values, nValues, "values")?;
+            for &vr in vrs {
+                K::check_settable::<M>(vr)?;
+            }
+            // SAFETY (of the enclosing block): the elements are what the
+            // caller guarantees.
+            let converted = values.iter().map(|&v| K::from_c(v));
+            i.set_values::<K>(vrs, converted)
+        })
     }
 }
 
@@ -1080,97 +1065,66 @@ unsafe fn get_vector<M: Fmi2Model>(
     }
 }
 
-/// `fmi3GetContinuousStateDerivatives`.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; `derivatives` NULL or
-/// `nContinuousStates` writable.
-pub unsafe fn fmi3GetContinuousStateDerivatives<M: Fmi2Model>(
-    instance: fmi3Instance,
-    derivatives: *mut fmi3Float64,
-    nContinuousStates: usize,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantees.
-    unsafe {
-        get_vector::<M>(
-            instance,
-            "fmi3GetContinuousStateDerivatives",
-            allowed::GET_DERIVATIVES,
-            ("nContinuousStates", M::CONTINUOUS_STATES),
-            (derivatives, nContinuousStates, "derivatives"),
-            |i, out| i.get_derivatives(out),
-        )
-    }
+/// Defines the getter `$name` of a vector of reals of Model Exchange: its
+/// output argument, its count argument with the model's count, and the
+/// instance method that fills it.
+macro_rules! vector_getter {
+    ($name:ident, $allowed:expr, $values:ident, ($count:ident, $expected:ident), $get:ident) => {
+        #[doc = concat!("`", stringify!($name), "`.")]
+        ///
+        /// # Safety
+        #[doc = concat!(
+                                    "`instance` is NULL or a live instance; `", stringify!($values),
+                                    "` NULL or `", stringify!($count), "` writable."
+                                )]
+        pub unsafe fn $name<M: Fmi2Model>(
+            instance: fmi3Instance,
+            $values: *mut fmi3Float64,
+            $count: usize,
+        ) -> fmi3Status {
+            // SAFETY: the caller's guarantees.
+            unsafe {
+                get_vector::<M>(
+                    instance,
+                    stringify!($name),
+                    $allowed,
+                    (stringify!($count), M::$expected),
+                    ($values, $count, stringify!($values)),
+                    |i, out| i.$get(out),
+                )
+            }
+        }
+    };
 }
 
-/// `fmi3GetEventIndicators`.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; `eventIndicators` NULL or
-/// `nEventIndicators` writable.
-pub unsafe fn fmi3GetEventIndicators<M: Fmi2Model>(
-    instance: fmi3Instance,
-    eventIndicators: *mut fmi3Float64,
-    nEventIndicators: usize,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantees.
-    unsafe {
-        get_vector::<M>(
-            instance,
-            "fmi3GetEventIndicators",
-            allowed::GET_DERIVATIVES,
-            ("nEventIndicators", M::EVENT_INDICATORS),
-            (eventIndicators, nEventIndicators, "eventIndicators"),
-            |i, out| i.get_event_indicators(out),
-        )
-    }
-}
-
-/// `fmi3GetContinuousStates`.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; `continuousStates` NULL or
-/// `nContinuousStates` writable.
-pub unsafe fn fmi3GetContinuousStates<M: Fmi2Model>(
-    instance: fmi3Instance,
-    continuousStates: *mut fmi3Float64,
-    nContinuousStates: usize,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantees.
-    unsafe {
-        get_vector::<M>(
-            instance,
-            "fmi3GetContinuousStates",
-            allowed::GET_DERIVATIVES,
-            ("nContinuousStates", M::CONTINUOUS_STATES),
-            (continuousStates, nContinuousStates, "continuousStates"),
-            |i, out| i.get_continuous_states(out),
-        )
-    }
-}
-
-/// `fmi3GetNominalsOfContinuousStates`.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; `nominals` NULL or
-/// `nContinuousStates` writable.
-pub unsafe fn fmi3GetNominalsOfContinuousStates<M: Fmi2Model>(
-    instance: fmi3Instance,
-    nominals: *mut fmi3Float64,
-    nContinuousStates: usize,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantees.
-    unsafe {
-        get_vector::<M>(
-            instance,
-            "fmi3GetNominalsOfContinuousStates",
-            allowed::GET_NOMINALS,
-            ("nContinuousStates", M::CONTINUOUS_STATES),
-            (nominals, nContinuousStates, "nominals"),
-            |i, out| i.get_nominals(out),
-        )
-    }
-}
+vector_getter!(
+    fmi3GetContinuousStateDerivatives,
+    allowed::GET_DERIVATIVES,
+    derivatives,
+    (nContinuousStates, CONTINUOUS_STATES),
+    get_derivatives
+);
+vector_getter!(
+    fmi3GetEventIndicators,
+    allowed::GET_DERIVATIVES,
+    eventIndicators,
+    (nEventIndicators, EVENT_INDICATORS),
+    get_event_indicators
+);
+vector_getter!(
+    fmi3GetContinuousStates,
+    allowed::GET_DERIVATIVES,
+    continuousStates,
+    (nContinuousStates, CONTINUOUS_STATES),
+    get_continuous_states
+);
+vector_getter!(
+    fmi3GetNominalsOfContinuousStates,
+    allowed::GET_NOMINALS,
+    nominals,
+    (nContinuousStates, CONTINUOUS_STATES),
+    get_nominals
+);
 
 /// `fmi3GetNumberOfEventIndicators`, `fmi3GetNumberOfContinuousStates`.
 ///
@@ -1192,45 +1146,44 @@ unsafe fn get_number<M: Fmi2Model>(
     }
 }
 
-/// `fmi3GetNumberOfEventIndicators`.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; `nEventIndicators` NULL or
-/// writable.
-pub unsafe fn fmi3GetNumberOfEventIndicators<M: Fmi2Model>(
-    instance: fmi3Instance,
-    nEventIndicators: *mut usize,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantees.
-    unsafe {
-        get_number::<M>(
-            instance,
-            "fmi3GetNumberOfEventIndicators",
-            (nEventIndicators, "nEventIndicators"),
-            M::EVENT_INDICATORS,
-        )
-    }
+/// Defines the getter `$name` of one of the model's counts: its output
+/// argument and the count.
+macro_rules! number_getter {
+    ($name:ident, $count:ident, $number:ident) => {
+        #[doc = concat!("`", stringify!($name), "`.")]
+        ///
+        /// # Safety
+        #[doc = concat!(
+                                    "`instance` is NULL or a live instance; `", stringify!($count),
+                                    "` NULL or writable."
+                                )]
+        pub unsafe fn $name<M: Fmi2Model>(
+            instance: fmi3Instance,
+            $count: *mut usize,
+        ) -> fmi3Status {
+            // SAFETY: the caller's guarantees.
+            unsafe {
+                get_number::<M>(
+                    instance,
+                    stringify!($name),
+                    ($count, stringify!($count)),
+                    M::$number,
+                )
+            }
+        }
+    };
 }
 
-/// `fmi3GetNumberOfContinuousStates`.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; `nContinuousStates` NULL or
-/// writable.
-pub unsafe fn fmi3GetNumberOfContinuousStates<M: Fmi2Model>(
-    instance: fmi3Instance,
-    nContinuousStates: *mut usize,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantees.
-    unsafe {
-        get_number::<M>(
-            instance,
-            "fmi3GetNumberOfContinuousStates",
-            (nContinuousStates, "nContinuousStates"),
-            M::CONTINUOUS_STATES,
-        )
-    }
-}
+number_getter!(
+    fmi3GetNumberOfEventIndicators,
+    nEventIndicators,
+    EVENT_INDICATORS
+);
+number_getter!(
+    fmi3GetNumberOfContinuousStates,
+    nContinuousStates,
+    CONTINUOUS_STATES
+);
 
 // ---------------------------------------------------------------------
 // Co-Simulation (section 4.2)
@@ -1339,7 +1292,7 @@ mod tests {
         // SAFETY: a live instance, valid arrays, one thread.
         unsafe {
             assert_eq!(
-                fmi3SetFloat64::<Counter>(c, [RATE].as_ptr(), 1, [2.0].as_ptr(), 1),
+                set_values::<Counter, Float64>(c, [RATE].as_ptr(), 1, [2.0].as_ptr(), 1),
                 fmi3OK
             );
             assert_eq!(
@@ -1348,7 +1301,7 @@ mod tests {
             );
             assert_eq!(fmi3ExitInitializationMode::<Counter>(c), fmi3OK);
             assert_eq!(
-                fmi3SetFloat64::<Counter>(c, [U].as_ptr(), 1, [1.0].as_ptr(), 1),
+                set_values::<Counter, Float64>(c, [U].as_ptr(), 1, [1.0].as_ptr(), 1),
                 fmi3OK
             );
             let (mut event, mut terminate, mut early, mut last) = (true, true, true, f64::NAN);
@@ -1367,13 +1320,13 @@ mod tests {
             let mut values = [f64::NAN; 2];
             let vrs = [FMI3_TIME_VALUE_REFERENCE, Y];
             assert_eq!(
-                fmi3GetFloat64::<Counter>(c, vrs.as_ptr(), 2, values.as_mut_ptr(), 2),
+                get_values::<Counter, Float64>(c, vrs.as_ptr(), 2, values.as_mut_ptr(), 2),
                 fmi3OK
             );
             assert_eq!(values, [0.5, 1.5]);
             let mut n = [0];
             assert_eq!(
-                get_scalars::<Counter, super::super::values::Int32>(
+                get_values::<Counter, super::super::values::Int32>(
                     c,
                     [N].as_ptr(),
                     1,
@@ -1394,7 +1347,7 @@ mod tests {
         unsafe {
             let mut values = [0.0; 3];
             assert_eq!(
-                fmi3GetFloat64::<Counter>(c, [Y].as_ptr(), 1, values.as_mut_ptr(), 1),
+                get_values::<Counter, Float64>(c, [Y].as_ptr(), 1, values.as_mut_ptr(), 1),
                 fmi3Error
             );
             assert!(logged(
@@ -1403,7 +1356,7 @@ mod tests {
             ));
             assert_eq!(fmi3Reset::<Counter>(c), fmi3OK);
             assert_eq!(
-                fmi3SetFloat64::<Counter>(c, [RATE, U].as_ptr(), 2, [1.0; 3].as_ptr(), 3),
+                set_values::<Counter, Float64>(c, [RATE, U].as_ptr(), 2, [1.0; 3].as_ptr(), 3),
                 fmi3Error
             );
             assert!(logged(
@@ -1428,7 +1381,7 @@ mod tests {
             ));
             assert_eq!(fmi3Reset::<Counter>(c), fmi3OK);
             assert_eq!(
-                fmi3SetFloat64::<Counter>(c, [77].as_ptr(), 1, [1.0].as_ptr(), 1),
+                set_values::<Counter, Float64>(c, [77].as_ptr(), 1, [1.0].as_ptr(), 1),
                 fmi3Error
             );
             assert!(logged(2, "unknown value reference 77"));
