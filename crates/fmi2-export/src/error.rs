@@ -460,6 +460,14 @@ pub enum Unsupported {
     ScheduledExecution,
 }
 
+impl Unsupported {
+    /// The capability the modelDescription.xml declares absent with
+    /// `attribute="value"`.
+    pub const fn declared(attribute: &'static str, value: &'static str) -> Unsupported {
+        Unsupported::Declared { attribute, value }
+    }
+}
+
 impl fmt::Display for Unsupported {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {

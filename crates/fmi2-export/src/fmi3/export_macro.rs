@@ -9,7 +9,8 @@
 ///
 /// The functions are listed by what they call, each with its C signature
 /// once: the ones that call the generic function of their own name
-/// (`@forward`), the getters and setters of the table's types through
+/// (`@forward`; `@forward_with` for a group that shares its leading
+/// arguments), the getters and setters of the table's types through
 /// their [`ValueKind`](crate::values::ValueKind) (`@table_types`), those of the types
 /// no variable of the FMU has (`@no_variables`, `@no_variable`), and the
 /// functions of capabilities the FMU does not offer (`@not_offered`).
@@ -24,24 +25,21 @@ macro_rules! export_fmi3 {
             $crate::fmi3::exports::fmi3GetVersion()
         }
 
-        $crate::export_fmi3!(@forward $model:
+        $crate::export_fmi3!(@forward_with $model,
+            [
+                instanceName: $crate::fmi3::types::fmi3String,
+                instantiationToken: $crate::fmi3::types::fmi3String,
+                resourcePath: $crate::fmi3::types::fmi3String,
+                visible: $crate::fmi3::types::fmi3Boolean,
+                loggingOn: $crate::fmi3::types::fmi3Boolean,
+            ] -> $crate::fmi3::types::fmi3Instance;
             /// `fmi3InstantiateModelExchange`.
             fn fmi3InstantiateModelExchange(
-                instanceName: $crate::fmi3::types::fmi3String,
-                instantiationToken: $crate::fmi3::types::fmi3String,
-                resourcePath: $crate::fmi3::types::fmi3String,
-                visible: $crate::fmi3::types::fmi3Boolean,
-                loggingOn: $crate::fmi3::types::fmi3Boolean,
                 instanceEnvironment: $crate::fmi3::types::fmi3InstanceEnvironment,
                 logMessage: $crate::fmi3::types::fmi3LogMessageCallback,
-            ) -> $crate::fmi3::types::fmi3Instance;
+            );
             /// `fmi3InstantiateCoSimulation`.
             fn fmi3InstantiateCoSimulation(
-                instanceName: $crate::fmi3::types::fmi3String,
-                instantiationToken: $crate::fmi3::types::fmi3String,
-                resourcePath: $crate::fmi3::types::fmi3String,
-                visible: $crate::fmi3::types::fmi3Boolean,
-                loggingOn: $crate::fmi3::types::fmi3Boolean,
                 eventModeUsed: $crate::fmi3::types::fmi3Boolean,
                 earlyReturnAllowed: $crate::fmi3::types::fmi3Boolean,
                 requiredIntermediateVariables: *const $crate::fmi3::types::fmi3ValueReference,
@@ -49,25 +47,24 @@ macro_rules! export_fmi3 {
                 instanceEnvironment: $crate::fmi3::types::fmi3InstanceEnvironment,
                 logMessage: $crate::fmi3::types::fmi3LogMessageCallback,
                 intermediateUpdate: $crate::fmi3::types::fmi3IntermediateUpdateCallback,
-            ) -> $crate::fmi3::types::fmi3Instance;
+            );
             /// `fmi3InstantiateScheduledExecution`: not offered, NULL.
             fn fmi3InstantiateScheduledExecution(
-                instanceName: $crate::fmi3::types::fmi3String,
-                instantiationToken: $crate::fmi3::types::fmi3String,
-                resourcePath: $crate::fmi3::types::fmi3String,
-                visible: $crate::fmi3::types::fmi3Boolean,
-                loggingOn: $crate::fmi3::types::fmi3Boolean,
                 instanceEnvironment: $crate::fmi3::types::fmi3InstanceEnvironment,
                 logMessage: $crate::fmi3::types::fmi3LogMessageCallback,
                 clockUpdate: $crate::fmi3::types::fmi3ClockUpdateCallback,
                 lockPreemption: $crate::fmi3::types::fmi3LockPreemptionCallback,
                 unlockPreemption: $crate::fmi3::types::fmi3UnlockPreemptionCallback,
-            ) -> $crate::fmi3::types::fmi3Instance;
+            );
+        );
+
+        $crate::export_fmi3!(@forward $model:
             /// `fmi3FreeInstance`.
             fn fmi3FreeInstance(instance: $crate::fmi3::types::fmi3Instance);
         );
 
-        $crate::export_fmi3!(@forward_instance $model:
+        $crate::export_fmi3!(@forward_with $model,
+            [instance: $crate::fmi3::types::fmi3Instance,] -> $crate::fmi3::types::fmi3Status;
             /// `fmi3SetDebugLogging`.
             fn fmi3SetDebugLogging(
                 loggingOn: $crate::fmi3::types::fmi3Boolean,
@@ -255,10 +252,7 @@ macro_rules! export_fmi3 {
                 _sensitivity: *mut f64,
                 _nSensitivity: usize,
             ) in $crate::fmi3::allowed::GET_DIRECTIONAL_DERIVATIVE,
-                $crate::error::Unsupported::Declared {
-                    attribute: "providesAdjointDerivatives",
-                    value: "false",
-                };
+                $crate::error::Unsupported::declared("providesAdjointDerivatives", "false");
             fmi3GetOutputDerivatives(
                 _valueReferences: *const $crate::fmi3::types::fmi3ValueReference,
                 _nValueReferences: usize,
@@ -266,10 +260,7 @@ macro_rules! export_fmi3 {
                 _values: *mut f64,
                 _nValues: usize,
             ) in $crate::fmi3::allowed::GET_OUTPUT_DERIVATIVES,
-                $crate::error::Unsupported::Declared {
-                    attribute: "maxOutputDerivativeOrder",
-                    value: "0",
-                };
+                $crate::error::Unsupported::declared("maxOutputDerivativeOrder", "0");
             fmi3ActivateModelPartition(
                 _clockReference: $crate::fmi3::types::fmi3ValueReference,
                 _activationTime: f64,
@@ -292,20 +283,18 @@ macro_rules! export_fmi3 {
         )*
     };
 
-    // Each function of an instance that returns a status, as a call of the
-    // generic function of its name: its arguments after the instance.
-    (@forward_instance $model:ty: $(
+    // Functions that share their leading arguments and result, each as a
+    // call of the generic function of its name: the shared arguments once,
+    // then each function's own.
+    (@forward_with $model:ty, [$($lead:tt)*] -> $ret:ty;
         $(#[$doc:meta])*
-        fn $name:ident($($arg:ident: $t:ty),* $(,)?);
-    )*) => {
-        $crate::export_fmi3!(@forward $model: $(
-            $(#[$doc])*
-            fn $name(
-                instance: $crate::fmi3::types::fmi3Instance,
-                $($arg: $t),*
-            ) -> $crate::fmi3::types::fmi3Status;
-        )*);
+        fn $name:ident($($arg:tt)*);
+        $($rest:tt)*
+    ) => {
+        $crate::export_fmi3!(@forward $model: $(#[$doc])* fn $name($($lead)* $($arg)*) -> $ret;);
+        $crate::export_fmi3!(@forward_with $model, [$($lead)*] -> $ret; $($rest)*);
     };
+    (@forward_with $model:ty, [$($lead:tt)*] -> $ret:ty;) => {};
 
     // The getters and setters of the table's types, through their value
     // kind.
