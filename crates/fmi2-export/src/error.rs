@@ -10,10 +10,9 @@
 use std::error::Error;
 use std::fmt;
 
-use crate::instance::Interface;
 use crate::log_category::LogCategory;
 use crate::snapshot::SnapshotError;
-use crate::state_machine::{FmiState, Standard};
+use crate::state_machine::{FmiState, Interface, Standard};
 use crate::variables::{ValueError, ValueReference, ValueType};
 
 /// What a model reports to the layer.

@@ -17,14 +17,7 @@ use crate::values::ValueKind;
 use crate::variable_access::{check_settable, lookup_typed};
 use crate::variables::{Causality, ValueReference, ValueType};
 
-/// The interface an instance was made for (`fmi2Type` of fmi2Instantiate).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Interface {
-    ModelExchange,
-    CoSimulation,
-}
-
-pub use crate::state_machine::Standard;
+pub use crate::state_machine::{Interface, Standard};
 
 /// The instance behind an `fmi2Component` or an `fmi3Instance`.
 pub struct Instance<M: Fmi2Model> {

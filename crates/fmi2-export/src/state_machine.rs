@@ -10,6 +10,13 @@
 //! [`FmiState::Error`] (section 2.1.3: "the simulation cannot be continued
 //! with this FMU instance"); `fmi2Reset` or `fmi2FreeInstance` leave it.
 
+/// The interface an instance was made for (`fmi2Type` of fmi2Instantiate).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interface {
+    ModelExchange,
+    CoSimulation,
+}
+
 /// The version of the standard an instance was made through: the calls
 /// and their states are the same where the versions agree, the messages
 /// name the version's own functions and sections.
