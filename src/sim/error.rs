@@ -124,10 +124,6 @@ impl fmt::Display for SimError {
                 "{name} is a continuous state or state derivative and cannot be set as a variable (Model Exchange sets the states with fmi2SetContinuousStates)"
             ),
             SimError::OutOfRange(e) => write!(f, "{e}"),
-            SimError::NotFinite {
-                quantity: Quantity::State,
-                ..
-            } => f.write_str("every state must be finite"),
             SimError::NotFinite { quantity, value } => {
                 write!(f, "{quantity} must be finite, got {value}")
             }

@@ -213,7 +213,27 @@ impl Simulation {
 mod tests {
     use crate::model::{Outputs, STATE_COUNT};
     use crate::sim::test_cases::weight_outer;
+    use crate::sim::{Quantity, SimError};
     use crate::solver::OdeSystem;
+
+    #[test]
+    fn a_state_vector_with_a_non_finite_entry_is_refused_with_the_value() {
+        let mut sim = weight_outer();
+        sim.initialize(0.0).unwrap();
+        let before = *sim.state();
+        let mut state = before;
+        state[3] = f64::INFINITY;
+        let e = sim.set_state(state).unwrap_err();
+        assert_eq!(
+            e,
+            SimError::NotFinite {
+                quantity: Quantity::State,
+                value: f64::INFINITY
+            }
+        );
+        assert_eq!(e.to_string(), "every state must be finite, got inf");
+        assert_eq!(*sim.state(), before);
+    }
 
     #[test]
     fn the_trajectory_does_not_depend_on_the_communication_grid() {
