@@ -359,6 +359,22 @@ fn frequencies_from_geometry_and_speed_alone() {
         stdout.contains("contact angle 15°") && stdout.contains("BPFO"),
         "{stdout}"
     );
+    // A scenario's table names the scenario's contact angle.
+    let dir = scratch("frequencies-angle");
+    let scenario = dir.join("angular.json");
+    std::fs::write(
+        &scenario,
+        r#"{"parameters": {"bearing.contactAngle": 0.5}, "stop_time": 0.1, "output_interval": 2e-5}"#,
+    )
+    .unwrap();
+    let (code, _, stdout, stderr) = run(&["frequencies".into(), scenario.display().to_string()]);
+    assert_eq!(code, 0, "{stderr}");
+    let degrees = 0.5f64.to_degrees();
+    assert!(
+        stdout.contains(&format!("contact angle {degrees}°")),
+        "{stdout}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
     // Refusals name the option and value.
     for (options, words) in [
         (vec!["--rpm", "-100"], "--rpm -100"),

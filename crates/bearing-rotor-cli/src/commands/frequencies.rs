@@ -47,7 +47,11 @@ pub fn run(args: Args) -> Result<(), Failure> {
             if scenario.inputs.is_some() {
                 eprintln!("note: the speed follows an input table; frequencies are at t = 0");
             }
-            (f, scenario.value_of(names::SHAFT_SPEED).unwrap_or(0.0), 0.0)
+            let speed = scenario.value_of(names::SHAFT_SPEED).unwrap_or(0.0);
+            let contact_angle_rad = scenario
+                .value_of(names::BEARING_CONTACT_ANGLE)
+                .unwrap_or(0.0);
+            (f, speed, contact_angle_rad.to_degrees())
         }
         None => geometry_frequencies(&args.bearing)?,
     };
