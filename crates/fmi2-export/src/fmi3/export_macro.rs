@@ -318,7 +318,7 @@ macro_rules! export_fmi3 {
                 values: $values,
                 nValues: usize,
             ) -> $crate::fmi3::types::fmi3Status
-            => $($function)*(instance, valueReferences, nValueReferences, values, nValues)
+            => $($function)*(instance, (valueReferences, nValueReferences), (values, nValues))
         );
     };
 
@@ -348,8 +348,8 @@ macro_rules! export_fmi3 {
                     $($arg: $t),*
                 ) -> $crate::fmi3::types::fmi3Status
                 => $crate::fmi3::exports::no_variable_of_type::<$model>(
-                    instance, stringify!($name), $allowed, $type_name,
-                    valueReferences, nValueReferences,
+                    instance, (stringify!($name), $allowed), $type_name,
+                    (valueReferences, nValueReferences),
                 )
             );
         )*

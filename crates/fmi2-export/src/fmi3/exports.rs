@@ -134,6 +134,46 @@ fn describe(vr: *const fmi3ValueReference, nvr: usize) -> String {
     }
 }
 
+/// Defines each row as a generic function of the standard's name: its
+/// arguments after the instance, the states it is allowed in, what its
+/// call logs (nothing without `logs`), and its body on the instance, run
+/// through [`call`].
+macro_rules! guarded {
+    ($(
+        $(#[$doc:meta])*
+        fn $name:ident($($arg:ident: $t:ty),* $(,)?) in $allowed:path $(, logs $describe:expr)?,
+            |$i:pat_param| $body:expr;
+    )*) => {
+        $(
+            $(#[$doc])*
+            pub unsafe fn $name<M: Fmi2Model>(instance: fmi3Instance, $($arg: $t),*) -> fmi3Status {
+                // SAFETY: what the body reads and writes through the
+                // arguments is what the caller guarantees (the function's
+                // `# Safety` section).
+                unsafe {
+                    call::<M>(
+                        instance,
+                        stringify!($name),
+                        $allowed,
+                        call_description!($($describe)?),
+                        |$i: &mut Instance<M>| $body,
+                    )
+                }
+            }
+        )*
+    };
+}
+
+/// What a call logs: the arguments `$describe` phrases, or nothing.
+macro_rules! call_description {
+    () => {
+        String::new
+    };
+    ($describe:expr) => {
+        || $describe
+    };
+}
+
 // ---------------------------------------------------------------------
 // Inquire version, logging (section 2.3.1)
 
@@ -142,41 +182,40 @@ pub const fn fmi3GetVersion() -> *const c_char {
     c"3.0".as_ptr()
 }
 
-/// `fmi3SetDebugLogging`: no categories means all.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; `categories` NULL or
-/// `nCategories` strings.
-pub unsafe fn fmi3SetDebugLogging<M: Fmi2Model>(
-    instance: fmi3Instance,
-    loggingOn: fmi3Boolean,
-    nCategories: usize,
-    categories: *const fmi3String,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantees.
-    unsafe {
-        call::<M>(
-            instance,
-            "fmi3SetDebugLogging",
-            allowed::ANY_STATE,
-            || format!("loggingOn = {loggingOn}, nCategories = {nCategories}"),
-            |i| {
-                let pointers = input_slice(categories, nCategories, "categories")?;
-                let mut names = Vec::with_capacity(pointers.len());
-                for (k, &p) in pointers.iter().enumerate() {
-                    names.push(optional_string(p).ok_or(ArgumentError::NullString(
-                        StringArgument::Category { index: k },
-                    ))?);
-                }
-                i.logger.set_debug_logging(loggingOn, &names)?;
-                Ok(Completed::Ok)
-            },
-        )
-    }
+guarded! {
+    /// `fmi3SetDebugLogging`: no categories means all.
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance; `categories` NULL or
+    /// `nCategories` strings.
+    fn fmi3SetDebugLogging(
+        loggingOn: fmi3Boolean,
+        nCategories: usize,
+        categories: *const fmi3String,
+    ) in allowed::ANY_STATE, logs format!("loggingOn = {loggingOn}, nCategories = {nCategories}"),
+        |i| {
+            let pointers = input_slice(categories, nCategories, "categories")?;
+            let mut names = Vec::with_capacity(pointers.len());
+            for (k, &p) in pointers.iter().enumerate() {
+                names.push(optional_string(p).ok_or(ArgumentError::NullString(
+                    StringArgument::Category { index: k },
+                ))?);
+            }
+            i.logger.set_debug_logging(loggingOn, &names)?;
+            Ok(Completed::Ok)
+        };
 }
 
 // ---------------------------------------------------------------------
 // Creation and destruction (section 2.3.1)
+
+/// The arguments every instantiation function takes: the instance's name
+/// and the token of the modelDescription.xml it is made for.
+type Names = (fmi3String, fmi3String);
+
+/// The master's logger of an instantiation: callback, environment, and
+/// whether debug logging starts on.
+type Logging = (fmi3LogMessageCallback, fmi3InstanceEnvironment, fmi3Boolean);
 
 /// The common part of the instantiation functions: NULL with a logged
 /// reason (where a logger was given) for a missing instance name, a token
@@ -185,13 +224,9 @@ pub unsafe fn fmi3SetDebugLogging<M: Fmi2Model>(
 /// # Safety
 /// The strings are NULL or NUL-terminated.
 unsafe fn instantiate<M: Fmi2Model>(
-    function: &'static str,
-    instanceName: fmi3String,
-    instantiationToken: fmi3String,
-    loggingOn: fmi3Boolean,
-    instanceEnvironment: fmi3InstanceEnvironment,
-    logMessage: fmi3LogMessageCallback,
-    interface: Interface,
+    (function, interface): (&'static str, Interface),
+    (instanceName, instantiationToken): Names,
+    (logMessage, instanceEnvironment, loggingOn): Logging,
     refusal: Option<String>,
 ) -> fmi3Instance {
     let outcome = catch_unwind(AssertUnwindSafe(|| {
@@ -259,21 +294,13 @@ pub unsafe fn fmi3InstantiateModelExchange<M: Fmi2Model>(
     instanceEnvironment: fmi3InstanceEnvironment,
     logMessage: fmi3LogMessageCallback,
 ) -> fmi3Instance {
+    let function = ("fmi3InstantiateModelExchange", Interface::ModelExchange);
     let refusal = (!M::MODEL_EXCHANGE)
         .then(|| "this FMU provides Co-Simulation only; Model Exchange is not offered".to_string());
+    let names = (instanceName, instantiationToken);
+    let logging = (logMessage, instanceEnvironment, loggingOn);
     // SAFETY: the caller's guarantees.
-    unsafe {
-        instantiate::<M>(
-            "fmi3InstantiateModelExchange",
-            instanceName,
-            instantiationToken,
-            loggingOn,
-            instanceEnvironment,
-            logMessage,
-            Interface::ModelExchange,
-            refusal,
-        )
-    }
+    unsafe { instantiate::<M>(function, names, logging, refusal) }
 }
 
 /// `fmi3InstantiateCoSimulation`: event mode and intermediate variables
@@ -297,6 +324,7 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Fmi2Model>(
     logMessage: fmi3LogMessageCallback,
     _intermediateUpdate: fmi3IntermediateUpdateCallback,
 ) -> fmi3Instance {
+    let function = ("fmi3InstantiateCoSimulation", Interface::CoSimulation);
     let refusal = if eventModeUsed {
         Some("eventModeUsed is true, but this FMU declares hasEventMode=\"false\"".to_string())
     } else if nRequiredIntermediateVariables != 0 {
@@ -306,19 +334,10 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Fmi2Model>(
     } else {
         None
     };
+    let names = (instanceName, instantiationToken);
+    let logging = (logMessage, instanceEnvironment, loggingOn);
     // SAFETY: the caller's guarantees.
-    unsafe {
-        instantiate::<M>(
-            "fmi3InstantiateCoSimulation",
-            instanceName,
-            instantiationToken,
-            loggingOn,
-            instanceEnvironment,
-            logMessage,
-            Interface::CoSimulation,
-            refusal,
-        )
-    }
+    unsafe { instantiate::<M>(function, names, logging, refusal) }
 }
 
 /// `fmi3InstantiateScheduledExecution`: not offered (the
@@ -340,19 +359,12 @@ pub unsafe fn fmi3InstantiateScheduledExecution<M: Fmi2Model>(
     _lockPreemption: fmi3LockPreemptionCallback,
     _unlockPreemption: fmi3UnlockPreemptionCallback,
 ) -> fmi3Instance {
+    let function = ("fmi3InstantiateScheduledExecution", Interface::CoSimulation);
+    let refusal = Some("Scheduled Execution is not offered by this FMU".to_string());
+    let names = (instanceName, instantiationToken);
+    let logging = (logMessage, instanceEnvironment, loggingOn);
     // SAFETY: the caller's guarantees.
-    unsafe {
-        instantiate::<M>(
-            "fmi3InstantiateScheduledExecution",
-            instanceName,
-            instantiationToken,
-            loggingOn,
-            instanceEnvironment,
-            logMessage,
-            Interface::CoSimulation,
-            Some("Scheduled Execution is not offered by this FMU".to_string()),
-        )
-    }
+    unsafe { instantiate::<M>(function, names, logging, refusal) }
 }
 
 /// `fmi3FreeInstance`. NULL is ignored.
@@ -367,97 +379,90 @@ pub unsafe fn fmi3FreeInstance<M: Fmi2Model>(instance: fmi3Instance) {
 // ---------------------------------------------------------------------
 // Initialization, termination, reset (section 2.3.2 to 2.3.4)
 
-/// `fmi3EnterInitializationMode`: the arguments of 2.0's
-/// `fmi2SetupExperiment`, then initialization mode.
-///
-/// # Safety
-/// `instance` is NULL or a live instance.
-pub unsafe fn fmi3EnterInitializationMode<M: Fmi2Model>(
-    instance: fmi3Instance,
-    toleranceDefined: fmi3Boolean,
-    tolerance: fmi3Float64,
-    startTime: fmi3Float64,
-    stopTimeDefined: fmi3Boolean,
-    stopTime: fmi3Float64,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantee.
-    unsafe {
-        call::<M>(
-            instance,
-            "fmi3EnterInitializationMode",
-            allowed::ENTER_INITIALIZATION,
-            || {
-                format!("toleranceDefined = {toleranceDefined}, tolerance = {tolerance}, startTime = {startTime}, stopTimeDefined = {stopTimeDefined}, stopTime = {stopTime}")
-            },
-            |i| {
-                i.setup_experiment(
-                    toleranceDefined.then_some(tolerance),
-                    startTime,
-                    stopTimeDefined.then_some(stopTime),
-                )?;
-                i.enter_initialization_mode()
-            },
-        )
-    }
-}
+guarded! {
+    /// `fmi3EnterInitializationMode`: the arguments of 2.0's
+    /// `fmi2SetupExperiment`, then initialization mode.
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance.
+    fn fmi3EnterInitializationMode(
+        toleranceDefined: fmi3Boolean,
+        tolerance: fmi3Float64,
+        startTime: fmi3Float64,
+        stopTimeDefined: fmi3Boolean,
+        stopTime: fmi3Float64,
+    ) in allowed::ENTER_INITIALIZATION,
+        logs format!("toleranceDefined = {toleranceDefined}, tolerance = {tolerance}, startTime = {startTime}, stopTimeDefined = {stopTimeDefined}, stopTime = {stopTime}"),
+        |i| {
+            i.setup_experiment(
+                toleranceDefined.then_some(tolerance),
+                startTime,
+                stopTimeDefined.then_some(stopTime),
+            )?;
+            i.enter_initialization_mode()
+        };
 
-/// Defines a function that takes only the instance and calls one method.
-macro_rules! instance_call {
-    ($(#[$doc:meta])* $name:ident, $allowed:expr, |$i:ident| $body:expr) => {
-        $(#[$doc])*
-        ///
-        /// # Safety
-        /// `instance` is NULL or a live instance.
-        pub unsafe fn $name<M: Fmi2Model>(instance: fmi3Instance) -> fmi3Status {
-            // SAFETY: the caller's guarantee.
-            unsafe {
-                call::<M>(instance, stringify!($name), $allowed, String::new, |$i: &mut Instance<M>| $body)
-            }
-        }
-    };
-}
-
-instance_call!(
     /// `fmi3ExitInitializationMode`: the parameters are checked together.
-    fmi3ExitInitializationMode, allowed::EXIT_INITIALIZATION, |i| i.exit_initialization_mode()
-);
-instance_call!(
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance.
+    fn fmi3ExitInitializationMode() in allowed::EXIT_INITIALIZATION,
+        |i| i.exit_initialization_mode();
+
     /// `fmi3EnterEventMode` (Model Exchange).
-    fmi3EnterEventMode, allowed::ENTER_EVENT_MODE, |i| i.enter_event_mode()
-);
-instance_call!(
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance.
+    fn fmi3EnterEventMode() in allowed::ENTER_EVENT_MODE, |i| i.enter_event_mode();
+
     /// `fmi3Terminate`.
-    fmi3Terminate, allowed::TERMINATE, |i| i.terminate()
-);
-instance_call!(
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance.
+    fn fmi3Terminate() in allowed::TERMINATE, |i| i.terminate();
+
     /// `fmi3Reset`: back to just instantiated, start values.
-    fmi3Reset, allowed::ANY_STATE, |i| i.reset()
-);
-instance_call!(
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance.
+    fn fmi3Reset() in allowed::ANY_STATE, |i| i.reset();
+
     /// `fmi3EnterContinuousTimeMode`.
-    fmi3EnterContinuousTimeMode, allowed::ENTER_CONTINUOUS_TIME_MODE, |i| i.enter_continuous_time_mode()
-);
-instance_call!(
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance.
+    fn fmi3EnterContinuousTimeMode() in allowed::ENTER_CONTINUOUS_TIME_MODE,
+        |i| i.enter_continuous_time_mode();
+
     /// `fmi3EnterStepMode`: only after event mode, which a co-simulation
     /// instance of this FMU never enters.
-    fmi3EnterStepMode, allowed::ENTER_STEP_MODE, |_i| unreachable!()
-);
-instance_call!(
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance.
+    fn fmi3EnterStepMode() in allowed::ENTER_STEP_MODE, |_| unreachable!();
+
     /// `fmi3EnterConfigurationMode`: the FMU has no structural parameter.
-    fmi3EnterConfigurationMode, allowed::ENTER_CONFIGURATION_MODE,
-    |_i| Err(FmiError::NotSupported(Unsupported::StructuralParameters).into())
-);
-instance_call!(
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance.
+    fn fmi3EnterConfigurationMode() in allowed::ENTER_CONFIGURATION_MODE,
+        |_| Err(FmiError::NotSupported(Unsupported::StructuralParameters).into());
+
     /// `fmi3ExitConfigurationMode`: configuration mode is never entered.
-    fmi3ExitConfigurationMode, allowed::EXIT_CONFIGURATION_MODE, |_i| unreachable!()
-);
-instance_call!(
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance.
+    fn fmi3ExitConfigurationMode() in allowed::EXIT_CONFIGURATION_MODE, |_| unreachable!();
+
     /// `fmi3EvaluateDiscreteStates`: not offered
     /// (`providesEvaluateDiscreteStates="false"`; the model has no
     /// discrete states).
-    fmi3EvaluateDiscreteStates, allowed::ANY_STATE,
-    |_i| Err(FmiError::NotSupported(Unsupported::Declared { attribute: "providesEvaluateDiscreteStates", value: "false" }).into())
-);
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance.
+    fn fmi3EvaluateDiscreteStates() in allowed::ANY_STATE,
+        |_| Err(FmiError::NotSupported(Unsupported::declared("providesEvaluateDiscreteStates", "false")).into());
+}
 
 // ---------------------------------------------------------------------
 // Getting and setting values (section 2.3.5)
@@ -535,17 +540,20 @@ impl TableValues for Float64 {
     }
 }
 
-/// Runs a getter or setter of the `nValues` values of `valueReferences`:
-/// the references read and the count of values checked, then `body`.
+/// The value references of a call and their count, `valueReferences` and
+/// `nValueReferences`.
+pub type References = (*const fmi3ValueReference, usize);
+
+/// Runs a function on value references: the call logged with them, the
+/// references read, then `body`.
 ///
 /// # Safety
-/// `instance` is NULL or a live instance; `valueReferences` holds
-/// `nValueReferences` elements.
-unsafe fn values_call<M: Fmi2Model>(
+/// `instance` is NULL or a live instance; `references` NULL or holding
+/// its count of elements.
+unsafe fn with_references<M: Fmi2Model>(
     instance: fmi3Instance,
     (function, allowed): (&'static str, Allowed),
-    (valueReferences, nValueReferences): (*const fmi3ValueReference, usize),
-    nValues: usize,
+    (valueReferences, nValueReferences): References,
     body: impl FnOnce(&mut Instance<M>, &[ValueReference]) -> CallResult,
 ) -> fmi3Status {
     // SAFETY: the caller's guarantees.
@@ -557,54 +565,50 @@ unsafe fn values_call<M: Fmi2Model>(
             || describe(valueReferences, nValueReferences),
             |i| {
                 let vrs = input_slice(valueReferences, nValueReferences, "valueReferences")?;
-                check_value_count::<M>(vrs, nValues)?;
                 body(i, vrs)
             },
         )
     }
 }
 
-/// `fmi3GetFloat64`, `fmi3GetInt32`, `fmi3GetBoolean`, `fmi3GetString`.
+/// `fmi3GetFloat64`, `fmi3GetInt32`, `fmi3GetBoolean`, `fmi3GetString`:
+/// the `nValues` `values` of the references.
 ///
 /// # Safety
-/// `instance` is NULL or a live instance; `valueReferences` holds
-/// `nValueReferences` elements, `values` `nValues`.
+/// `instance` is NULL or a live instance; `references` NULL or holding
+/// its count of elements, `values` NULL or `nValues` writable.
 pub unsafe fn get_values<M: Fmi2Model, K: TableValues>(
     instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    values: *mut K::C,
-    nValues: usize,
+    references: References,
+    (values, nValues): (*mut K::C, usize),
 ) -> fmi3Status {
     let function = (K::GET, allowed::GET_VALUES);
-    let vrs = (valueReferences, nValueReferences);
     // SAFETY: the caller's guarantees.
     unsafe {
-        values_call::<M>(instance, function, vrs, nValues, |i, vrs| {
-            let out = output_slice(values, nValues, "values")?;
-            K::get(i, vrs, out)
+        with_references::<M>(instance, function, references, |i, vrs| {
+            check_value_count::<M>(vrs, nValues)?;
+            K::get(i, vrs, output_slice(values, nValues, "values")?)
         })
     }
 }
 
-/// `fmi3SetFloat64`, `fmi3SetInt32`, `fmi3SetBoolean`, `fmi3SetString`.
+/// `fmi3SetFloat64`, `fmi3SetInt32`, `fmi3SetBoolean`, `fmi3SetString`:
+/// the references set to the `nValues` `values`.
 ///
 /// # Safety
-/// `instance` is NULL or a live instance; `valueReferences` holds
-/// `nValueReferences` elements, `values` `nValues` (strings NULL or
+/// `instance` is NULL or a live instance; `references` NULL or holding
+/// its count of elements, `values` NULL or `nValues` (strings NULL or
 /// NUL-terminated).
 pub unsafe fn set_values<M: Fmi2Model, K: TableValues>(
     instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    values: *const K::C,
-    nValues: usize,
+    references: References,
+    (values, nValues): (*const K::C, usize),
 ) -> fmi3Status {
     let function = (K::SET, allowed::SET_VALUES);
-    let vrs = (valueReferences, nValueReferences);
     // SAFETY: the caller's guarantees.
     unsafe {
-        values_call::<M>(instance, function, vrs, nValues, |i, vrs| {
+        with_references::<M>(instance, function, references, |i, vrs| {
+            check_value_count::<M>(vrs, nValues)?;
             let values = input_slice(values, nValues, "values")?;
             for &vr in vrs {
                 K::check_settable::<M>(vr)?;
@@ -622,31 +626,20 @@ pub unsafe fn set_values<M: Fmi2Model, K: TableValues>(
 /// nothing, otherwise it names the first reference and its real type.
 ///
 /// # Safety
-/// `instance` is NULL or a live instance; `valueReferences` holds
-/// `nValueReferences` elements.
+/// `instance` is NULL or a live instance; `references` NULL or holding
+/// its count of elements.
 pub unsafe fn no_variable_of_type<M: Fmi2Model>(
     instance: fmi3Instance,
-    function: &'static str,
-    allowed: Allowed,
+    function: (&'static str, Allowed),
     type_name: &'static str,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
+    references: References,
 ) -> fmi3Status {
     // SAFETY: the caller's guarantees.
     unsafe {
-        call::<M>(
-            instance,
-            function,
-            allowed,
-            || describe(valueReferences, nValueReferences),
-            |_| {
-                let vrs = input_slice(valueReferences, nValueReferences, "valueReferences")?;
-                match vrs.first() {
-                    None => Ok(Completed::Ok),
-                    Some(&vr) => Err(not_of_type::<M>(vr, type_name).into()),
-                }
-            },
-        )
+        with_references::<M>(instance, function, references, |_, vrs| match vrs.first() {
+            None => Ok(Completed::Ok),
+            Some(&vr) => Err(not_of_type::<M>(vr, type_name).into()),
+        })
     }
 }
 
@@ -698,539 +691,310 @@ unsafe fn write_handle(state: *mut fmi3FMUState, handle: Handle) -> Result<(), A
     Ok(())
 }
 
-/// `fmi3GetFMUState`: a NULL `*FMUState` gets a new state; a state of this
-/// instance is overwritten.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; `FMUState` NULL or valid.
-pub unsafe fn fmi3GetFMUState<M: Fmi2Model>(
-    instance: fmi3Instance,
-    FMUState: *mut fmi3FMUState,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantees.
-    unsafe {
-        call::<M>(
-            instance,
-            "fmi3GetFMUState",
-            allowed::ANY_STATE,
-            String::new,
-            |i| {
-                let existing = read_handle(FMUState)?;
-                let handle = i.get_fmu_state(existing)?;
-                write_handle(FMUState, handle)?;
-                Ok(Completed::Ok)
-            },
-        )
-    }
-}
+guarded! {
+    /// `fmi3GetFMUState`: a NULL `*FMUState` gets a new state; a state of
+    /// this instance is overwritten.
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance; `FMUState` NULL or valid.
+    fn fmi3GetFMUState(FMUState: *mut fmi3FMUState) in allowed::ANY_STATE,
+        |i| {
+            let handle = i.get_fmu_state(read_handle(FMUState)?)?;
+            write_handle(FMUState, handle)?;
+            Ok(Completed::Ok)
+        };
 
-/// `fmi3SetFMUState`: the instance continues bit for bit from the state.
-///
-/// # Safety
-/// `instance` is NULL or a live instance.
-pub unsafe fn fmi3SetFMUState<M: Fmi2Model>(
-    instance: fmi3Instance,
-    FMUState: fmi3FMUState,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantee; the handle is compared, never read.
-    unsafe {
-        call::<M>(
-            instance,
-            "fmi3SetFMUState",
-            allowed::ANY_STATE,
-            || format!("FMUState = {FMUState:p}"),
-            |i| i.set_fmu_state(FMUState as Handle),
-        )
-    }
-}
+    /// `fmi3SetFMUState`: the instance continues bit for bit from the
+    /// state; the handle is compared, never read.
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance.
+    fn fmi3SetFMUState(FMUState: fmi3FMUState) in allowed::ANY_STATE,
+        logs format!("FMUState = {FMUState:p}"),
+        |i| i.set_fmu_state(FMUState as Handle);
 
-/// `fmi3FreeFMUState`: frees `*FMUState` and sets it to NULL.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; `FMUState` NULL or valid.
-pub unsafe fn fmi3FreeFMUState<M: Fmi2Model>(
-    instance: fmi3Instance,
-    FMUState: *mut fmi3FMUState,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantees.
-    unsafe {
-        call::<M>(
-            instance,
-            "fmi3FreeFMUState",
-            allowed::ANY_STATE,
-            String::new,
-            |i| {
-                let handle = read_handle(FMUState)?;
-                i.free_fmu_state(handle)?;
-                write_handle(FMUState, 0)?;
-                Ok(Completed::Ok)
-            },
-        )
-    }
-}
+    /// `fmi3FreeFMUState`: frees `*FMUState` and sets it to NULL.
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance; `FMUState` NULL or valid.
+    fn fmi3FreeFMUState(FMUState: *mut fmi3FMUState) in allowed::ANY_STATE,
+        |i| {
+            i.free_fmu_state(read_handle(FMUState)?)?;
+            write_handle(FMUState, 0)?;
+            Ok(Completed::Ok)
+        };
 
-/// `fmi3SerializedFMUStateSize`.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; `size` NULL or writable.
-pub unsafe fn fmi3SerializedFMUStateSize<M: Fmi2Model>(
-    instance: fmi3Instance,
-    FMUState: fmi3FMUState,
-    size: *mut usize,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantees.
-    unsafe {
-        call::<M>(
-            instance,
-            "fmi3SerializedFMUStateSize",
-            allowed::ANY_STATE,
-            || format!("FMUState = {FMUState:p}"),
-            |i| {
-                let bytes = i.serialize_fmu_state(FMUState as Handle)?;
-                output_slice(size, 1, "size")?[0] = bytes.len();
-                Ok(Completed::Ok)
-            },
-        )
-    }
-}
+    /// `fmi3SerializedFMUStateSize`.
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance; `size` NULL or writable.
+    fn fmi3SerializedFMUStateSize(FMUState: fmi3FMUState, size: *mut usize) in allowed::ANY_STATE,
+        logs format!("FMUState = {FMUState:p}"),
+        |i| {
+            let bytes = i.serialize_fmu_state(FMUState as Handle)?;
+            output_slice(size, 1, "size")?[0] = bytes.len();
+            Ok(Completed::Ok)
+        };
 
-/// `fmi3SerializeFMUState`: `size` must be what
-/// `fmi3SerializedFMUStateSize` returned.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; `serializedState` NULL or `size`
-/// writable bytes.
-pub unsafe fn fmi3SerializeFMUState<M: Fmi2Model>(
-    instance: fmi3Instance,
-    FMUState: fmi3FMUState,
-    serializedState: *mut fmi3Byte,
-    size: usize,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantees.
-    unsafe {
-        call::<M>(
-            instance,
-            "fmi3SerializeFMUState",
-            allowed::ANY_STATE,
-            || format!("FMUState = {FMUState:p}, size = {size}"),
-            |i| {
-                let bytes = i.serialize_fmu_state(FMUState as Handle)?;
-                if size != bytes.len() {
-                    return Err(ArgumentError::SerializedSizeMismatch {
-                        given: size,
-                        actual: bytes.len(),
-                        size_function: "fmi3SerializedFMUStateSize",
-                    }
-                    .into());
+    /// `fmi3SerializeFMUState`: `size` must be what
+    /// `fmi3SerializedFMUStateSize` returned.
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance; `serializedState` NULL or
+    /// `size` writable bytes.
+    fn fmi3SerializeFMUState(
+        FMUState: fmi3FMUState,
+        serializedState: *mut fmi3Byte,
+        size: usize,
+    ) in allowed::ANY_STATE, logs format!("FMUState = {FMUState:p}, size = {size}"),
+        |i| {
+            let bytes = i.serialize_fmu_state(FMUState as Handle)?;
+            if size != bytes.len() {
+                return Err(ArgumentError::SerializedSizeMismatch {
+                    given: size,
+                    actual: bytes.len(),
+                    size_function: "fmi3SerializedFMUStateSize",
                 }
-                output_slice(serializedState, size, "serializedState")?.copy_from_slice(&bytes);
-                Ok(Completed::Ok)
-            },
-        )
-    }
-}
+                .into());
+            }
+            output_slice(serializedState, size, "serializedState")?.copy_from_slice(&bytes);
+            Ok(Completed::Ok)
+        };
 
-/// `fmi3DeserializeFMUState`: checks the bytes (format, model, checksum,
-/// every value) and makes them a state of this instance.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; `serializedState` NULL or `size`
-/// readable bytes; `FMUState` NULL or valid.
-pub unsafe fn fmi3DeserializeFMUState<M: Fmi2Model>(
-    instance: fmi3Instance,
-    serializedState: *const fmi3Byte,
-    size: usize,
-    FMUState: *mut fmi3FMUState,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantees.
-    unsafe {
-        call::<M>(
-            instance,
-            "fmi3DeserializeFMUState",
-            allowed::ANY_STATE,
-            || format!("size = {size}"),
-            |i| {
-                let bytes = input_slice(serializedState, size, "serializedState")?;
-                let existing = read_handle(FMUState)?;
-                let handle = i.deserialize_fmu_state(bytes, existing)?;
-                write_handle(FMUState, handle)?;
-                Ok(Completed::Ok)
-            },
-        )
-    }
+    /// `fmi3DeserializeFMUState`: checks the bytes (format, model,
+    /// checksum, every value) and makes them a state of this instance.
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance; `serializedState` NULL or
+    /// `size` readable bytes; `FMUState` NULL or valid.
+    fn fmi3DeserializeFMUState(
+        serializedState: *const fmi3Byte,
+        size: usize,
+        FMUState: *mut fmi3FMUState,
+    ) in allowed::ANY_STATE, logs format!("size = {size}"),
+        |i| {
+            let bytes = input_slice(serializedState, size, "serializedState")?;
+            let handle = i.deserialize_fmu_state(bytes, read_handle(FMUState)?)?;
+            write_handle(FMUState, handle)?;
+            Ok(Completed::Ok)
+        };
 }
 
 // ---------------------------------------------------------------------
 // Partial derivatives (section 2.3.7)
 
-/// `fmi3GetDirectionalDerivative`: Model Exchange only, as the
-/// modelDescription.xml declares; the arrays' sizes must match.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; the arrays NULL or of the sizes
-/// given.
-pub unsafe fn fmi3GetDirectionalDerivative<M: Fmi2Model>(
-    instance: fmi3Instance,
-    unknowns: *const fmi3ValueReference,
-    nUnknowns: usize,
-    knowns: *const fmi3ValueReference,
-    nKnowns: usize,
-    seed: *const fmi3Float64,
-    nSeed: usize,
-    sensitivity: *mut fmi3Float64,
-    nSensitivity: usize,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantees.
-    unsafe {
-        call::<M>(
-            instance,
-            "fmi3GetDirectionalDerivative",
-            allowed::GET_DIRECTIONAL_DERIVATIVE,
-            || format!("nUnknowns = {nUnknowns}, nKnowns = {nKnowns}"),
-            |i| {
-                if nSeed != nKnowns {
-                    return Err(ArgumentError::LengthMismatch {
-                        argument: "nSeed",
-                        given: nSeed,
-                        other: "nKnowns",
-                        expected: nKnowns,
-                    }
-                    .into());
-                }
-                if nSensitivity != nUnknowns {
-                    return Err(ArgumentError::LengthMismatch {
-                        argument: "nSensitivity",
-                        given: nSensitivity,
-                        other: "nUnknowns",
-                        expected: nUnknowns,
-                    }
-                    .into());
-                }
-                let unknowns = input_slice(unknowns, nUnknowns, "unknowns")?;
-                let knowns = input_slice(knowns, nKnowns, "knowns")?;
-                let seed = input_slice(seed, nSeed, "seed")?;
-                let result = output_slice(sensitivity, nSensitivity, "sensitivity")?;
-                i.directional_derivative(unknowns, knowns, seed, result)
-            },
-        )
+/// Two length arguments that must agree, each with its name.
+fn same_length(
+    (argument, given): (&'static str, usize),
+    (other, expected): (&'static str, usize),
+) -> Result<(), ArgumentError> {
+    if given != expected {
+        return Err(ArgumentError::LengthMismatch {
+            argument,
+            given,
+            other,
+            expected,
+        });
     }
+    Ok(())
+}
+
+guarded! {
+    /// `fmi3GetDirectionalDerivative`: Model Exchange only, as the
+    /// modelDescription.xml declares; the arrays' sizes must match.
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance; the arrays NULL or of the
+    /// sizes given.
+    fn fmi3GetDirectionalDerivative(
+        unknowns: *const fmi3ValueReference,
+        nUnknowns: usize,
+        knowns: *const fmi3ValueReference,
+        nKnowns: usize,
+        seed: *const fmi3Float64,
+        nSeed: usize,
+        sensitivity: *mut fmi3Float64,
+        nSensitivity: usize,
+    ) in allowed::GET_DIRECTIONAL_DERIVATIVE,
+        logs format!("nUnknowns = {nUnknowns}, nKnowns = {nKnowns}"),
+        |i| {
+            same_length(("nSeed", nSeed), ("nKnowns", nKnowns))?;
+            same_length(("nSensitivity", nSensitivity), ("nUnknowns", nUnknowns))?;
+            let unknowns = input_slice(unknowns, nUnknowns, "unknowns")?;
+            let knowns = input_slice(knowns, nKnowns, "knowns")?;
+            let seed = input_slice(seed, nSeed, "seed")?;
+            let result = output_slice(sensitivity, nSensitivity, "sensitivity")?;
+            i.directional_derivative(unknowns, knowns, seed, result)
+        };
 }
 
 // ---------------------------------------------------------------------
 // Model Exchange (section 3.2)
 
-/// `fmi3UpdateDiscreteStates`: the model has no discrete states and no
-/// time events, so one call completes the event iteration.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; every pointer NULL or writable.
-pub unsafe fn fmi3UpdateDiscreteStates<M: Fmi2Model>(
-    instance: fmi3Instance,
-    discreteStatesNeedUpdate: *mut fmi3Boolean,
-    terminateSimulation: *mut fmi3Boolean,
-    nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
-    valuesOfContinuousStatesChanged: *mut fmi3Boolean,
-    nextEventTimeDefined: *mut fmi3Boolean,
-    nextEventTime: *mut fmi3Float64,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantees.
-    unsafe {
-        call::<M>(
-            instance,
-            "fmi3UpdateDiscreteStates",
-            allowed::UPDATE_DISCRETE_STATES,
-            String::new,
-            |_| {
-                for (flag, name) in [
-                    (discreteStatesNeedUpdate, "discreteStatesNeedUpdate"),
-                    (terminateSimulation, "terminateSimulation"),
-                    (
-                        nominalsOfContinuousStatesChanged,
-                        "nominalsOfContinuousStatesChanged",
-                    ),
-                    (
-                        valuesOfContinuousStatesChanged,
-                        "valuesOfContinuousStatesChanged",
-                    ),
-                    (nextEventTimeDefined, "nextEventTimeDefined"),
-                ] {
-                    output_slice(flag, 1, name)?[0] = false;
-                }
-                output_slice(nextEventTime, 1, "nextEventTime")?[0] = 0.0;
-                Ok(Completed::Ok)
-            },
-        )
-    }
-}
+guarded! {
+    /// `fmi3UpdateDiscreteStates`: the model has no discrete states and no
+    /// time events, so one call completes the event iteration.
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance; every pointer NULL or
+    /// writable.
+    fn fmi3UpdateDiscreteStates(
+        discreteStatesNeedUpdate: *mut fmi3Boolean,
+        terminateSimulation: *mut fmi3Boolean,
+        nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
+        valuesOfContinuousStatesChanged: *mut fmi3Boolean,
+        nextEventTimeDefined: *mut fmi3Boolean,
+        nextEventTime: *mut fmi3Float64,
+    ) in allowed::UPDATE_DISCRETE_STATES,
+        |_| {
+            for (flag, name) in [
+                (discreteStatesNeedUpdate, "discreteStatesNeedUpdate"),
+                (terminateSimulation, "terminateSimulation"),
+                (nominalsOfContinuousStatesChanged, "nominalsOfContinuousStatesChanged"),
+                (valuesOfContinuousStatesChanged, "valuesOfContinuousStatesChanged"),
+                (nextEventTimeDefined, "nextEventTimeDefined"),
+            ] {
+                output_slice(flag, 1, name)?[0] = false;
+            }
+            output_slice(nextEventTime, 1, "nextEventTime")?[0] = 0.0;
+            Ok(Completed::Ok)
+        };
 
-/// `fmi3CompletedIntegratorStep`: never asks for event mode or to stop.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; the flags NULL or writable.
-pub unsafe fn fmi3CompletedIntegratorStep<M: Fmi2Model>(
-    instance: fmi3Instance,
-    noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
-    enterEventMode: *mut fmi3Boolean,
-    terminateSimulation: *mut fmi3Boolean,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantees.
-    unsafe {
-        call::<M>(
-            instance,
-            "fmi3CompletedIntegratorStep",
-            allowed::COMPLETED_INTEGRATOR_STEP,
-            || format!("noSetFMUStatePriorToCurrentPoint = {noSetFMUStatePriorToCurrentPoint}"),
-            |_| {
-                output_slice(enterEventMode, 1, "enterEventMode")?[0] = false;
-                output_slice(terminateSimulation, 1, "terminateSimulation")?[0] = false;
-                Ok(Completed::Ok)
-            },
-        )
-    }
-}
+    /// `fmi3CompletedIntegratorStep`: never asks for event mode or to
+    /// stop.
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance; the flags NULL or writable.
+    fn fmi3CompletedIntegratorStep(
+        noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+        enterEventMode: *mut fmi3Boolean,
+        terminateSimulation: *mut fmi3Boolean,
+    ) in allowed::COMPLETED_INTEGRATOR_STEP,
+        logs format!("noSetFMUStatePriorToCurrentPoint = {noSetFMUStatePriorToCurrentPoint}"),
+        |_| {
+            output_slice(enterEventMode, 1, "enterEventMode")?[0] = false;
+            output_slice(terminateSimulation, 1, "terminateSimulation")?[0] = false;
+            Ok(Completed::Ok)
+        };
 
-/// `fmi3SetTime`.
-///
-/// # Safety
-/// `instance` is NULL or a live instance.
-pub unsafe fn fmi3SetTime<M: Fmi2Model>(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
-    // SAFETY: the caller's guarantee.
-    unsafe {
-        call::<M>(
-            instance,
-            "fmi3SetTime",
-            allowed::SET_TIME,
-            || format!("time = {time}"),
-            |i| i.set_time(time),
-        )
-    }
-}
+    /// `fmi3SetTime`.
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance.
+    fn fmi3SetTime(time: fmi3Float64) in allowed::SET_TIME, logs format!("time = {time}"),
+        |i| i.set_time(time);
 
-/// `fmi3SetContinuousStates`.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; `continuousStates` NULL or
-/// `nContinuousStates` values.
-pub unsafe fn fmi3SetContinuousStates<M: Fmi2Model>(
-    instance: fmi3Instance,
-    continuousStates: *const fmi3Float64,
-    nContinuousStates: usize,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantees.
-    unsafe {
-        call::<M>(
-            instance,
-            "fmi3SetContinuousStates",
-            allowed::SET_CONTINUOUS_STATES,
-            || format!("nContinuousStates = {nContinuousStates}"),
-            |i| {
-                Instance::<M>::check_count(
-                    "nContinuousStates",
-                    nContinuousStates,
-                    M::CONTINUOUS_STATES,
-                )?;
-                let x = input_slice(continuousStates, nContinuousStates, "continuousStates")?;
-                i.set_continuous_states(x)
-            },
-        )
-    }
-}
-
-/// One getter of a vector of reals of Model Exchange.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; `values` NULL or `n` writable.
-unsafe fn get_vector<M: Fmi2Model>(
-    instance: fmi3Instance,
-    function: &'static str,
-    allowed: Allowed,
-    (what, expected): (&'static str, usize),
-    (values, n, argument): (*mut fmi3Float64, usize, &'static str),
-    get: impl FnOnce(&mut Instance<M>, &mut [f64]) -> CallResult,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantees.
-    unsafe {
-        call::<M>(
-            instance,
-            function,
-            allowed,
-            || format!("{what} = {n}"),
-            |i| {
-                i.require_model_exchange()?;
-                Instance::<M>::check_count(what, n, expected)?;
-                let out = output_slice(values, n, argument)?;
-                get(i, out)
-            },
-        )
-    }
+    /// `fmi3SetContinuousStates`.
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance; `continuousStates` NULL or
+    /// `nContinuousStates` values.
+    fn fmi3SetContinuousStates(continuousStates: *const fmi3Float64, nContinuousStates: usize)
+        in allowed::SET_CONTINUOUS_STATES, logs format!("nContinuousStates = {nContinuousStates}"),
+        |i| {
+            Instance::<M>::check_count("nContinuousStates", nContinuousStates, M::CONTINUOUS_STATES)?;
+            i.set_continuous_states(input_slice(continuousStates, nContinuousStates, "continuousStates")?)
+        };
 }
 
 /// Defines the getter `$name` of a vector of reals of Model Exchange: its
 /// output argument, its count argument with the model's count, and the
 /// instance method that fills it.
 macro_rules! vector_getter {
-    ($name:ident, $allowed:expr, $values:ident, ($count:ident, $expected:ident), $get:ident) => {
-        #[doc = concat!("`", stringify!($name), "`.")]
-        ///
-        /// # Safety
-        #[doc = concat!(
-                                    "`instance` is NULL or a live instance; `", stringify!($values),
-                                    "` NULL or `", stringify!($count), "` writable."
-                                )]
-        pub unsafe fn $name<M: Fmi2Model>(
-            instance: fmi3Instance,
-            $values: *mut fmi3Float64,
-            $count: usize,
-        ) -> fmi3Status {
-            // SAFETY: the caller's guarantees.
-            unsafe {
-                get_vector::<M>(
-                    instance,
-                    stringify!($name),
-                    $allowed,
-                    (stringify!($count), M::$expected),
-                    ($values, $count, stringify!($values)),
-                    |i, out| i.$get(out),
-                )
-            }
-        }
+    ($($name:ident in $allowed:path, $values:ident, ($count:ident, $expected:ident), $get:ident;)*) => {
+        guarded! {$(
+            #[doc = concat!("`", stringify!($name), "`.")]
+            ///
+            /// # Safety
+            #[doc = concat!(
+                "`instance` is NULL or a live instance; `", stringify!($values),
+                "` NULL or `", stringify!($count), "` writable."
+            )]
+            fn $name($values: *mut fmi3Float64, $count: usize) in $allowed,
+                logs format!("{} = {}", stringify!($count), $count),
+                |i| {
+                    i.require_model_exchange()?;
+                    Instance::<M>::check_count(stringify!($count), $count, M::$expected)?;
+                    i.$get(output_slice($values, $count, stringify!($values))?)
+                };
+        )*}
     };
 }
 
-vector_getter!(
-    fmi3GetContinuousStateDerivatives,
-    allowed::GET_DERIVATIVES,
-    derivatives,
-    (nContinuousStates, CONTINUOUS_STATES),
-    get_derivatives
-);
-vector_getter!(
-    fmi3GetEventIndicators,
-    allowed::GET_DERIVATIVES,
-    eventIndicators,
-    (nEventIndicators, EVENT_INDICATORS),
-    get_event_indicators
-);
-vector_getter!(
-    fmi3GetContinuousStates,
-    allowed::GET_DERIVATIVES,
-    continuousStates,
-    (nContinuousStates, CONTINUOUS_STATES),
-    get_continuous_states
-);
-vector_getter!(
-    fmi3GetNominalsOfContinuousStates,
-    allowed::GET_NOMINALS,
-    nominals,
-    (nContinuousStates, CONTINUOUS_STATES),
-    get_nominals
-);
-
-/// `fmi3GetNumberOfEventIndicators`, `fmi3GetNumberOfContinuousStates`.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; `count` NULL or writable.
-unsafe fn get_number<M: Fmi2Model>(
-    instance: fmi3Instance,
-    function: &'static str,
-    (count, argument): (*mut usize, &'static str),
-    number: usize,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantees.
-    unsafe {
-        call::<M>(instance, function, allowed::GET_NUMBERS, String::new, |i| {
-            i.require_model_exchange()?;
-            output_slice(count, 1, argument)?[0] = number;
-            Ok(Completed::Ok)
-        })
-    }
+vector_getter! {
+    fmi3GetContinuousStateDerivatives in allowed::GET_DERIVATIVES,
+        derivatives, (nContinuousStates, CONTINUOUS_STATES), get_derivatives;
+    fmi3GetEventIndicators in allowed::GET_DERIVATIVES,
+        eventIndicators, (nEventIndicators, EVENT_INDICATORS), get_event_indicators;
+    fmi3GetContinuousStates in allowed::GET_DERIVATIVES,
+        continuousStates, (nContinuousStates, CONTINUOUS_STATES), get_continuous_states;
+    fmi3GetNominalsOfContinuousStates in allowed::GET_NOMINALS,
+        nominals, (nContinuousStates, CONTINUOUS_STATES), get_nominals;
 }
 
 /// Defines the getter `$name` of one of the model's counts: its output
 /// argument and the count.
 macro_rules! number_getter {
-    ($name:ident, $count:ident, $number:ident) => {
-        #[doc = concat!("`", stringify!($name), "`.")]
-        ///
-        /// # Safety
-        #[doc = concat!(
-                                    "`instance` is NULL or a live instance; `", stringify!($count),
-                                    "` NULL or writable."
-                                )]
-        pub unsafe fn $name<M: Fmi2Model>(
-            instance: fmi3Instance,
-            $count: *mut usize,
-        ) -> fmi3Status {
-            // SAFETY: the caller's guarantees.
-            unsafe {
-                get_number::<M>(
-                    instance,
-                    stringify!($name),
-                    ($count, stringify!($count)),
-                    M::$number,
-                )
-            }
-        }
+    ($($name:ident, $count:ident, $number:ident;)*) => {
+        guarded! {$(
+            #[doc = concat!("`", stringify!($name), "`.")]
+            ///
+            /// # Safety
+            #[doc = concat!(
+                "`instance` is NULL or a live instance; `", stringify!($count),
+                "` NULL or writable."
+            )]
+            fn $name($count: *mut usize) in allowed::GET_NUMBERS,
+                |i| {
+                    i.require_model_exchange()?;
+                    output_slice($count, 1, stringify!($count))?[0] = M::$number;
+                    Ok(Completed::Ok)
+                };
+        )*}
     };
 }
 
-number_getter!(
-    fmi3GetNumberOfEventIndicators,
-    nEventIndicators,
-    EVENT_INDICATORS
-);
-number_getter!(
-    fmi3GetNumberOfContinuousStates,
-    nContinuousStates,
-    CONTINUOUS_STATES
-);
+number_getter! {
+    fmi3GetNumberOfEventIndicators, nEventIndicators, EVENT_INDICATORS;
+    fmi3GetNumberOfContinuousStates, nContinuousStates, CONTINUOUS_STATES;
+}
 
 // ---------------------------------------------------------------------
 // Co-Simulation (section 4.2)
 
-/// `fmi3DoStep`: advances [currentCommunicationPoint, + h] as
-/// `fmi2DoStep` does. The FMU has no event mode and never returns early,
-/// so `eventHandlingNeeded`, `terminateSimulation` and `earlyReturn` are
-/// false; `lastSuccessfulTime` is the instance time, also after a failed
-/// step.
-///
-/// # Safety
-/// `instance` is NULL or a live instance; the four results NULL or
-/// writable.
-pub unsafe fn fmi3DoStep<M: Fmi2Model>(
-    instance: fmi3Instance,
-    currentCommunicationPoint: fmi3Float64,
-    communicationStepSize: fmi3Float64,
-    noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
-    eventHandlingNeeded: *mut fmi3Boolean,
-    terminateSimulation: *mut fmi3Boolean,
-    earlyReturn: *mut fmi3Boolean,
-    lastSuccessfulTime: *mut fmi3Float64,
-) -> fmi3Status {
-    // SAFETY: the caller's guarantees.
-    unsafe {
-        call::<M>(
-            instance,
-            "fmi3DoStep",
-            allowed::DO_STEP,
-            || {
-                format!("currentCommunicationPoint = {currentCommunicationPoint}, communicationStepSize = {communicationStepSize}, noSetFMUStatePriorToCurrentPoint = {noSetFMUStatePriorToCurrentPoint}")
-            },
-            |i| {
-                i.require_co_simulation()?;
-                let event = output_slice(eventHandlingNeeded, 1, "eventHandlingNeeded")?;
-                let terminate = output_slice(terminateSimulation, 1, "terminateSimulation")?;
-                let early = output_slice(earlyReturn, 1, "earlyReturn")?;
-                let last = output_slice(lastSuccessfulTime, 1, "lastSuccessfulTime")?;
-                let outcome = i.do_step(currentCommunicationPoint, communicationStepSize);
-                event[0] = false;
-                terminate[0] = false;
-                early[0] = false;
-                last[0] = i.time();
-                outcome
-            },
-        )
-    }
+guarded! {
+    /// `fmi3DoStep`: advances [currentCommunicationPoint, + h] as
+    /// `fmi2DoStep` does. The FMU has no event mode and never returns
+    /// early, so `eventHandlingNeeded`, `terminateSimulation` and
+    /// `earlyReturn` are false; `lastSuccessfulTime` is the instance time,
+    /// also after a failed step.
+    ///
+    /// # Safety
+    /// `instance` is NULL or a live instance; the four results NULL or
+    /// writable.
+    fn fmi3DoStep(
+        currentCommunicationPoint: fmi3Float64,
+        communicationStepSize: fmi3Float64,
+        noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+        eventHandlingNeeded: *mut fmi3Boolean,
+        terminateSimulation: *mut fmi3Boolean,
+        earlyReturn: *mut fmi3Boolean,
+        lastSuccessfulTime: *mut fmi3Float64,
+    ) in allowed::DO_STEP,
+        logs format!("currentCommunicationPoint = {currentCommunicationPoint}, communicationStepSize = {communicationStepSize}, noSetFMUStatePriorToCurrentPoint = {noSetFMUStatePriorToCurrentPoint}"),
+        |i| {
+            i.require_co_simulation()?;
+            let event = output_slice(eventHandlingNeeded, 1, "eventHandlingNeeded")?;
+            let terminate = output_slice(terminateSimulation, 1, "terminateSimulation")?;
+            let early = output_slice(earlyReturn, 1, "earlyReturn")?;
+            let last = output_slice(lastSuccessfulTime, 1, "lastSuccessfulTime")?;
+            let outcome = i.do_step(currentCommunicationPoint, communicationStepSize);
+            event[0] = false;
+            terminate[0] = false;
+            early[0] = false;
+            last[0] = i.time();
+            outcome
+        };
 }
 
 #[cfg(test)]
@@ -1265,16 +1029,23 @@ mod tests {
             .any(|(e, m)| *e == environment && m.contains(needle))
     }
 
-    fn instantiate(environment: usize) -> fmi3Instance {
+    /// A co-simulation instance of `name` for `token`, logging to `keep`
+    /// under `environment`.
+    fn co_simulation(
+        name: &CStr,
+        token: &CStr,
+        event_mode_used: bool,
+        environment: usize,
+    ) -> fmi3Instance {
         // SAFETY: valid strings and callback.
         unsafe {
             fmi3InstantiateCoSimulation::<Counter>(
-                c"counter".as_ptr(),
-                c"{counter}".as_ptr(),
+                name.as_ptr(),
+                token.as_ptr(),
                 std::ptr::null(),
                 false,
                 false,
-                false,
+                event_mode_used,
                 false,
                 std::ptr::null(),
                 0,
@@ -1285,6 +1056,10 @@ mod tests {
         }
     }
 
+    fn instantiate(environment: usize) -> fmi3Instance {
+        co_simulation(c"counter", c"{counter}", false, environment)
+    }
+
     #[test]
     fn a_co_simulation_instance_steps_and_reports_its_results() {
         let c = instantiate(1);
@@ -1292,7 +1067,7 @@ mod tests {
         // SAFETY: a live instance, valid arrays, one thread.
         unsafe {
             assert_eq!(
-                set_values::<Counter, Float64>(c, [RATE].as_ptr(), 1, [2.0].as_ptr(), 1),
+                set_values::<Counter, Float64>(c, ([RATE].as_ptr(), 1), ([2.0].as_ptr(), 1)),
                 fmi3OK
             );
             assert_eq!(
@@ -1301,7 +1076,7 @@ mod tests {
             );
             assert_eq!(fmi3ExitInitializationMode::<Counter>(c), fmi3OK);
             assert_eq!(
-                set_values::<Counter, Float64>(c, [U].as_ptr(), 1, [1.0].as_ptr(), 1),
+                set_values::<Counter, Float64>(c, ([U].as_ptr(), 1), ([1.0].as_ptr(), 1)),
                 fmi3OK
             );
             let (mut event, mut terminate, mut early, mut last) = (true, true, true, f64::NAN);
@@ -1320,19 +1095,13 @@ mod tests {
             let mut values = [f64::NAN; 2];
             let vrs = [FMI3_TIME_VALUE_REFERENCE, Y];
             assert_eq!(
-                get_values::<Counter, Float64>(c, vrs.as_ptr(), 2, values.as_mut_ptr(), 2),
+                get_values::<Counter, Float64>(c, (vrs.as_ptr(), 2), (values.as_mut_ptr(), 2)),
                 fmi3OK
             );
             assert_eq!(values, [0.5, 1.5]);
             let mut n = [0];
             assert_eq!(
-                get_values::<Counter, super::super::values::Int32>(
-                    c,
-                    [N].as_ptr(),
-                    1,
-                    n.as_mut_ptr(),
-                    1
-                ),
+                get_values::<Counter, Int32>(c, ([N].as_ptr(), 1), (n.as_mut_ptr(), 1)),
                 fmi3OK
             );
             assert_eq!(n, [1]);
@@ -1347,7 +1116,7 @@ mod tests {
         unsafe {
             let mut values = [0.0; 3];
             assert_eq!(
-                get_values::<Counter, Float64>(c, [Y].as_ptr(), 1, values.as_mut_ptr(), 1),
+                get_values::<Counter, Float64>(c, ([Y].as_ptr(), 1), (values.as_mut_ptr(), 1)),
                 fmi3Error
             );
             assert!(logged(
@@ -1356,7 +1125,7 @@ mod tests {
             ));
             assert_eq!(fmi3Reset::<Counter>(c), fmi3OK);
             assert_eq!(
-                set_values::<Counter, Float64>(c, [RATE, U].as_ptr(), 2, [1.0; 3].as_ptr(), 3),
+                set_values::<Counter, Float64>(c, ([RATE, U].as_ptr(), 2), ([1.0; 3].as_ptr(), 3)),
                 fmi3Error
             );
             assert!(logged(
@@ -1367,11 +1136,9 @@ mod tests {
             assert_eq!(
                 no_variable_of_type::<Counter>(
                     c,
-                    "fmi3SetInt8",
-                    SET_VALUES,
+                    ("fmi3SetInt8", SET_VALUES),
                     "Int8",
-                    [N].as_ptr(),
-                    1
+                    ([N].as_ptr(), 1)
                 ),
                 fmi3Error
             );
@@ -1381,7 +1148,7 @@ mod tests {
             ));
             assert_eq!(fmi3Reset::<Counter>(c), fmi3OK);
             assert_eq!(
-                set_values::<Counter, Float64>(c, [77].as_ptr(), 1, [1.0].as_ptr(), 1),
+                set_values::<Counter, Float64>(c, ([77].as_ptr(), 1), ([1.0].as_ptr(), 1)),
                 fmi3Error
             );
             assert!(logged(2, "unknown value reference 77"));
@@ -1403,9 +1170,9 @@ mod tests {
 
     #[test]
     fn instantiation_refuses_what_the_fmu_does_not_offer() {
-        // SAFETY: valid strings and callback.
-        let refused = unsafe {
-            [
+        let refused = [
+            // SAFETY: valid strings and callback.
+            unsafe {
                 fmi3InstantiateModelExchange::<Counter>(
                     c"me".as_ptr(),
                     c"{counter}".as_ptr(),
@@ -1414,37 +1181,11 @@ mod tests {
                     false,
                     3 as fmi3InstanceEnvironment,
                     Some(keep),
-                ),
-                fmi3InstantiateCoSimulation::<Counter>(
-                    c"token".as_ptr(),
-                    c"{other}".as_ptr(),
-                    std::ptr::null(),
-                    false,
-                    false,
-                    false,
-                    false,
-                    std::ptr::null(),
-                    0,
-                    3 as fmi3InstanceEnvironment,
-                    Some(keep),
-                    None,
-                ),
-                fmi3InstantiateCoSimulation::<Counter>(
-                    c"event".as_ptr(),
-                    c"{counter}".as_ptr(),
-                    std::ptr::null(),
-                    false,
-                    false,
-                    true,
-                    false,
-                    std::ptr::null(),
-                    0,
-                    3 as fmi3InstanceEnvironment,
-                    Some(keep),
-                    None,
-                ),
-            ]
-        };
+                )
+            },
+            co_simulation(c"token", c"{other}", false, 3),
+            co_simulation(c"event", c"{counter}", true, 3),
+        ];
         assert!(refused.iter().all(|c| c.is_null()));
         assert!(logged(3, "Model Exchange is not offered"));
         assert!(logged(3, "instantiationToken {other} does not match"));
