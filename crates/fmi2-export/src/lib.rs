@@ -73,6 +73,7 @@ pub mod exports {
 }
 
 mod export_macro;
+mod forward_macro;
 
 pub use model::Fmi2Model;
 

@@ -25,7 +25,7 @@ macro_rules! export_fmi3 {
             $crate::fmi3::exports::fmi3GetVersion()
         }
 
-        $crate::export_fmi3!(@forward_with $model,
+        $crate::forward_exports!(@forward_with [$crate::fmi3::exports] $model,
             [
                 instanceName: $crate::fmi3::types::fmi3String,
                 instantiationToken: $crate::fmi3::types::fmi3String,
@@ -58,12 +58,12 @@ macro_rules! export_fmi3 {
             );
         );
 
-        $crate::export_fmi3!(@forward $model:
+        $crate::forward_exports!(@forward [$crate::fmi3::exports] $model:
             /// `fmi3FreeInstance`.
             fn fmi3FreeInstance(instance: $crate::fmi3::types::fmi3Instance);
         );
 
-        $crate::export_fmi3!(@forward_with $model,
+        $crate::forward_exports!(@forward_with [$crate::fmi3::exports] $model,
             [instance: $crate::fmi3::types::fmi3Instance,] -> $crate::fmi3::types::fmi3Status;
             /// `fmi3SetDebugLogging`.
             fn fmi3SetDebugLogging(
@@ -269,33 +269,6 @@ macro_rules! export_fmi3 {
         );
     };
 
-    // Each function as a call of the generic function of its name.
-    (@forward $model:ty: $(
-        $(#[$doc:meta])*
-        fn $name:ident($($arg:ident: $t:ty),* $(,)?) $(-> $ret:ty)?;
-    )*) => {
-        $(
-            $crate::export_fmi3!(@export
-                $(#[$doc])*
-                fn $name($($arg: $t),*) $(-> $ret)?
-                => $crate::fmi3::exports::$name::<$model>($($arg),*)
-            );
-        )*
-    };
-
-    // Functions that share their leading arguments and result, each as a
-    // call of the generic function of its name: the shared arguments once,
-    // then each function's own.
-    (@forward_with $model:ty, [$($lead:tt)*] -> $ret:ty;
-        $(#[$doc:meta])*
-        fn $name:ident($($arg:tt)*);
-        $($rest:tt)*
-    ) => {
-        $crate::export_fmi3!(@forward $model: $(#[$doc])* fn $name($($lead)* $($arg)*) -> $ret;);
-        $crate::export_fmi3!(@forward_with $model, [$($lead)*] -> $ret; $($rest)*);
-    };
-    (@forward_with $model:ty, [$($lead:tt)*] -> $ret:ty;) => {};
-
     // The getters and setters of the table's types, through their value
     // kind.
     (@table_types $model:ty: $($get:ident, $set:ident, $kind:ty, $c:ty);* $(;)?) => {
@@ -309,7 +282,7 @@ macro_rules! export_fmi3 {
 
     // A getter or setter of an array of values through `$function`.
     (@values $name:ident($values:ty) => $($function:tt)*) => {
-        $crate::export_fmi3!(@export
+        $crate::forward_exports!(@export
             #[doc = concat!("`", stringify!($name), "`.")]
             fn $name(
                 instance: $crate::fmi3::types::fmi3Instance,
@@ -339,7 +312,7 @@ macro_rules! export_fmi3 {
         $name:ident($($arg:ident: $t:ty),* $(,)?) in $allowed:path, $type_name:literal;
     )*) => {
         $(
-            $crate::export_fmi3!(@export
+            $crate::forward_exports!(@export
                 #[doc = concat!("`", stringify!($name), "`: the FMU has no ", $type_name, " variable.")]
                 fn $name(
                     instance: $crate::fmi3::types::fmi3Instance,
@@ -361,7 +334,7 @@ macro_rules! export_fmi3 {
         $name:ident($($arg:ident: $t:ty),* $(,)?) in $allowed:path, $capability:expr;
     )*) => {
         $(
-            $crate::export_fmi3!(@export
+            $crate::forward_exports!(@export
                 #[doc = concat!("`", stringify!($name), "`: not offered.")]
                 fn $name(
                     instance: $crate::fmi3::types::fmi3Instance,
@@ -372,24 +345,5 @@ macro_rules! export_fmi3 {
                 )
             );
         )*
-    };
-
-    // One exported function: its signature and the call of the generic
-    // function that does its work.
-    (@export
-        $(#[$doc:meta])*
-        fn $name:ident($($arg:ident: $t:ty),* $(,)?) $(-> $ret:ty)?
-        => $call:expr
-    ) => {
-        $(#[$doc])*
-        ///
-        /// # Safety
-        /// See the standard.
-        #[no_mangle]
-        #[allow(non_snake_case, clippy::too_many_arguments)]
-        pub unsafe extern "C" fn $name($($arg: $t),*) $(-> $ret)? {
-            // SAFETY: the master's guarantees are those of the callee.
-            unsafe { $call }
-        }
     };
 }
