@@ -119,6 +119,11 @@ impl Allowed {
         Allowed(mask)
     }
 
+    /// This set without `states`.
+    pub const fn except(self, states: &[FmiState]) -> Allowed {
+        Allowed(self.0 & !Allowed::of(states).0)
+    }
+
     pub const fn contains(self, state: FmiState) -> bool {
         self.0 & state.bit() != 0
     }
@@ -129,15 +134,7 @@ use FmiState::*;
 /// `fmi2FreeInstance`, `fmi2Reset`, and the FMU-state functions (section
 /// 2.1.3: after fmi2Error a master may restore a state with
 /// `fmi2SetFMUstate`).
-pub const ANY_STATE: Allowed = Allowed::of(&[
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    Terminated,
-    Error,
-    EventMode,
-    ContinuousTimeMode,
-]);
+pub const ANY_STATE: Allowed = Allowed::of(&FmiState::ALL);
 /// `fmi2SetDebugLogging`.
 pub const SET_DEBUG_LOGGING: Allowed = ANY_STATE;
 /// `fmi2SetupExperiment`, `fmi2EnterInitializationMode`.
@@ -146,15 +143,9 @@ pub const BEFORE_INITIALIZATION: Allowed = Allowed::of(&[Instantiated]);
 pub const EXIT_INITIALIZATION: Allowed = Allowed::of(&[InitializationMode]);
 /// `fmi2Terminate`.
 pub const TERMINATE: Allowed = Allowed::of(&[StepComplete, EventMode, ContinuousTimeMode]);
-/// `fmi2GetReal`, `…Integer`, `…Boolean`, `…String`.
-pub const GET_VALUES: Allowed = Allowed::of(&[
-    InitializationMode,
-    StepComplete,
-    Terminated,
-    Error,
-    EventMode,
-    ContinuousTimeMode,
-]);
+/// `fmi2GetReal`, `…Integer`, `…Boolean`, `…String`: from initialization
+/// mode on, in every state.
+pub const GET_VALUES: Allowed = ANY_STATE.except(&[Instantiated]);
 /// `fmi2SetReal`, `…Integer`, `…Boolean`, `…String`; which variables may be
 /// set depends on the state too (see `variable_access`).
 pub const SET_VALUES: Allowed = Allowed::of(&[
@@ -169,15 +160,9 @@ pub const SET_INPUT_DERIVATIVES: Allowed =
     Allowed::of(&[Instantiated, InitializationMode, StepComplete]);
 /// `fmi2GetRealOutputDerivatives`.
 pub const GET_OUTPUT_DERIVATIVES: Allowed = Allowed::of(&[StepComplete, Terminated, Error]);
-/// `fmi2GetDirectionalDerivative`.
-pub const GET_DIRECTIONAL_DERIVATIVE: Allowed = Allowed::of(&[
-    InitializationMode,
-    StepComplete,
-    Terminated,
-    Error,
-    EventMode,
-    ContinuousTimeMode,
-]);
+/// `fmi2GetDirectionalDerivative`: wherever values can be read (the
+/// standard's tables list the same states for both).
+pub const GET_DIRECTIONAL_DERIVATIVE: Allowed = GET_VALUES;
 /// `fmi2DoStep`.
 pub const DO_STEP: Allowed = Allowed::of(&[StepComplete]);
 /// `fmi2CancelStep`: only in *stepInProgress*, which this FMU never enters.
@@ -234,6 +219,7 @@ mod tests {
         for state in FmiState::ALL {
             assert!(!CANCEL_STEP.contains(state));
             assert_eq!(FmiState::from_code(state.code()), Some(state));
+            assert_eq!(GET_VALUES.contains(state), state != Instantiated);
         }
         assert_eq!(FmiState::from_code(7), None);
         assert!(SET_CONTINUOUS_STATES.contains(ContinuousTimeMode));

@@ -8,44 +8,25 @@
 //! parameters (no *Configuration Mode*), no clocks, no event mode in
 //! Co-Simulation (`hasEventMode="false"`) and no intermediate update.
 
-use crate::state_machine::{Allowed, FmiState::*};
+use crate::state_machine::{self, Allowed, FmiState::*};
 
 pub use crate::state_machine::{
-    ANY_STATE, ENTER_CONTINUOUS_TIME_MODE, GET_DERIVATIVES, GET_DIRECTIONAL_DERIVATIVE,
-    GET_NOMINALS, GET_VALUES, SET_CONTINUOUS_STATES, SET_TIME, SET_VALUES,
+    ANY_STATE, COMPLETED_INTEGRATOR_STEP, DO_STEP, ENTER_CONTINUOUS_TIME_MODE, ENTER_EVENT_MODE,
+    EXIT_INITIALIZATION, GET_DERIVATIVES, GET_DIRECTIONAL_DERIVATIVE, GET_NOMINALS,
+    GET_OUTPUT_DERIVATIVES, GET_VALUES, SET_CONTINUOUS_STATES, SET_TIME, SET_VALUES, TERMINATE,
 };
 
-/// `fmi3EnterInitializationMode` (with the arguments of 2.0's
-/// `fmi2SetupExperiment`).
-pub const ENTER_INITIALIZATION: Allowed = Allowed::of(&[Instantiated]);
-/// `fmi3ExitInitializationMode`.
-pub const EXIT_INITIALIZATION: Allowed = Allowed::of(&[InitializationMode]);
-/// `fmi3EnterEventMode`: Model Exchange leaves continuous-time mode (also
-/// accepted in event mode, where it changes nothing, as in 2.0).
-pub const ENTER_EVENT_MODE: Allowed = Allowed::of(&[EventMode, ContinuousTimeMode]);
-/// `fmi3Terminate`.
-pub const TERMINATE: Allowed = Allowed::of(&[StepComplete, EventMode, ContinuousTimeMode]);
-/// `fmi3UpdateDiscreteStates`.
-pub const UPDATE_DISCRETE_STATES: Allowed = Allowed::of(&[EventMode]);
-/// `fmi3CompletedIntegratorStep`.
-pub const COMPLETED_INTEGRATOR_STEP: Allowed = Allowed::of(&[ContinuousTimeMode]);
-/// `fmi3GetNumberOfContinuousStates`, `…EventIndicators`: known from
-/// instantiation on.
-pub const GET_NUMBERS: Allowed = Allowed::of(&[
-    Instantiated,
-    InitializationMode,
-    EventMode,
-    ContinuousTimeMode,
-    Terminated,
-    Error,
-]);
-/// `fmi3DoStep`.
-pub const DO_STEP: Allowed = Allowed::of(&[StepComplete]);
+/// `fmi3EnterInitializationMode`, which takes the arguments of 2.0's
+/// `fmi2SetupExperiment`: where both 2.0 functions are allowed.
+pub const ENTER_INITIALIZATION: Allowed = state_machine::BEFORE_INITIALIZATION;
+/// `fmi3UpdateDiscreteStates`, 2.0's `fmi2NewDiscreteStates`.
+pub const UPDATE_DISCRETE_STATES: Allowed = state_machine::NEW_DISCRETE_STATES;
+/// `fmi3GetNumberOfContinuousStates`, `…EventIndicators`: like the
+/// nominals, known from instantiation on.
+pub const GET_NUMBERS: Allowed = GET_NOMINALS;
 /// `fmi3EnterStepMode`: only from a Co-Simulation event mode, which this
 /// FMU does not have.
 pub const ENTER_STEP_MODE: Allowed = Allowed::of(&[]);
-/// `fmi3GetOutputDerivatives` (`maxOutputDerivativeOrder="0"`).
-pub const GET_OUTPUT_DERIVATIVES: Allowed = Allowed::of(&[StepComplete, Terminated, Error]);
 /// `fmi3EnterConfigurationMode`: the states it may be called in; the FMU
 /// has no structural parameter and refuses it there with the reason.
 pub const ENTER_CONFIGURATION_MODE: Allowed = Allowed::of(&[Instantiated, StepComplete, EventMode]);
