@@ -85,7 +85,4 @@ pub use fmu_model_types::{log_category, snapshot, variable_table, variables};
 mod test_model;
 
 #[cfg(test)]
-mod signature_tests {
-    mod fmi2;
-    mod fmi3;
-}
+mod signature_tests;

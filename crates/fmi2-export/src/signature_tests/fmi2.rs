@@ -10,19 +10,6 @@ mod fmu {
 }
 use fmi_sys::fmi2 as standard;
 
-/// `fmu::$name` coerces to `standard::${name}TYPE` (an `Option` of the
-/// `unsafe extern "C" fn` type of the header's typedef).
-macro_rules! same_type {
-    ($($name:ident => $typedef:ident),* $(,)?) => {
-        $(
-            #[allow(dead_code)]
-            const _: standard::$typedef = Some(fmu::$name);
-        )*
-        /// The names checked, for the symbol test below.
-        const CHECKED: &[&str] = &[$(stringify!($name)),*];
-    };
-}
-
 // fmi2Instantiate takes the crate's own `fmi2CallbackFunctions`; it is
 // checked field by field below, and the function with everything else
 // from fmi-sys in `instantiate_has_the_standard_signature`.
@@ -75,21 +62,10 @@ same_type! {
 /// layout as the header's, field by field.
 #[test]
 fn event_info_has_the_standard_layout() {
-    use fmu::types::fmi2EventInfo as Ours;
-    use standard::fmi2EventInfo as Theirs;
-    use std::mem::{offset_of, size_of};
-    assert_eq!(size_of::<Ours>(), size_of::<Theirs>());
-    assert_eq!(
-        offset_of!(Ours, nextEventTime),
-        offset_of!(Theirs, nextEventTime)
-    );
-    assert_eq!(
-        offset_of!(Ours, nextEventTimeDefined),
-        offset_of!(Theirs, nextEventTimeDefined)
-    );
-    assert_eq!(
-        offset_of!(Ours, newDiscreteStatesNeeded),
-        offset_of!(Theirs, newDiscreteStatesNeeded)
+    same_layout!(fmu::types::fmi2EventInfo, standard::fmi2EventInfo:
+        nextEventTime,
+        nextEventTimeDefined,
+        newDiscreteStatesNeeded,
     );
 }
 
@@ -109,25 +85,16 @@ fn instantiate_has_the_standard_signature() {
 
 #[test]
 fn callback_functions_have_the_standard_layout() {
-    use std::mem::{align_of, offset_of, size_of};
     type Ours = fmu::types::fmi2CallbackFunctions;
     type Theirs = standard::fmi2CallbackFunctions;
-    assert_eq!(size_of::<Ours>(), size_of::<Theirs>());
-    assert_eq!(align_of::<Ours>(), align_of::<Theirs>());
-    assert_eq!(offset_of!(Ours, logger), offset_of!(Theirs, logger));
-    assert_eq!(
-        offset_of!(Ours, allocateMemory),
-        offset_of!(Theirs, allocateMemory)
+    same_layout!(Ours, Theirs:
+        logger,
+        allocateMemory,
+        freeMemory,
+        stepFinished,
+        componentEnvironment,
     );
-    assert_eq!(offset_of!(Ours, freeMemory), offset_of!(Theirs, freeMemory));
-    assert_eq!(
-        offset_of!(Ours, stepFinished),
-        offset_of!(Theirs, stepFinished)
-    );
-    assert_eq!(
-        offset_of!(Ours, componentEnvironment),
-        offset_of!(Theirs, componentEnvironment)
-    );
+    assert_eq!(std::mem::align_of::<Ours>(), std::mem::align_of::<Theirs>());
     // Each field has the standard's type, too.
     let theirs = Theirs {
         logger: None,
@@ -184,9 +151,7 @@ fn every_exported_function_is_checked() {
     let mut checked: Vec<&str> = CHECKED.to_vec();
     checked.push("fmi2Instantiate");
     checked.push("fmi2NewDiscreteStates");
-    checked.sort_unstable();
     let mut standard = crate::function_names::FMI2_CO_SIMULATION_FUNCTIONS.to_vec();
     standard.extend(crate::function_names::FMI2_MODEL_EXCHANGE_FUNCTIONS);
-    standard.sort_unstable();
-    assert_eq!(checked, standard);
+    super::assert_same_functions(&checked, &standard);
 }

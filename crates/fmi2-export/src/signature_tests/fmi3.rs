@@ -10,18 +10,6 @@ mod fmu {
 }
 use fmi_sys::fmi3 as standard;
 
-/// `fmu::$name` coerces to `standard::${name}TYPE`.
-macro_rules! same_type {
-    ($($name:ident => $typedef:ident),* $(,)?) => {
-        $(
-            #[allow(dead_code)]
-            const _: standard::$typedef = Some(fmu::$name);
-        )*
-        /// The names checked, for the completeness test below.
-        const CHECKED: &[&str] = &[$(stringify!($name)),*];
-    };
-}
-
 same_type! {
     fmi3GetVersion => fmi3GetVersionTYPE,
     fmi3SetDebugLogging => fmi3SetDebugLoggingTYPE,
@@ -103,9 +91,5 @@ same_type! {
 /// Every function of `fmi3FunctionTypes.h` is checked, once.
 #[test]
 fn every_function_of_the_standard_is_checked_once() {
-    let mut checked = CHECKED.to_vec();
-    checked.sort_unstable();
-    let mut standard = crate::function_names::FMI3_FUNCTIONS.to_vec();
-    standard.sort_unstable();
-    assert_eq!(checked, standard);
+    super::assert_same_functions(CHECKED, &crate::function_names::FMI3_FUNCTIONS);
 }
