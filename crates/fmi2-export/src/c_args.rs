@@ -5,7 +5,7 @@
 use std::ffi::CStr;
 use std::os::raw::c_char;
 
-use crate::error::ArgumentError;
+use crate::error::{ArgumentError, StringArgument};
 
 /// The `n` elements at `ptr`; NULL is allowed only for `n = 0`
 /// (`argument` names the array in the error).
@@ -69,4 +69,28 @@ pub unsafe fn optional_string(ptr: *const c_char) -> Option<String> {
                 .into_owned(),
         )
     }
+}
+
+/// The `n` log category names of `fmi2SetDebugLogging` and
+/// `fmi3SetDebugLogging`; a NULL name is refused with its index.
+///
+/// # Safety
+/// Unless NULL, `categories` points to `n` pointers, each NULL or to a
+/// NUL-terminated string.
+pub unsafe fn category_names(
+    categories: *const *const c_char,
+    n: usize,
+) -> Result<Vec<String>, ArgumentError> {
+    // SAFETY: the caller's guarantee.
+    let pointers = unsafe { input_slice(categories, n, "categories") }?;
+    pointers
+        .iter()
+        .enumerate()
+        .map(|(index, &p)| {
+            // SAFETY: NULL or NUL-terminated, by the caller's guarantee.
+            unsafe { optional_string(p) }.ok_or(ArgumentError::NullString(
+                StringArgument::Category { index },
+            ))
+        })
+        .collect()
 }

@@ -6,10 +6,10 @@ use std::os::raw::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr::null_mut;
 
-use crate::c_args::{input_slice, optional_string};
+use crate::c_args::{category_names, optional_string};
 use crate::call_result::Completed;
-use crate::error::{ArgumentError, StringArgument};
 use crate::guard::{panic_message, with_instance};
+use crate::guarded_macro::guarded;
 use crate::instance::{Instance, Interface};
 use crate::log_category::LogCategory;
 use crate::logger::Logger;
@@ -150,129 +150,72 @@ pub unsafe fn fmi2FreeInstance<M: Fmi2Model>(c: fmi2Component) {
     }
 }
 
-/// `fmi2SetDebugLogging` (section 2.1.5): no categories means all.
-///
-/// # Safety
-/// `c` as for every function; `categories` NULL or `nCategories` strings.
-pub unsafe fn fmi2SetDebugLogging<M: Fmi2Model>(
-    c: fmi2Component,
-    loggingOn: fmi2Boolean,
-    nCategories: usize,
-    categories: *const fmi2String,
-) -> fmi2Status {
-    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
-    unsafe {
-        with_instance::<M>(
-            c,
-            "fmi2SetDebugLogging",
-            allowed::SET_DEBUG_LOGGING,
-            || format!("loggingOn = {loggingOn}, nCategories = {nCategories}"),
-            |instance| {
-                let pointers = input_slice(categories, nCategories, "categories")?;
-                let mut names = Vec::with_capacity(pointers.len());
-                for (i, &p) in pointers.iter().enumerate() {
-                    names.push(optional_string(p).ok_or(ArgumentError::NullString(
-                        StringArgument::Category { index: i },
-                    ))?);
-                }
-                instance
-                    .logger
-                    .set_debug_logging(loggingOn != fmi2False, &names)?;
-                Ok(Completed::Ok)
-            },
-        )
-    }
-}
+guarded! {
+    [c: fmi2Component] -> fmi2Status;
 
-/// `fmi2SetupExperiment` (section 2.1.6).
-///
-/// # Safety
-/// `c` is NULL or a live instance.
-pub unsafe fn fmi2SetupExperiment<M: Fmi2Model>(
-    c: fmi2Component,
-    toleranceDefined: fmi2Boolean,
-    tolerance: fmi2Real,
-    startTime: fmi2Real,
-    stopTimeDefined: fmi2Boolean,
-    stopTime: fmi2Real,
-) -> fmi2Status {
-    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
-    unsafe {
-        with_instance::<M>(
-            c,
-            "fmi2SetupExperiment",
-            allowed::BEFORE_INITIALIZATION,
-            || {
-                format!("toleranceDefined = {toleranceDefined}, tolerance = {tolerance}, startTime = {startTime}, stopTimeDefined = {stopTimeDefined}, stopTime = {stopTime}")
-            },
-            |instance| {
-                instance.setup_experiment(
-                    (toleranceDefined != fmi2False).then_some(tolerance),
-                    startTime,
-                    (stopTimeDefined != fmi2False).then_some(stopTime),
-                )
-            },
-        )
-    }
-}
+    /// `fmi2SetDebugLogging` (section 2.1.5): no categories means all.
+    ///
+    /// # Safety
+    /// `c` as for every function; `categories` NULL or `nCategories` strings.
+    fn fmi2SetDebugLogging(
+        loggingOn: fmi2Boolean,
+        nCategories: usize,
+        categories: *const fmi2String,
+    ) in allowed::SET_DEBUG_LOGGING,
+        logs format!("loggingOn = {loggingOn}, nCategories = {nCategories}"),
+        |instance| {
+            let names = category_names(categories, nCategories)?;
+            instance
+                .logger
+                .set_debug_logging(loggingOn != fmi2False, &names)?;
+            Ok(Completed::Ok)
+        };
 
-/// `fmi2EnterInitializationMode` (section 2.1.6).
-///
-/// # Safety
-/// `c` is NULL or a live instance.
-pub unsafe fn fmi2EnterInitializationMode<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
-    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
-    unsafe {
-        with_instance::<M>(
-            c,
-            "fmi2EnterInitializationMode",
-            allowed::BEFORE_INITIALIZATION,
-            String::new,
-            |i| i.enter_initialization_mode(),
-        )
-    }
-}
+    /// `fmi2SetupExperiment` (section 2.1.6).
+    ///
+    /// # Safety
+    /// `c` is NULL or a live instance.
+    fn fmi2SetupExperiment(
+        toleranceDefined: fmi2Boolean,
+        tolerance: fmi2Real,
+        startTime: fmi2Real,
+        stopTimeDefined: fmi2Boolean,
+        stopTime: fmi2Real,
+    ) in allowed::BEFORE_INITIALIZATION,
+        logs format!("toleranceDefined = {toleranceDefined}, tolerance = {tolerance}, startTime = {startTime}, stopTimeDefined = {stopTimeDefined}, stopTime = {stopTime}"),
+        |instance| {
+            instance.setup_experiment(
+                (toleranceDefined != fmi2False).then_some(tolerance),
+                startTime,
+                (stopTimeDefined != fmi2False).then_some(stopTime),
+            )
+        };
 
-/// `fmi2ExitInitializationMode` (section 2.1.6): the parameters are
-/// checked together here; an inconsistent set is an fmi2Error naming them.
-///
-/// # Safety
-/// `c` is NULL or a live instance.
-pub unsafe fn fmi2ExitInitializationMode<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
-    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
-    unsafe {
-        with_instance::<M>(
-            c,
-            "fmi2ExitInitializationMode",
-            allowed::EXIT_INITIALIZATION,
-            String::new,
-            |i| i.exit_initialization_mode(),
-        )
-    }
-}
+    /// `fmi2EnterInitializationMode` (section 2.1.6).
+    ///
+    /// # Safety
+    /// `c` is NULL or a live instance.
+    fn fmi2EnterInitializationMode() in allowed::BEFORE_INITIALIZATION,
+        |i| i.enter_initialization_mode();
 
-/// `fmi2Terminate` (section 2.1.6).
-///
-/// # Safety
-/// `c` is NULL or a live instance.
-pub unsafe fn fmi2Terminate<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
-    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
-    unsafe {
-        with_instance::<M>(c, "fmi2Terminate", allowed::TERMINATE, String::new, |i| {
-            i.terminate()
-        })
-    }
-}
+    /// `fmi2ExitInitializationMode` (section 2.1.6): the parameters are
+    /// checked together here; an inconsistent set is an fmi2Error naming
+    /// them.
+    ///
+    /// # Safety
+    /// `c` is NULL or a live instance.
+    fn fmi2ExitInitializationMode() in allowed::EXIT_INITIALIZATION,
+        |i| i.exit_initialization_mode();
 
-/// `fmi2Reset` (section 2.1.6): back to just instantiated, start values.
-///
-/// # Safety
-/// `c` is NULL or a live instance.
-pub unsafe fn fmi2Reset<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
-    // SAFETY: the pointers are what this function's caller guarantees (its # Safety section).
-    unsafe {
-        with_instance::<M>(c, "fmi2Reset", allowed::ANY_STATE, String::new, |i| {
-            i.reset()
-        })
-    }
+    /// `fmi2Terminate` (section 2.1.6).
+    ///
+    /// # Safety
+    /// `c` is NULL or a live instance.
+    fn fmi2Terminate() in allowed::TERMINATE, |i| i.terminate();
+
+    /// `fmi2Reset` (section 2.1.6): back to just instantiated, start values.
+    ///
+    /// # Safety
+    /// `c` is NULL or a live instance.
+    fn fmi2Reset() in allowed::ANY_STATE, |i| i.reset();
 }

@@ -19,11 +19,12 @@ use std::ptr::null_mut;
 use super::allowed;
 use super::types::*;
 use super::values::{Boolean, Float64, Int32, Str};
-use crate::c_args::{input_slice, optional_string, output_slice};
+use crate::c_args::{category_names, input_slice, optional_string, output_slice};
 use crate::call_result::{CallError, CallResult, Completed};
-use crate::error::{ArgumentError, FmiError, NotSettable, StringArgument, Unsupported};
-use crate::fmu_states::Handle;
+use crate::error::{ArgumentError, FmiError, NotSettable, Unsupported};
+use crate::fmu_state_macro::fmu_state_functions;
 use crate::guard::{panic_message, with_instance};
+use crate::guarded_macro::{guarded, integrator_step_functions, vector_getters};
 use crate::instance::{Instance, Interface};
 use crate::log_category::LogCategory;
 use crate::logger::Logger;
@@ -134,46 +135,6 @@ fn describe(vr: *const fmi3ValueReference, nvr: usize) -> String {
     }
 }
 
-/// Defines each row as a generic function of the standard's name: its
-/// arguments after the instance, the states it is allowed in, what its
-/// call logs (nothing without `logs`), and its body on the instance, run
-/// through [`call`].
-macro_rules! guarded {
-    ($(
-        $(#[$doc:meta])*
-        fn $name:ident($($arg:ident: $t:ty),* $(,)?) in $allowed:path $(, logs $describe:expr)?,
-            |$i:pat_param| $body:expr;
-    )*) => {
-        $(
-            $(#[$doc])*
-            pub unsafe fn $name<M: Fmi2Model>(instance: fmi3Instance, $($arg: $t),*) -> fmi3Status {
-                // SAFETY: what the body reads and writes through the
-                // arguments is what the caller guarantees (the function's
-                // `# Safety` section).
-                unsafe {
-                    call::<M>(
-                        instance,
-                        stringify!($name),
-                        $allowed,
-                        call_description!($($describe)?),
-                        |$i: &mut Instance<M>| $body,
-                    )
-                }
-            }
-        )*
-    };
-}
-
-/// What a call logs: the arguments `$describe` phrases, or nothing.
-macro_rules! call_description {
-    () => {
-        String::new
-    };
-    ($describe:expr) => {
-        || $describe
-    };
-}
-
 // ---------------------------------------------------------------------
 // Inquire version, logging (section 2.3.1)
 
@@ -183,6 +144,8 @@ pub const fn fmi3GetVersion() -> *const c_char {
 }
 
 guarded! {
+    [instance: fmi3Instance] -> fmi3Status;
+
     /// `fmi3SetDebugLogging`: no categories means all.
     ///
     /// # Safety
@@ -194,14 +157,7 @@ guarded! {
         categories: *const fmi3String,
     ) in allowed::ANY_STATE, logs format!("loggingOn = {loggingOn}, nCategories = {nCategories}"),
         |i| {
-            let pointers = input_slice(categories, nCategories, "categories")?;
-            let mut names = Vec::with_capacity(pointers.len());
-            for (k, &p) in pointers.iter().enumerate() {
-                names.push(optional_string(p).ok_or(ArgumentError::NullString(
-                    StringArgument::Category { index: k },
-                ))?);
-            }
-            i.logger.set_debug_logging(loggingOn, &names)?;
+            i.logger.set_debug_logging(loggingOn, &category_names(categories, nCategories)?)?;
             Ok(Completed::Ok)
         };
 }
@@ -380,6 +336,8 @@ pub unsafe fn fmi3FreeInstance<M: Fmi2Model>(instance: fmi3Instance) {
 // Initialization, termination, reset (section 2.3.2 to 2.3.4)
 
 guarded! {
+    [instance: fmi3Instance] -> fmi3Status;
+
     /// `fmi3EnterInitializationMode`: the arguments of 2.0's
     /// `fmi2SetupExperiment`, then initialization mode.
     ///
@@ -461,7 +419,10 @@ guarded! {
     /// # Safety
     /// `instance` is NULL or a live instance.
     fn fmi3EvaluateDiscreteStates() in allowed::ANY_STATE,
-        |_| Err(FmiError::NotSupported(Unsupported::declared("providesEvaluateDiscreteStates", "false")).into());
+        |_| {
+            let missing = Unsupported::declared("providesEvaluateDiscreteStates", "false");
+            Err(FmiError::NotSupported(missing).into())
+        };
 }
 
 // ---------------------------------------------------------------------
@@ -670,114 +631,11 @@ pub unsafe fn not_offered<M: Fmi2Model>(
 // ---------------------------------------------------------------------
 // FMU state (section 2.3.6)
 
-/// Reads `*FMUState` of an in/out argument.
-///
-/// # Safety
-/// `state` is NULL or points to a readable `fmi3FMUState`.
-unsafe fn read_handle(state: *mut fmi3FMUState) -> Result<Handle, ArgumentError> {
-    // SAFETY: the caller's guarantee.
-    let slot = unsafe { output_slice(state, 1, "FMUState") }?;
-    Ok(slot[0] as Handle)
-}
-
-/// Writes `handle` to `*FMUState`.
-///
-/// # Safety
-/// `state` is NULL or points to a writable `fmi3FMUState`.
-unsafe fn write_handle(state: *mut fmi3FMUState, handle: Handle) -> Result<(), ArgumentError> {
-    // SAFETY: the caller's guarantee.
-    let slot = unsafe { output_slice(state, 1, "FMUState") }?;
-    slot[0] = handle as fmi3FMUState;
-    Ok(())
-}
-
-guarded! {
-    /// `fmi3GetFMUState`: a NULL `*FMUState` gets a new state; a state of
-    /// this instance is overwritten.
-    ///
-    /// # Safety
-    /// `instance` is NULL or a live instance; `FMUState` NULL or valid.
-    fn fmi3GetFMUState(FMUState: *mut fmi3FMUState) in allowed::ANY_STATE,
-        |i| {
-            let handle = i.get_fmu_state(read_handle(FMUState)?)?;
-            write_handle(FMUState, handle)?;
-            Ok(Completed::Ok)
-        };
-
-    /// `fmi3SetFMUState`: the instance continues bit for bit from the
-    /// state; the handle is compared, never read.
-    ///
-    /// # Safety
-    /// `instance` is NULL or a live instance.
-    fn fmi3SetFMUState(FMUState: fmi3FMUState) in allowed::ANY_STATE,
-        logs format!("FMUState = {FMUState:p}"),
-        |i| i.set_fmu_state(FMUState as Handle);
-
-    /// `fmi3FreeFMUState`: frees `*FMUState` and sets it to NULL.
-    ///
-    /// # Safety
-    /// `instance` is NULL or a live instance; `FMUState` NULL or valid.
-    fn fmi3FreeFMUState(FMUState: *mut fmi3FMUState) in allowed::ANY_STATE,
-        |i| {
-            i.free_fmu_state(read_handle(FMUState)?)?;
-            write_handle(FMUState, 0)?;
-            Ok(Completed::Ok)
-        };
-
-    /// `fmi3SerializedFMUStateSize`.
-    ///
-    /// # Safety
-    /// `instance` is NULL or a live instance; `size` NULL or writable.
-    fn fmi3SerializedFMUStateSize(FMUState: fmi3FMUState, size: *mut usize) in allowed::ANY_STATE,
-        logs format!("FMUState = {FMUState:p}"),
-        |i| {
-            let bytes = i.serialize_fmu_state(FMUState as Handle)?;
-            output_slice(size, 1, "size")?[0] = bytes.len();
-            Ok(Completed::Ok)
-        };
-
-    /// `fmi3SerializeFMUState`: `size` must be what
-    /// `fmi3SerializedFMUStateSize` returned.
-    ///
-    /// # Safety
-    /// `instance` is NULL or a live instance; `serializedState` NULL or
-    /// `size` writable bytes.
-    fn fmi3SerializeFMUState(
-        FMUState: fmi3FMUState,
-        serializedState: *mut fmi3Byte,
-        size: usize,
-    ) in allowed::ANY_STATE, logs format!("FMUState = {FMUState:p}, size = {size}"),
-        |i| {
-            let bytes = i.serialize_fmu_state(FMUState as Handle)?;
-            if size != bytes.len() {
-                return Err(ArgumentError::SerializedSizeMismatch {
-                    given: size,
-                    actual: bytes.len(),
-                    size_function: "fmi3SerializedFMUStateSize",
-                }
-                .into());
-            }
-            output_slice(serializedState, size, "serializedState")?.copy_from_slice(&bytes);
-            Ok(Completed::Ok)
-        };
-
-    /// `fmi3DeserializeFMUState`: checks the bytes (format, model,
-    /// checksum, every value) and makes them a state of this instance.
-    ///
-    /// # Safety
-    /// `instance` is NULL or a live instance; `serializedState` NULL or
-    /// `size` readable bytes; `FMUState` NULL or valid.
-    fn fmi3DeserializeFMUState(
-        serializedState: *const fmi3Byte,
-        size: usize,
-        FMUState: *mut fmi3FMUState,
-    ) in allowed::ANY_STATE, logs format!("size = {size}"),
-        |i| {
-            let bytes = input_slice(serializedState, size, "serializedState")?;
-            let handle = i.deserialize_fmu_state(bytes, read_handle(FMUState)?)?;
-            write_handle(FMUState, handle)?;
-            Ok(Completed::Ok)
-        };
+fmu_state_functions! {
+    [instance: fmi3Instance] -> fmi3Status;
+    FMUState: fmi3FMUState, fmi3Byte;
+    fmi3GetFMUState, fmi3SetFMUState, fmi3FreeFMUState,
+    fmi3SerializedFMUStateSize, fmi3SerializeFMUState, fmi3DeserializeFMUState;
 }
 
 // ---------------------------------------------------------------------
@@ -788,18 +646,18 @@ fn same_length(
     (argument, given): (&'static str, usize),
     (other, expected): (&'static str, usize),
 ) -> Result<(), ArgumentError> {
-    if given != expected {
-        return Err(ArgumentError::LengthMismatch {
-            argument,
-            given,
-            other,
-            expected,
-        });
-    }
-    Ok(())
+    let mismatch = ArgumentError::LengthMismatch {
+        argument,
+        given,
+        other,
+        expected,
+    };
+    (given == expected).then_some(()).ok_or(mismatch)
 }
 
 guarded! {
+    [instance: fmi3Instance] -> fmi3Status;
+
     /// `fmi3GetDirectionalDerivative`: Model Exchange only, as the
     /// modelDescription.xml declares; the arrays' sizes must match.
     ///
@@ -832,6 +690,8 @@ guarded! {
 // Model Exchange (section 3.2)
 
 guarded! {
+    [instance: fmi3Instance] -> fmi3Status;
+
     /// `fmi3UpdateDiscreteStates`: the model has no discrete states and no
     /// time events, so one call completes the event iteration.
     ///
@@ -860,30 +720,6 @@ guarded! {
             Ok(Completed::Ok)
         };
 
-    /// `fmi3CompletedIntegratorStep`: never asks for event mode or to
-    /// stop.
-    ///
-    /// # Safety
-    /// `instance` is NULL or a live instance; the flags NULL or writable.
-    fn fmi3CompletedIntegratorStep(
-        noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
-        enterEventMode: *mut fmi3Boolean,
-        terminateSimulation: *mut fmi3Boolean,
-    ) in allowed::COMPLETED_INTEGRATOR_STEP,
-        logs format!("noSetFMUStatePriorToCurrentPoint = {noSetFMUStatePriorToCurrentPoint}"),
-        |_| {
-            output_slice(enterEventMode, 1, "enterEventMode")?[0] = false;
-            output_slice(terminateSimulation, 1, "terminateSimulation")?[0] = false;
-            Ok(Completed::Ok)
-        };
-
-    /// `fmi3SetTime`.
-    ///
-    /// # Safety
-    /// `instance` is NULL or a live instance.
-    fn fmi3SetTime(time: fmi3Float64) in allowed::SET_TIME, logs format!("time = {time}"),
-        |i| i.set_time(time);
-
     /// `fmi3SetContinuousStates`.
     ///
     /// # Safety
@@ -892,36 +728,20 @@ guarded! {
     fn fmi3SetContinuousStates(continuousStates: *const fmi3Float64, nContinuousStates: usize)
         in allowed::SET_CONTINUOUS_STATES, logs format!("nContinuousStates = {nContinuousStates}"),
         |i| {
-            Instance::<M>::check_count("nContinuousStates", nContinuousStates, M::CONTINUOUS_STATES)?;
-            i.set_continuous_states(input_slice(continuousStates, nContinuousStates, "continuousStates")?)
+            let expected = M::CONTINUOUS_STATES;
+            Instance::<M>::check_count("nContinuousStates", nContinuousStates, expected)?;
+            let x = input_slice(continuousStates, nContinuousStates, "continuousStates")?;
+            i.set_continuous_states(x)
         };
 }
 
-/// Defines the getter `$name` of a vector of reals of Model Exchange: its
-/// output argument, its count argument with the model's count, and the
-/// instance method that fills it.
-macro_rules! vector_getter {
-    ($($name:ident in $allowed:path, $values:ident, ($count:ident, $expected:ident), $get:ident;)*) => {
-        guarded! {$(
-            #[doc = concat!("`", stringify!($name), "`.")]
-            ///
-            /// # Safety
-            #[doc = concat!(
-                "`instance` is NULL or a live instance; `", stringify!($values),
-                "` NULL or `", stringify!($count), "` writable."
-            )]
-            fn $name($values: *mut fmi3Float64, $count: usize) in $allowed,
-                logs format!("{} = {}", stringify!($count), $count),
-                |i| {
-                    i.require_model_exchange()?;
-                    Instance::<M>::check_count(stringify!($count), $count, M::$expected)?;
-                    i.$get(output_slice($values, $count, stringify!($values))?)
-                };
-        )*}
-    };
+integrator_step_functions! {
+    [instance: fmi3Instance] -> fmi3Status; fmi3Boolean = false;
+    fmi3SetTime, fmi3CompletedIntegratorStep;
 }
 
-vector_getter! {
+vector_getters! {
+    [instance: fmi3Instance] -> fmi3Status; [require_model_exchange];
     fmi3GetContinuousStateDerivatives in allowed::GET_DERIVATIVES,
         derivatives, (nContinuousStates, CONTINUOUS_STATES), get_derivatives;
     fmi3GetEventIndicators in allowed::GET_DERIVATIVES,
@@ -936,21 +756,24 @@ vector_getter! {
 /// argument and the count.
 macro_rules! number_getter {
     ($($name:ident, $count:ident, $number:ident;)*) => {
-        guarded! {$(
-            #[doc = concat!("`", stringify!($name), "`.")]
-            ///
-            /// # Safety
-            #[doc = concat!(
-                "`instance` is NULL or a live instance; `", stringify!($count),
-                "` NULL or writable."
-            )]
-            fn $name($count: *mut usize) in allowed::GET_NUMBERS,
-                |i| {
-                    i.require_model_exchange()?;
-                    output_slice($count, 1, stringify!($count))?[0] = M::$number;
-                    Ok(Completed::Ok)
-                };
-        )*}
+        guarded! {
+            [instance: fmi3Instance] -> fmi3Status;
+            $(
+                #[doc = concat!("`", stringify!($name), "`.")]
+                ///
+                /// # Safety
+                #[doc = concat!(
+                    "`instance` is NULL or a live instance; `", stringify!($count),
+                    "` NULL or writable."
+                )]
+                fn $name($count: *mut usize) in allowed::GET_NUMBERS,
+                    |i| {
+                        i.require_model_exchange()?;
+                        output_slice($count, 1, stringify!($count))?[0] = M::$number;
+                        Ok(Completed::Ok)
+                    };
+            )*
+        }
     };
 }
 
@@ -963,6 +786,8 @@ number_getter! {
 // Co-Simulation (section 4.2)
 
 guarded! {
+    [instance: fmi3Instance] -> fmi3Status;
+
     /// `fmi3DoStep`: advances [currentCommunicationPoint, + h] as
     /// `fmi2DoStep` does. The FMU has no event mode and never returns
     /// early, so `eventHandlingNeeded`, `terminateSimulation` and
