@@ -20,6 +20,12 @@
 //! * [`fmu_states`]: saved FMU states and their handles, in the
 //!   self-checking byte format of [`snapshot`];
 //! * [`values`]: the four value types, so that get/set exist once;
+//! * the generic functions are rows of one macro that runs each body
+//!   through the guard (`guarded!`), and what both versions do alike is
+//!   written once for both, under each version's names: the FMU-state
+//!   functions, set-time and completed-integrator-step, the vector
+//!   getters, and the forwarding of every exported symbol
+//!   (`forward_exports!`);
 //! * [`error`]: the typed errors: what a model reports
 //!   ([`error::ModelError`]), what the C boundary finds wrong with a call's
 //!   arguments ([`error::ArgumentError`]), which variable may not be set
