@@ -13,6 +13,7 @@ use clap::{Parser, Subcommand};
 mod commands;
 mod plot;
 mod progress;
+mod standard_output;
 
 /// Simulate a rotor on two ball bearings with localized raceway defects,
 /// and diagnose its vibration by envelope analysis.

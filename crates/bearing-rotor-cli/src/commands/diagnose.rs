@@ -39,6 +39,7 @@ use super::record_files::{
     flag, read_record, RecordFile, RecordFileError, RecordOptions, ShaftColumn,
 };
 use crate::plot;
+use crate::standard_output::print_line;
 use crate::Failure;
 
 /// Envelope diagnosis of one signal: the defect (outer / inner / ball / none) and
@@ -235,12 +236,12 @@ pub fn run(args: Args) -> Result<(), Failure> {
         }
         _ => unreachable!("clap takes one or two files"),
     };
-    match &report {
-        Report::Frequency(analysis) if args.json => print_json(&diagnosis_json(analysis, signal)),
-        Report::Frequency(analysis) => println!("{}", summary(analysis, signal)),
-        Report::Orders(analysis) if args.json => print_json(&orders_json(analysis, signal)),
-        Report::Orders(analysis) => println!("{}", orders_summary(analysis, signal)),
-    }
+    print_line(&match &report {
+        Report::Frequency(analysis) if args.json => pretty(&diagnosis_json(analysis, signal)),
+        Report::Frequency(analysis) => summary(analysis, signal),
+        Report::Orders(analysis) if args.json => pretty(&orders_json(analysis, signal)),
+        Report::Orders(analysis) => orders_summary(analysis, signal),
+    })?;
     if let (Some(path), Report::Frequency(analysis)) = (&args.plot, &report) {
         plot::file::write(path, analysis, &title, &args.unit)?;
     }
@@ -402,9 +403,6 @@ fn measurement_geometry(args: &Args) -> Result<Geometry, Failure> {
         .map_err(|e| input_failure(&e, args))
 }
 
-fn print_json(value: &serde_json::Value) {
-    println!(
-        "{}",
-        serde_json::to_string_pretty(value).expect("a report is valid JSON")
-    );
+fn pretty(value: &serde_json::Value) -> String {
+    serde_json::to_string_pretty(value).expect("a report is valid JSON")
 }

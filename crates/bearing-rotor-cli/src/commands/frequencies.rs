@@ -15,6 +15,7 @@ use bearing_rotor_scenario::Scenario;
 
 use super::bearing_options::BearingOptions;
 use super::record_files::flag;
+use crate::standard_output::print_line;
 use crate::Failure;
 
 /// Print the shaft, cage (FTF), ball-pass (BPFO, BPFI) and ball-spin (BSF)
@@ -56,13 +57,10 @@ pub fn run(args: Args) -> Result<(), Failure> {
         None => geometry_frequencies(&args.bearing)?,
     };
     if args.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&frequencies_json(&f)).expect("JSON of numbers")
-        );
-        return Ok(());
+        let json = serde_json::to_string_pretty(&frequencies_json(&f)).expect("JSON of numbers");
+        return Ok(print_line(&json)?);
     }
-    println!("shaft speed {speed} rad/s (contact angle {contact_angle_deg}°)");
+    let mut table = format!("shaft speed {speed} rad/s (contact angle {contact_angle_deg}°)");
     for (name, symbol, hz) in [
         ("shaft", "f_s", f.shaft_hz),
         ("cage (FTF)", "f_c", f.cage_hz),
@@ -70,12 +68,12 @@ pub fn run(args: Args) -> Result<(), Failure> {
         ("ball pass, inner race (BPFI)", "f_i", f.inner_race_hz),
         ("ball spin (BSF)", "f_bsf", f.ball_spin_hz),
     ] {
-        println!(
-            "  {name:<30} {symbol:<5} {hz:>12.4} Hz  {:>10.4} x f_s",
+        table += &format!(
+            "\n  {name:<30} {symbol:<5} {hz:>12.4} Hz  {:>10.4} x f_s",
             hz / f.shaft_hz.max(f64::MIN_POSITIVE)
         );
     }
-    Ok(())
+    Ok(print_line(&table)?)
 }
 
 /// The frequencies of the geometry and speed the options give, each

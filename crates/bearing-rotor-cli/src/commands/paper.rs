@@ -12,6 +12,7 @@ use bearing_rotor_diagnosis::{Analysis, Defect, Settings};
 use bearing_rotor_scenario::Scenario;
 
 use crate::plot::file as plot_file;
+use crate::standard_output::print_line;
 
 /// One case of the report.
 pub struct PaperCase {
@@ -186,7 +187,11 @@ pub fn run(args: Args) -> Result<(), String> {
     report.push_str(&figures);
     let path = out.join("report.md");
     std::fs::write(&path, report).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    println!("wrote {} and {} figures", path.display(), 2 * CASES.len());
+    print_line(&format!(
+        "wrote {} and {} figures",
+        path.display(),
+        2 * CASES.len()
+    ))?;
     if disagreements > 0 {
         return Err(format!(
             "{disagreements} case(s) disagree with the paper; see {}",
