@@ -45,6 +45,18 @@
 //! Members within two resolution bins of a shaft harmonic k f_s are left
 //! out (neither for nor against): a shaft line is not a bearing's, and a
 //! family whose multiple falls there cannot be told by that member.
+//!
+//! **A ball comb does not count what a race explains.** The ball family's
+//! members can fall on a race fault's lines: in a 6203 (8 balls, d/D =
+//! 0.237) 2 BSF and 3 BSF lie within 1 % of f_i − f_s and f_i + f_s, the
+//! first sidebands an inner defect under a fixed load puts beside f_i. So
+//! an inner record whose f_i sidebands stand out would make a ball comb of
+//! them. Once a race family's fundamental line stands out on its own (its
+//! p, times the bins of its window, below the per-family threshold), its
+//! multiples of the observed fundamental and their ± f_s sidebands are left
+//! out of the ball search as shaft harmonics are: a ball defect must show
+//! lines the race does not explain. A race comb needs no such rule in
+//! return: it is made of its own fundamental's multiples in its own window.
 
 use bearing_rotor::model::FaultFrequencies;
 
@@ -357,26 +369,39 @@ pub fn search_combs(
     false_alarm_probability: f64,
     max_hz: f64,
 ) -> CombEvidence {
-    let mut matches = Vec::new();
+    let mut matches: Vec<CombMatch> = Vec::new();
     let mut searches = 0;
     let top = max_hz.min(spectrum.max_frequency());
+    let resolution = spectrum.resolution_hz;
+    let shaft_hz = frequencies.shaft_hz;
+    let near = |f: f64, line: f64| (f - line).abs() < 2.0 * resolution;
+    let near_shaft_harmonic = |f: f64| {
+        let k = (f / shaft_hz).round();
+        k >= 1.0 && near(f, k * shaft_hz)
+    };
     if let Some(windows) = windows(frequencies, uncertainty) {
+        let total_searches: usize = windows.iter().map(|(f, _)| sequences(*f).len()).sum();
+        let log10_threshold = (false_alarm_probability / total_searches as f64).log10();
         for (family, window) in windows {
-            let sequences: &[&[f64]] = match family {
-                CombFamily::Ball => &[&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0], &HALF_ORDERS],
-                _ => &[&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]],
+            // The windows come races first, so the ball search knows which
+            // lines a race explains.
+            let explained = match family {
+                CombFamily::Ball => {
+                    explained_by_races(&matches, shaft_hz, resolution, log10_threshold)
+                }
+                _ => Vec::new(),
             };
+            let left_out =
+                |f: f64| near_shaft_harmonic(f) || explained.iter().any(|&line| near(f, line));
             let mut best: Option<CombMatch> = None;
-            for orders in sequences {
+            for orders in sequences(family) {
                 searches += 1;
                 let orders: Vec<f64> = orders
                     .iter()
                     .copied()
                     .filter(|o| o * window.high_hz <= top)
                     .collect();
-                if let Some(m) =
-                    search_window(spectrum, family, window, &orders, frequencies.shaft_hz)
-                {
+                if let Some(m) = search_window(spectrum, family, window, &orders, &left_out) {
                     if best.as_ref().is_none_or(|b| m.log10_p < b.log10_p) {
                         best = Some(m);
                     }
@@ -405,23 +430,57 @@ pub fn search_combs(
 /// BSF, 2 BSF, 3 BSF, … as multiples of the ball family's fundamental 2 BSF.
 const HALF_ORDERS: [f64; 8] = [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0];
 
+/// The member sequences searched for `family`: the multiples of its
+/// fundamental, and for the ball also the multiples of BSF.
+fn sequences(family: CombFamily) -> &'static [&'static [f64]] {
+    const ORDERS: [f64; 8] = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0];
+    match family {
+        CombFamily::Ball => &[&ORDERS, &HALF_ORDERS],
+        _ => &[&ORDERS],
+    }
+}
+
+/// The lines a race family explains, which a ball comb may not count
+/// (module documentation): the multiples of the observed fundamental of
+/// every race whose fundamental line stands out on its own (its p, times
+/// the window's bins it was searched in, below the per-family threshold),
+/// and their first sidebands at ± f_s.
+fn explained_by_races(
+    races: &[CombMatch],
+    shaft_hz: f64,
+    resolution_hz: f64,
+    log10_threshold: f64,
+) -> Vec<f64> {
+    let mut lines = Vec::new();
+    for race in races {
+        let Some(fundamental) = race.lines.iter().find(|l| l.order == 1.0) else {
+            continue;
+        };
+        let bins_searched = ((race.window.high_hz - race.window.low_hz) / resolution_hz).max(1.0);
+        if fundamental.log10_p + bins_searched.log10() >= log10_threshold {
+            continue;
+        }
+        for k in 1..=MAX_MEMBERS {
+            let centre = k as f64 * race.observed_hz;
+            lines.extend([centre - shaft_hz, centre, centre + shaft_hz]);
+        }
+    }
+    lines
+}
+
 /// The best comb with members at `orders` × a fundamental in `window`.
 fn search_window(
     spectrum: &PowerSpectrum,
     family: CombFamily,
     window: Window,
     orders: &[f64],
-    shaft_hz: f64,
+    left_out: &dyn Fn(f64) -> bool,
 ) -> Option<CombMatch> {
     let resolution = spectrum.resolution_hz;
     let tolerance = 0.5 * resolution;
     // Bins searched per member: the tolerance spans one resolution bin,
     // and neighbouring Hann bins are correlated, so about 2 independent.
     let independent = 2.0;
-    let near_shaft_harmonic = |f: f64| {
-        let k = (f / shaft_hz).round();
-        k >= 1.0 && (f - k * shaft_hz).abs() < 2.0 * resolution
-    };
     let highest = orders.last().copied()?;
     let step = spectrum.bin_hz / highest;
     let points = ((window.high_hz - window.low_hz) / step).ceil().max(0.0) as usize + 1;
@@ -431,7 +490,7 @@ fn search_window(
         let mut lines = Vec::with_capacity(orders.len());
         for &order in orders {
             let centre = order * fundamental;
-            if near_shaft_harmonic(centre) {
+            if left_out(centre) {
                 continue;
             }
             let (ratio, at) = spectrum.strongest_near(centre, tolerance);

@@ -6,6 +6,7 @@
 
 use std::f64::consts::TAU;
 
+use bearing_rotor_diagnosis::comb::CombFamily;
 use bearing_rotor_diagnosis::measured::diagnose_measured;
 use bearing_rotor_diagnosis::{
     Analysis, Defect, Geometry, Load, Measurement, Record, Settings, Speed, DEFAULT_UNIT,
@@ -19,11 +20,24 @@ const BEARING: Geometry = Geometry {
     contact_angle_rad: 0.0,
 };
 
+/// SKF 6203 (the CWRU fan-end bearing): 8 balls of 6.746 mm on 28.50 mm,
+/// another size and ball count.
+const FAN_END_BEARING: Geometry = Geometry {
+    balls: 8,
+    ball_diameter_m: 0.2656 * 0.0254,
+    pitch_diameter_m: 1.122 * 0.0254,
+    contact_angle_rad: 0.0,
+};
+
 fn diagnose(samples: Vec<f64>, rate_hz: f64, rpm: f64) -> Analysis {
+    diagnose_bearing(&BEARING, samples, rate_hz, rpm)
+}
+
+fn diagnose_bearing(bearing: &Geometry, samples: Vec<f64>, rate_hz: f64, rpm: f64) -> Analysis {
     let record = Record::from_samples(samples, rate_hz, 0.0).unwrap();
     let speed = Speed::Constant(rpm * TAU / 60.0);
     let measurement = Measurement::new(record, DEFAULT_UNIT, Some(speed)).unwrap();
-    diagnose_measured(&measurement, &BEARING, None, &Settings::default()).unwrap()
+    diagnose_measured(&measurement, bearing, None, &Settings::default()).unwrap()
 }
 
 fn excerpt(name: &str) -> Vec<f64> {
@@ -85,6 +99,77 @@ fn real_ball_and_normal_records_are_not_race_faults() {
         Defect::None,
         "{:?}",
         normal.evidence.combs
+    );
+}
+
+#[test]
+fn another_bearings_race_records_are_named_by_their_race() {
+    let fan_end =
+        |name: &str, rpm: f64| diagnose_bearing(&FAN_END_BEARING, excerpt(name), 12_000.0, rpm);
+    let inner = fan_end("281_IR007_3hp_12k_FE_2s.f32", 1732.0);
+    let outer = fan_end("310_OR014at3_0hp_12k_FE_2s.f32", 1796.0);
+    for (analysis, defect) in [(&inner, Defect::Inner), (&outer, Defect::Outer)] {
+        assert_eq!(
+            verdict(analysis),
+            (defect, Some(Load::Stationary)),
+            "{:?}",
+            analysis.evidence.combs
+        );
+    }
+}
+
+#[test]
+fn a_race_faults_sidebands_on_ball_frequencies_do_not_make_a_ball_comb() {
+    // In the 6203, f_i − f_s and f_i + f_s lie within 1 % of 2 BSF and
+    // 3 BSF. In this inner-race excerpt f_i stands out on its own (99
+    // times its background) beside its two sidebands, while 2 f_i is weak:
+    // the sidebands alone made a ball comb (log10 p −9) that outranked the
+    // inner one. Lines the inner family explains do not count for the ball.
+    let analysis = diagnose_bearing(
+        &FAN_END_BEARING,
+        excerpt("278_IR007_0hp_12k_FE_2s.f32"),
+        12_000.0,
+        1796.0,
+    );
+    assert_ne!(
+        analysis.decision.defect,
+        Defect::Ball,
+        "{:?}",
+        analysis.evidence.combs
+    );
+    let ball = analysis.evidence.combs.of(CombFamily::Ball).unwrap();
+    assert!(ball.log10_p > -3.0, "{}", ball.log10_p);
+}
+
+#[test]
+fn a_stated_speed_off_by_more_than_the_windows_is_refined_from_the_shaft_line() {
+    // The file states 1732 rpm (the 3 hp speed); its shaft line stands at
+    // 1775 rpm, 2.5 % above. Refined to the line, the inner comb sits at
+    // the offset the other records show and its f_s sidebands are found
+    // where they are: a stationary load.
+    let stated_rpm = 1732.0;
+    let analysis = diagnose_bearing(
+        &FAN_END_BEARING,
+        excerpt("279_IR007_1hp_12k_FE_2s.f32"),
+        12_000.0,
+        stated_rpm,
+    );
+    let shaft_rpm = 60.0 * analysis.frequencies.shaft_hz;
+    assert!(
+        (shaft_rpm - 1775.0).abs() < 10.0,
+        "refined to {shaft_rpm} rpm"
+    );
+    assert_eq!(
+        verdict(&analysis),
+        (Defect::Inner, Some(Load::Stationary)),
+        "{:?}",
+        analysis.evidence.combs
+    );
+    let comb = analysis.evidence.combs.significant().unwrap();
+    assert!(
+        comb.offset_percent().abs() < 1.0,
+        "{}",
+        comb.offset_percent()
     );
 }
 
