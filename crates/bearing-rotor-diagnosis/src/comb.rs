@@ -329,7 +329,7 @@ impl CombEvidence {
     /// The p-value a family must stay below: the false-alarm probability
     /// shared among the searches.
     pub fn threshold(&self) -> f64 {
-        self.false_alarm_probability / self.searches.max(1) as f64
+        per_family_threshold(self.false_alarm_probability, self.searches)
     }
 
     /// log10 of [`Self::threshold`].
@@ -370,7 +370,13 @@ pub fn search_combs(
     max_hz: f64,
 ) -> CombEvidence {
     let mut matches: Vec<CombMatch> = Vec::new();
-    let mut searches = 0;
+    let windows = windows(frequencies, uncertainty);
+    let searches: usize = windows
+        .iter()
+        .flatten()
+        .map(|(f, _)| sequences(*f).len())
+        .sum();
+    let log10_threshold = per_family_threshold(false_alarm_probability, searches).log10();
     let top = max_hz.min(spectrum.max_frequency());
     let resolution = spectrum.resolution_hz;
     let shaft_hz = frequencies.shaft_hz;
@@ -379,9 +385,7 @@ pub fn search_combs(
         let k = (f / shaft_hz).round();
         k >= 1.0 && near(f, k * shaft_hz)
     };
-    if let Some(windows) = windows(frequencies, uncertainty) {
-        let total_searches: usize = windows.iter().map(|(f, _)| sequences(*f).len()).sum();
-        let log10_threshold = (false_alarm_probability / total_searches as f64).log10();
+    if let Some(windows) = windows {
         for (family, window) in windows {
             // The windows come races first, so the ball search knows which
             // lines a race explains.
@@ -395,7 +399,6 @@ pub fn search_combs(
                 |f: f64| near_shaft_harmonic(f) || explained.iter().any(|&line| near(f, line));
             let mut best: Option<CombMatch> = None;
             for orders in sequences(family) {
-                searches += 1;
                 let orders: Vec<f64> = orders
                     .iter()
                     .copied()
@@ -425,6 +428,12 @@ pub fn search_combs(
         matches,
         searches,
     }
+}
+
+/// The p-value each family must stay below: the per-record false-alarm
+/// probability shared among `searches` comb searches (Bonferroni).
+fn per_family_threshold(false_alarm_probability: f64, searches: usize) -> f64 {
+    false_alarm_probability / searches.max(1) as f64
 }
 
 /// BSF, 2 BSF, 3 BSF, … as multiples of the ball family's fundamental 2 BSF.
